@@ -1,0 +1,1 @@
+-- skipjet Lua library

@@ -1,0 +1,88 @@
+#include "dynamics.h"
+
+#include <math.h>
+
+#include "atmosphere.h"
+#include "earth.h"
+
+void sj_dyn_forces(const SjDynamics *d, const double *y, SjForces *f)
+{
+    double H = y[SJ_Y_H], V = y[SJ_Y_V];
+    SjAtmos at;
+    sj_atmosphere(H, &at);
+    f->rho = at.rho_kgm3;
+    f->a = at.a_mps;
+    f->M = V / at.a_mps;
+    f->q = 0.5 * at.rho_kgm3 * V * V;
+    f->g = sj_gravity(H);
+    f->heat_rate = f->q * V;
+    sj_aero_forces(&d->aero, at.rho_kgm3, V, d->lift_on, &f->X, &f->Y);
+    f->outside = 0;
+    f->tau = 0;
+    switch (d->engine) {
+    case SJ_ENG_RAMJET:
+        f->tau = d->throttle;
+        sj_ramjet(&d->ramjet, at.rho_kgm3, V, f->M, H, d->throttle, &f->P, &f->G, &f->outside);
+        break;
+    case SJ_ENG_BOOSTER:
+        f->P = d->booster_thrust_N;
+        f->G = d->booster_flow_kgs;
+        break;
+    default:
+        f->P = f->G = 0;
+    }
+}
+
+int sj_dyn_rhs(double t, const double *y, double *dy, void *ud)
+{
+    (void)t;
+    const SjDynamics *d = ud;
+    SjForces f;
+    sj_dyn_forces(d, y, &f);
+    double H = y[SJ_Y_H], V = y[SJ_Y_V], th = y[SJ_Y_TH], m = y[SJ_Y_M];
+    double r = SJ_R_EARTH + H;
+    double s = sin(th), c = cos(th);
+    dy[SJ_Y_L] = V * c * SJ_R_EARTH / r;
+    dy[SJ_Y_H] = V * s;
+    dy[SJ_Y_V] = (f.P - f.X) / m - f.g * s;
+    dy[SJ_Y_TH] = d->hold_theta ? 0.0 : (f.Y / m - f.g * c) / V + V * c / r;
+    dy[SJ_Y_M] = -f.G;
+    dy[SJ_Y_Q] = f.heat_rate;
+    return 0;
+}
+
+void sj_cruise_forces(const SjDynamics *d, const double *y, SjForces *f)
+{
+    double H = d->cruise_H, V = d->cruise_V, m = y[SJ_Y_M];
+    SjAtmos at;
+    sj_atmosphere(H, &at);
+    f->rho = at.rho_kgm3;
+    f->a = at.a_mps;
+    f->M = V / at.a_mps;
+    f->q = 0.5 * at.rho_kgm3 * V * V;
+    f->g = sj_gravity(H);
+    f->heat_rate = f->q * V;
+    double geff = f->g - V * V / (SJ_R_EARTH + H);
+    f->Y = m * geff;                       /* lift balances weight less centripetal relief */
+    f->X = d->aero.K > 0 ? f->Y / d->aero.K : INFINITY;
+    f->P = f->X;                           /* thrust balances drag */
+    double isp = sj_isp_eval(d->ramjet.isp, f->M, H, &f->outside);
+    f->G = isp > 0 ? f->P / isp : INFINITY;
+    double full = sj_ramjet_full_flow(&d->ramjet, at.rho_kgm3, V);
+    f->tau = full > 0 ? f->G / full : INFINITY;
+}
+
+int sj_cruise_rhs(double t, const double *y, double *dy, void *ud)
+{
+    (void)t;
+    const SjDynamics *d = ud;
+    SjForces f;
+    sj_cruise_forces(d, y, &f);
+    dy[SJ_Y_L] = d->cruise_V * SJ_R_EARTH / (SJ_R_EARTH + d->cruise_H);
+    dy[SJ_Y_H] = 0;
+    dy[SJ_Y_V] = 0;
+    dy[SJ_Y_TH] = 0;
+    dy[SJ_Y_M] = -f.G;
+    dy[SJ_Y_Q] = f.heat_rate;
+    return 0;
+}

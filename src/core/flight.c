@@ -1,0 +1,649 @@
+#include "flight.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "aero.h"
+#include "atmosphere.h"
+#include "booster.h"
+#include "dynamics.h"
+#include "earth.h"
+#include "integrate.h"
+
+/* Event functions of a flight (indices into SjEvents). */
+enum {
+    E_GROUND,   /* H = 0, falling: impact */
+    E_THETA0,   /* theta = 0: apogee (falling) / perigee (rising) */
+    E_VMIN,     /* V = V_min, falling */
+    E_THMAX,    /* theta = +theta_max, rising */
+    E_THMIN,    /* theta = -theta_max, falling */
+    E_FUEL,     /* m = fuel-out mass, falling */
+    E_GUIDE,    /* V = guide speed, rising: leaves the launch guide */
+    E_ENV_MLO, E_ENV_MHI, E_ENV_HLO, E_ENV_HHI, /* Isp table edges */
+    E_COUNT
+};
+
+typedef enum { PH_BOOST, PH_COAST, PH_HYBRID, PH_BASIC, PH_DESCENT, PH_DONE } Phase;
+
+typedef struct Work {
+    SjIspModel isp;
+} Work;
+
+typedef struct Flight {
+    const SjScenario *sc;
+    SjTrajectory *tr;
+    SjSummary *s;
+    SjDynamics dyn;
+    SjOde ode;
+    SjEvents ev;
+    const SjIspModel *isp;
+    Phase phase;
+    int cruise;
+    double t0;            /* flight start */
+    double t_limit;       /* absolute t_max */
+    double t_burnout;     /* booster burn-out (absolute) */
+    double m_fuel_out;    /* mass at which the running ramjet's fuel is spent */
+    int bi;               /* skip: index of the next/current burn */
+    int engine_on;        /* ramjet on in the basic segment */
+    int after_boost;
+    double Q_basic;       /* Q at the basic segment's start */
+    double m_basic;
+    /* rows */
+    int rows;
+    double out_t0, out_dt;
+    long out_k;
+    /* envelope */
+    int env_out;
+    double env_t;
+    int error;
+} Flight;
+
+/* {==== derived quantities and rows ====} */
+
+static void forces(const Flight *F, const double *y, SjForces *f)
+{
+    if (F->cruise)
+        sj_cruise_forces(&F->dyn, y, f);
+    else
+        sj_dyn_forces(&F->dyn, y, f);
+}
+
+static double engine_code(const Flight *F)
+{
+    return F->dyn.engine == SJ_ENG_RAMJET ? 1.0 : F->dyn.engine == SJ_ENG_BOOSTER ? 2.0 : 0.0;
+}
+
+static void track(Flight *F, double t, const double *y, const SjForces *f)
+{
+    (void)t;
+    SjSummary *s = F->s;
+    if (!F->after_boost) return;
+    if (y[SJ_Y_H] > s->H_max) s->H_max = y[SJ_Y_H];
+    if (y[SJ_Y_V] > s->V_max) s->V_max = y[SJ_Y_V];
+    if (y[SJ_Y_TH] > s->theta_max) s->theta_max = y[SJ_Y_TH];
+    if (y[SJ_Y_TH] < s->theta_min) s->theta_min = y[SJ_Y_TH];
+    if (F->phase == PH_BASIC) {
+        if (y[SJ_Y_TH] > s->theta_max_basic) s->theta_max_basic = y[SJ_Y_TH];
+        if (y[SJ_Y_TH] < s->theta_min_basic) s->theta_min_basic = y[SJ_Y_TH];
+    }
+    if (f->q > s->q_max) s->q_max = f->q;
+    if (f->heat_rate > s->heat_rate_max) s->heat_rate_max = f->heat_rate;
+    if (F->dyn.engine == SJ_ENG_RAMJET && F->isp->source != SJ_ISP_CONST) {
+        if (f->M < s->envelope_M_min) s->envelope_M_min = f->M;
+        if (f->M > s->envelope_M_max) s->envelope_M_max = f->M;
+        if (y[SJ_Y_H] < s->envelope_H_min) s->envelope_H_min = y[SJ_Y_H];
+        if (y[SJ_Y_H] > s->envelope_H_max) s->envelope_H_max = y[SJ_Y_H];
+    }
+}
+
+static void push_row(Flight *F, double t, const double *y)
+{
+    SjForces f;
+    forces(F, y, &f);
+    track(F, t, y, &f);
+    if (!F->rows) return;
+    double r[SJ_NCOLS];
+    r[SJ_COL_T] = t;
+    r[SJ_COL_L] = y[SJ_Y_L];
+    r[SJ_COL_H] = F->cruise ? F->dyn.cruise_H : y[SJ_Y_H];
+    r[SJ_COL_V] = F->cruise ? F->dyn.cruise_V : y[SJ_Y_V];
+    r[SJ_COL_THETA] = y[SJ_Y_TH];
+    r[SJ_COL_M] = y[SJ_Y_M];
+    r[SJ_COL_MACH] = f.M;
+    r[SJ_COL_QDYN] = f.q;
+    r[SJ_COL_RHO] = f.rho;
+    r[SJ_COL_P] = f.P;
+    r[SJ_COL_X] = f.X;
+    r[SJ_COL_Y] = f.Y;
+    r[SJ_COL_G] = f.G;
+    r[SJ_COL_HEAT] = f.heat_rate;
+    r[SJ_COL_Q] = y[SJ_Y_Q];
+    r[SJ_COL_ENGINE] = engine_code(F);
+    SjTrajectory *tr = F->tr;
+    if (tr->n > 0 && tr->col[SJ_COL_T][tr->n - 1] == t) {
+        /* a second row at one instant (a switch): keep the state after it */
+        for (int i = 0; i < SJ_NCOLS; i++) tr->col[i][tr->n - 1] = r[i];
+        return;
+    }
+    if (sj_traj_push_row(tr, r)) F->error = SJ_ENOMEM;
+}
+
+static void add_event(Flight *F, SjEventKind kind, double t, const double *y)
+{
+    SjAtmos at;
+    sj_atmosphere(y[SJ_Y_H], &at);
+    SjEvent e = {.kind = kind, .t = t, .L = y[SJ_Y_L], .H = y[SJ_Y_H], .V = y[SJ_Y_V],
+                 .theta = y[SJ_Y_TH], .m = y[SJ_Y_M], .M = y[SJ_Y_V] / at.a_mps};
+    if (sj_traj_push_event(F->tr, &e)) F->error = SJ_ENOMEM;
+}
+
+/* Step hook: rows at multiples of output.dt by the step's dense output,
+ * extremes at the step's end, cruise throttle book-keeping. */
+static void on_step(void *ud, double t0, const double *y0, const double *f0, double t1,
+                    const double *y1, const double *f1)
+{
+    Flight *F = ud;
+    if (F->rows) {
+        for (;;) {
+            double to = F->out_t0 + (double)F->out_k * F->out_dt;
+            if (to > t1) break;
+            if (to > t0) {
+                double y[SJ_NY];
+                sj_hermite(SJ_NY, t0, y0, f0, t1, y1, f1, to, y);
+                push_row(F, to, y);
+            }
+            F->out_k++;
+        }
+    }
+    SjForces f;
+    forces(F, y1, &f);
+    track(F, t1, y1, &f);
+    if (F->cruise) {
+        if (f.tau > F->s->tau_max) F->s->tau_max = f.tau;
+        if (f.tau > 1) F->s->thrust_short_time += t1 - t0;
+    }
+}
+
+/* {==== events ====} */
+
+static void ev_eval(double t, const double *y, double *g, void *ud)
+{
+    (void)t;
+    Flight *F = ud;
+    const SjScenario *sc = F->sc;
+    g[E_GROUND] = y[SJ_Y_H];
+    g[E_THETA0] = y[SJ_Y_TH];
+    g[E_VMIN] = y[SJ_Y_V] - sc->stop.V_min;
+    g[E_THMAX] = y[SJ_Y_TH] - sc->stop.theta_max;
+    g[E_THMIN] = y[SJ_Y_TH] + sc->stop.theta_max;
+    g[E_FUEL] = y[SJ_Y_M] - F->m_fuel_out;
+    g[E_GUIDE] = y[SJ_Y_V] - sc->boost.guide_speed;
+    if (F->ev.active[E_ENV_MLO]) {
+        const SjIspTable *tb = &F->isp->tab;
+        double H = F->cruise ? F->dyn.cruise_H : y[SJ_Y_H];
+        double V = F->cruise ? F->dyn.cruise_V : y[SJ_Y_V];
+        SjAtmos at;
+        sj_atmosphere(H, &at);
+        double M = V / at.a_mps;
+        g[E_ENV_MLO] = M - tb->M[0];
+        g[E_ENV_MHI] = M - tb->M[tb->nM - 1];
+        g[E_ENV_HLO] = H - tb->H_m[0];
+        g[E_ENV_HHI] = H - tb->H_m[tb->nH - 1];
+    } else {
+        g[E_ENV_MLO] = g[E_ENV_MHI] = g[E_ENV_HLO] = g[E_ENV_HHI] = 1;
+    }
+}
+
+static int inside_at(const Flight *F, const double *y)
+{
+    double H = F->cruise ? F->dyn.cruise_H : y[SJ_Y_H];
+    double V = F->cruise ? F->dyn.cruise_V : y[SJ_Y_V];
+    SjAtmos at;
+    sj_atmosphere(H, &at);
+    return sj_isp_inside(F->isp, V / at.a_mps, H);
+}
+
+/* The ramjet's envelope state changed (or may have) at t. */
+static void envelope_update(Flight *F, double t, const double *y, int running)
+{
+    int out = running && !inside_at(F, y);
+    if (out && !F->env_out) {
+        F->s->envelope_exits++;
+        F->env_t = t;
+        add_event(F, SJ_EV_ENVELOPE_EXIT, t, y);
+    } else if (!out && F->env_out) {
+        F->s->envelope_time += t - F->env_t;
+        if (running) add_event(F, SJ_EV_ENVELOPE_ENTER, t, y);
+    }
+    F->env_out = out;
+}
+
+static void ev_report(int k, double t, const double *y, void *ud)
+{
+    Flight *F = ud;
+    if (k == E_THETA0) {
+        /* signs are updated after the reports: this is the sign before the root */
+        SjEventKind kind = F->ode.sign[E_THETA0] > 0 ? SJ_EV_APOGEE : SJ_EV_PERIGEE;
+        add_event(F, kind, t, y);
+        if (kind == SJ_EV_PERIGEE && y[SJ_Y_H] < F->s->H_min) F->s->H_min = y[SJ_Y_H];
+        if (kind == SJ_EV_APOGEE && y[SJ_Y_H] > F->s->H_max) F->s->H_max = y[SJ_Y_H];
+    } else if (k >= E_ENV_MLO) {
+        envelope_update(F, t, y, 1);
+    }
+}
+
+static void set_engine(Flight *F, SjEngineMode mode, double t, const double *y)
+{
+    int was = F->dyn.engine == SJ_ENG_RAMJET;
+    F->dyn.engine = mode;
+    int is = mode == SJ_ENG_RAMJET;
+    F->ev.active[E_FUEL] = is;
+    int env = is && F->isp->source != SJ_ISP_CONST;
+    for (int k = E_ENV_MLO; k <= E_ENV_HHI; k++) F->ev.active[k] = env;
+    if (was != is && F->isp->source != SJ_ISP_CONST) envelope_update(F, t, y, is);
+    sj_ode_reset(&F->ode);
+}
+
+/* {==== segments ====} */
+
+static void end_flight(Flight *F, SjEndReason why, double t, const double *y);
+
+static void start_descent(Flight *F, double t, const double *y)
+{
+    F->phase = PH_DESCENT;
+    F->s->t_descent = t;
+    F->s->L_descent = y[SJ_Y_L];
+    F->s->fuel_used = F->m_basic - y[SJ_Y_M];
+    add_event(F, SJ_EV_DESCENT, t, y);
+}
+
+static void skip_engine_off(Flight *F, double t, const double *y)
+{
+    F->engine_on = 0;
+    set_engine(F, SJ_ENG_OFF, t, y);
+    add_event(F, SJ_EV_ENGINE_OFF, t, y);
+    push_row(F, t, y);
+}
+
+static void start_basic(Flight *F, double t, double *y)
+{
+    const SjScenario *sc = F->sc;
+    SjSummary *s = F->s;
+    F->after_boost = 1;
+    F->phase = PH_BASIC;
+    s->t_basic = t;
+    s->L_basic = y[SJ_Y_L];
+    s->H_min = INFINITY;
+    s->H_max = y[SJ_Y_H];
+    s->V_max = y[SJ_Y_V];
+    s->theta_min = s->theta_max = y[SJ_Y_TH];
+    s->theta_min_basic = s->theta_max_basic = y[SJ_Y_TH];
+    s->envelope_M_min = s->envelope_H_min = INFINITY;
+    s->envelope_M_max = s->envelope_H_max = -INFINITY;
+    F->Q_basic = y[SJ_Y_Q];
+    F->m_basic = y[SJ_Y_M];
+    F->m_fuel_out = y[SJ_Y_M] - sc->vehicle.fuel;
+    F->dyn.lift_on = 1;
+    F->dyn.hold_theta = 0;
+    F->ev.active[E_THETA0] = 1;
+    F->ev.active[E_VMIN] = 1;
+    F->ev.active[E_THMAX] = F->ev.active[E_THMIN] = 1;
+    F->ev.active[E_GUIDE] = 0;
+    sj_ode_reset(&F->ode);
+    if (fabs(y[SJ_Y_TH]) > sc->stop.theta_max) {
+        end_flight(F, SJ_END_THETA_MAX, t, y);
+        return;
+    }
+    if (y[SJ_Y_V] < sc->stop.V_min) {
+        end_flight(F, SJ_END_V_MIN, t, y);
+        return;
+    }
+
+    if (sc->mode == SJ_MODE_GLIDE || (sc->mode == SJ_MODE_SKIP && sc->vehicle.fuel <= 0)) {
+        s->t_descent = t;
+        s->L_descent = y[SJ_Y_L];
+        F->phase = PH_DESCENT;
+        add_event(F, SJ_EV_DESCENT, t, y);
+        return;
+    }
+    if (sc->mode == SJ_MODE_CRUISE) {
+        F->cruise = 1;
+        F->dyn.cruise_H = y[SJ_Y_H];
+        F->dyn.cruise_V = y[SJ_Y_V];
+        y[SJ_Y_TH] = 0;
+        F->ode.f = sj_cruise_rhs;
+        F->engine_on = 1;
+        s->burns = 1;
+        set_engine(F, SJ_ENG_RAMJET, t, y);
+        add_event(F, SJ_EV_ENGINE_ON, t, y);
+        SjForces f;
+        sj_cruise_forces(&F->dyn, y, &f);
+        s->tau_max = f.tau;
+        if (f.tau > 1) add_event(F, SJ_EV_THRUST_SHORT, t, y);
+        return;
+    }
+    /* skip: engine state from the schedule at the segment's start */
+    F->bi = 0;
+    F->engine_on = 0;
+    while (F->bi < sc->schedule.n && sc->schedule.burn[F->bi].off_s <= 0) F->bi++;
+    if (F->bi >= sc->schedule.n) {
+        start_descent(F, t, y);
+        return;
+    }
+    if (sc->schedule.burn[F->bi].on_s <= 0) {
+        F->engine_on = 1;
+        s->burns++;
+        set_engine(F, SJ_ENG_RAMJET, t, y);
+        add_event(F, SJ_EV_ENGINE_ON, t, y);
+    }
+}
+
+/* The next instant the flight must land on exactly. */
+static double next_time_event(const Flight *F)
+{
+    const SjScenario *sc = F->sc;
+    double te = F->t_limit;
+    double tn = INFINITY;
+    switch (F->phase) {
+    case PH_BOOST: tn = F->t_burnout; break;
+    case PH_COAST: tn = F->t_burnout + sc->boost.delay; break;
+    case PH_BASIC:
+        if (!F->cruise && F->bi < sc->schedule.n) {
+            const SjBurn *b = &sc->schedule.burn[F->bi];
+            tn = F->s->t_basic + (F->engine_on ? b->off_s : b->on_s);
+        }
+        break;
+    default: break;
+    }
+    return tn < te ? tn : te;
+}
+
+static void end_flight(Flight *F, SjEndReason why, double t, const double *y)
+{
+    SjSummary *s = F->s;
+    if (F->phase == PH_BASIC) start_descent(F, t, y);
+    if (!F->after_boost) {
+        s->t_basic = s->t_descent = t;
+        s->L_basic = s->L_descent = y[SJ_Y_L];
+        s->H_min = y[SJ_Y_H];
+        F->Q_basic = y[SJ_Y_Q];
+    }
+    if (F->env_out) envelope_update(F, t, y, 0);
+    s->end_reason = why;
+    add_event(F, why == SJ_END_GROUND ? SJ_EV_IMPACT : SJ_EV_STOP, t, y);
+    push_row(F, t, y);
+    F->phase = PH_DONE;
+}
+
+static void time_event(Flight *F, double t, double *y)
+{
+    const SjScenario *sc = F->sc;
+    switch (F->phase) {
+    case PH_BOOST:
+        y[SJ_Y_M] -= sc->boost.dry_mass;
+        add_event(F, SJ_EV_BOOSTER_OUT, t, y);
+        if (sc->boost.kind == SJ_BOOST_HYBRID) {
+            F->phase = PH_COAST;
+            set_engine(F, SJ_ENG_OFF, t, y);
+            push_row(F, t, y);
+            return;
+        }
+        set_engine(F, SJ_ENG_OFF, t, y);
+        goto boost_end;
+    case PH_COAST:
+        F->phase = PH_HYBRID;
+        F->m_fuel_out = y[SJ_Y_M] - sc->boost.ramjet_fuel;
+        set_engine(F, SJ_ENG_RAMJET, t, y);
+        F->dyn.throttle = 1;
+        add_event(F, SJ_EV_INTAKE_OPEN, t, y);
+        push_row(F, t, y);
+        return;
+    case PH_BASIC: {
+        const SjBurn *b = &sc->schedule.burn[F->bi];
+        if (F->engine_on) {
+            skip_engine_off(F, t, y);
+            F->bi++;
+            if (F->bi >= sc->schedule.n) start_descent(F, t, y);
+        } else {
+            (void)b;
+            F->engine_on = 1;
+            F->s->burns++;
+            set_engine(F, SJ_ENG_RAMJET, t, y);
+            add_event(F, SJ_EV_ENGINE_ON, t, y);
+            push_row(F, t, y);
+        }
+        return;
+    }
+    default: return;
+    }
+boost_end:
+    F->s->has_boost = 1;
+    F->s->boost_end.t = t;
+    F->s->boost_end.L = y[SJ_Y_L];
+    F->s->boost_end.H = y[SJ_Y_H];
+    F->s->boost_end.V = y[SJ_Y_V];
+    F->s->boost_end.theta = y[SJ_Y_TH];
+    F->s->boost_end.m = y[SJ_Y_M];
+    add_event(F, SJ_EV_BOOST_END, t, y);
+    start_basic(F, t, y);
+    push_row(F, t, y);
+}
+
+static void state_event(Flight *F, int k, double t, double *y)
+{
+    switch (k) {
+    case E_GROUND: end_flight(F, SJ_END_GROUND, t, y); return;
+    case E_VMIN: end_flight(F, SJ_END_V_MIN, t, y); return;
+    case E_THMAX:
+    case E_THMIN: end_flight(F, SJ_END_THETA_MAX, t, y); return;
+    case E_GUIDE:
+        F->dyn.hold_theta = 0;
+        F->ev.active[E_GUIDE] = 0;
+        add_event(F, SJ_EV_GUIDE_CLEAR, t, y);
+        sj_ode_reset(&F->ode);
+        return;
+    case E_FUEL:
+        y[SJ_Y_M] = F->m_fuel_out; /* within gtol; removes the last rounding */
+        add_event(F, SJ_EV_FUEL_OUT, t, y);
+        if (F->phase == PH_HYBRID) {
+            set_engine(F, SJ_ENG_OFF, t, y);
+            F->s->has_boost = 1;
+            F->s->boost_end.t = t;
+            F->s->boost_end.L = y[SJ_Y_L];
+            F->s->boost_end.H = y[SJ_Y_H];
+            F->s->boost_end.V = y[SJ_Y_V];
+            F->s->boost_end.theta = y[SJ_Y_TH];
+            F->s->boost_end.m = y[SJ_Y_M];
+            add_event(F, SJ_EV_BOOST_END, t, y);
+            start_basic(F, t, y);
+            push_row(F, t, y);
+            return;
+        }
+        if (F->cruise) {
+            /* the cruise ends: engine off, free flight from level at (H, V) */
+            y[SJ_Y_H] = F->dyn.cruise_H;
+            y[SJ_Y_V] = F->dyn.cruise_V;
+            y[SJ_Y_TH] = 0;
+            F->engine_on = 0;
+            set_engine(F, SJ_ENG_OFF, t, y);
+            add_event(F, SJ_EV_ENGINE_OFF, t, y);
+            push_row(F, t, y);
+            F->cruise = 0;
+            F->ode.f = sj_dyn_rhs;
+            sj_ode_reset(&F->ode);
+            start_descent(F, t, y);
+            return;
+        }
+        skip_engine_off(F, t, y);
+        F->bi = F->sc->schedule.n;
+        start_descent(F, t, y);
+        return;
+    default:
+        /* an envelope edge with the cutoff policy: thrust switches */
+        envelope_update(F, t, y, 1);
+        sj_ode_reset(&F->ode);
+        push_row(F, t, y);
+        return;
+    }
+}
+
+/* {==== driver ====} */
+
+static const SjStepType *step_type(SjMethod m)
+{
+    return m == SJ_METHOD_RK2 ? &sj_step_rk2 : m == SJ_METHOD_RK4 ? &sj_step_rk4 : &sj_step_dopri5;
+}
+
+int sj_simulate(const SjScenario *sc, volatile int *cancel, SjTrajectory *tr, SjErr *err)
+{
+    int rc = sj_scenario_check(sc, err);
+    if (rc) return rc;
+    if (sc->mode == SJ_MODE_CRUISE && !(sc->vehicle.K > 0))
+        return sj_err(err, SJ_EINVAL, "vehicle.K: must be > 0 for a cruise (got %g)", sc->vehicle.K);
+    sj_traj_clear(tr);
+    if (!tr->work && !(tr->work = malloc(sizeof(Work)))) return sj_err(err, SJ_ENOMEM, "out of memory");
+    Work *w = tr->work;
+    rc = sj_isp_init(&w->isp, sc->engine.has_table ? &sc->engine.table : NULL, sc->engine.isp,
+                     sc->engine.interp, sc->engine.envelope, sc->engine.isp_const, err);
+    if (rc) return rc;
+
+    Flight F;
+    memset(&F, 0, sizeof F);
+    F.sc = sc;
+    F.tr = tr;
+    F.s = &tr->sum;
+    F.isp = &w->isp;
+    double S = sj_midsection_area(sc->vehicle.diameter);
+    F.dyn.aero = (SjAero){S, sc->vehicle.cx, sc->vehicle.K};
+    F.dyn.ramjet = (SjRamjet){&w->isp, sc->engine.capture > 0 ? sc->engine.capture : S,
+                              sc->engine.alpha, sc->engine.L0};
+    F.dyn.throttle = 1;
+
+    /* tolerances: component i is controlled to atol*scale[i] + rtol*|y_i| */
+    static const double scale[SJ_NY] = {1e4, 1e3, 1e2, 1.0, 1e2, 1e8};
+    double h = sc->integrator.dt;
+    sj_ode_init(&F.ode, step_type(sc->integrator.method), SJ_NY, sj_dyn_rhs, &F.dyn, h,
+                sc->integrator.rtol, sc->integrator.atol, scale);
+    F.ode.h_max = sc->integrator.dt_max;
+    F.ode.max_steps = sc->integrator.max_steps;
+    F.ode.cancel = cancel;
+    F.ode.hook = on_step;
+    F.ode.hook_ud = &F;
+    F.ev.n = E_COUNT;
+    F.ev.eval = ev_eval;
+    F.ev.report = ev_report;
+    F.ev.ud = &F;
+    F.ev.direction[E_GROUND] = -1, F.ev.terminal[E_GROUND] = 1, F.ev.gtol[E_GROUND] = 1e-6;
+    F.ev.direction[E_THETA0] = 0;
+    F.ev.direction[E_VMIN] = -1, F.ev.terminal[E_VMIN] = 1, F.ev.gtol[E_VMIN] = 1e-6;
+    F.ev.direction[E_THMAX] = 1, F.ev.terminal[E_THMAX] = 1, F.ev.gtol[E_THMAX] = 1e-9;
+    F.ev.direction[E_THMIN] = -1, F.ev.terminal[E_THMIN] = 1, F.ev.gtol[E_THMIN] = 1e-9;
+    F.ev.direction[E_FUEL] = -1, F.ev.terminal[E_FUEL] = 1, F.ev.gtol[E_FUEL] = 1e-10;
+    F.ev.direction[E_GUIDE] = 1, F.ev.terminal[E_GUIDE] = 1, F.ev.gtol[E_GUIDE] = 1e-6;
+    int cut = sc->engine.envelope == SJ_ENV_CUTOFF;
+    for (int k = E_ENV_MLO; k <= E_ENV_HHI; k++) {
+        F.ev.terminal[k] = cut;
+        F.ev.gtol[k] = k <= E_ENV_MHI ? 1e-9 : 1e-6;
+    }
+    F.ev.active[E_GROUND] = 1;
+    F.ode.events = &F.ev;
+
+    double y[SJ_NY], t;
+    F.rows = sc->output.dt > 0;
+    F.out_dt = sc->output.dt;
+    if (sc->boost.kind != SJ_BOOST_NONE) {
+        t = sc->start.t;
+        y[SJ_Y_L] = sc->start.L;
+        y[SJ_Y_H] = 0;
+        y[SJ_Y_V] = 0;
+        y[SJ_Y_TH] = sc->boost.theta0;
+        y[SJ_Y_M] = sc->vehicle.mass;
+        y[SJ_Y_Q] = 0;
+        SjBooster b;
+        sj_booster_init(&b, sc->vehicle.mass, sc->boost.thrust_ratio, sc->boost.isp, sc->boost.fuel);
+        F.dyn.booster_thrust_N = b.thrust_N;
+        F.dyn.booster_flow_kgs = b.flow_kgs;
+        F.t_burnout = t + b.burn_s;
+        F.dyn.lift_on = sc->boost.lift;
+        F.dyn.hold_theta = 1;
+        F.ev.active[E_GUIDE] = 1;
+        F.phase = PH_BOOST;
+        F.dyn.engine = SJ_ENG_BOOSTER;
+    } else {
+        t = sc->start.t;
+        y[SJ_Y_L] = sc->start.L;
+        y[SJ_Y_H] = sc->start.H;
+        y[SJ_Y_V] = sc->start.V;
+        y[SJ_Y_TH] = sc->start.theta;
+        y[SJ_Y_M] = sc->vehicle.mass;
+        y[SJ_Y_Q] = 0;
+    }
+    F.t0 = t;
+    F.t_limit = t + sc->stop.t_max;
+    F.out_t0 = t;
+    F.out_k = 1;
+    add_event(&F, SJ_EV_LAUNCH, t, y);
+    if (sc->boost.kind == SJ_BOOST_NONE) start_basic(&F, t, y);
+    push_row(&F, t, y);
+
+    int result = SJ_OK;
+    while (F.phase != PH_DONE) {
+        double t_stop = next_time_event(&F);
+        int k = -1;
+        rc = sj_ode_evolve(&F.ode, &t, y, t_stop, &k);
+        if (F.error) {
+            result = sj_err(err, F.error, "out of memory recording the trajectory");
+            end_flight(&F, SJ_END_ERROR, t, y);
+            break;
+        }
+        if (rc == SJ_ODE_EVENT) {
+            state_event(&F, k, t, y);
+        } else if (rc == SJ_ODE_REACHED) {
+            if (t >= F.t_limit)
+                end_flight(&F, SJ_END_T_MAX, t, y);
+            else
+                time_event(&F, t, y);
+        } else if (rc == SJ_EMAXSTEPS) {
+            end_flight(&F, SJ_END_MAX_STEPS, t, y);
+        } else if (rc == SJ_EINTR) {
+            end_flight(&F, SJ_END_INTERRUPTED, t, y);
+            result = sj_err(err, SJ_EINTR, "interrupted at t = %g s", t);
+        } else {
+            end_flight(&F, SJ_END_ERROR, t, y);
+            result = sj_err(err, rc == SJ_EUSER ? SJ_ENONFINITE : rc,
+                            "%s at t = %.6g s (H = %g m, V = %g m/s, theta = %g deg, m = %g kg)",
+                            rc == SJ_ESTEP ? "step size underflow" : "non-finite state",
+                            t, y[SJ_Y_H], y[SJ_Y_V], y[SJ_Y_TH] / SJ_DEG, y[SJ_Y_M]);
+        }
+    }
+
+    SjSummary *s = F.s;
+    s->t_end = t;
+    s->L_end = y[SJ_Y_L];
+    s->H_end = y[SJ_Y_H];
+    s->V_end = y[SJ_Y_V];
+    s->m_end = y[SJ_Y_M];
+    s->range = s->L_end - s->L_basic;
+    s->range_basic = s->L_descent - s->L_basic;
+    s->range_descent = s->L_end - s->L_descent;
+    s->duration = s->t_end - s->t_basic;
+    s->mean_speed = s->duration > 0 ? s->range / s->duration : 0;
+    s->Q = y[SJ_Y_Q] - F.Q_basic;
+    if (!isfinite(s->H_min)) s->H_min = s->H_end;
+    if (!isfinite(s->envelope_M_min)) s->envelope_M_min = s->envelope_M_max = NAN;
+    if (!isfinite(s->envelope_H_min)) s->envelope_H_min = s->envelope_H_max = NAN;
+    /* burn time from the engine on/off events of the basic segment */
+    double on_t = NAN, bt = 0;
+    for (size_t i = 0; i < tr->nev; i++) {
+        const SjEvent *e = &tr->ev[i];
+        if (e->t < s->t_basic) continue;
+        if (e->kind == SJ_EV_ENGINE_ON) on_t = e->t;
+        if (e->kind == SJ_EV_ENGINE_OFF && isfinite(on_t)) bt += e->t - on_t, on_t = NAN;
+    }
+    if (isfinite(on_t)) bt += s->t_descent - on_t;
+    s->burn_time = bt;
+    s->steps = F.ode.nsteps;
+    s->rhs_evals = F.ode.nrhs;
+    return result;
+}

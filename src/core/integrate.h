@@ -1,0 +1,104 @@
+/* ODE integration for skipjet, in the layers of GSL's odeiv2: a system
+ * (right-hand side), a stepper type (one step of a method), step control
+ * (adaptive methods), events (root functions g(t, y) with a direction) and
+ * a driver (sj_ode_evolve) that composes them.
+ *
+ * Methods: rk2 (Heun's method, the explicit trapezoidal rule: the paper's
+ * constant-step second-order Runge-Kutta), rk4 (classical, constant step),
+ * dopri5 (Dormand-Prince 5(4), adaptive, FSAL). Every method keeps the
+ * derivative at the end of each step, so each step has a cubic Hermite
+ * dense output at no extra cost; events and output rows use it.
+ *
+ * Time events (engine switch instants) are the caller's: evolve() lands
+ * exactly on t_stop, shortening the step that would cross it. State events
+ * are located by root finding on the dense output and, when terminal,
+ * refined with real steps until |g| <= gtol. */
+#ifndef SJ_INTEGRATE_H
+#define SJ_INTEGRATE_H
+
+#include "sj_error.h"
+
+#define SJ_ODE_MAXDIM 8
+#define SJ_ODE_MAXEV 16
+
+typedef int (*SjRhs)(double t, const double *y, double *dydt, void *ud);
+
+typedef struct SjStepType {
+    const char *name;
+    int order;    /* order of the solution */
+    int adaptive; /* has an embedded error estimate */
+    /* One step from (t, y) with f0 = f(t, y); writes y1, f1 = f(t+h, y1)
+     * and, for adaptive types, the error estimate yerr. Returns 0 or the
+     * first non-zero return of f. */
+    int (*step)(SjRhs f, void *ud, int n, double t, const double *y, const double *f0, double h,
+                double *y1, double *f1, double *yerr, long *nrhs);
+} SjStepType;
+
+extern const SjStepType sj_step_rk2;
+extern const SjStepType sj_step_rk4;
+extern const SjStepType sj_step_dopri5;
+
+/* Event functions, evaluated together: g[k] = g_k(t, y). */
+typedef struct SjEvents {
+    int n;
+    void (*eval)(double t, const double *y, double *g, void *ud);
+    int direction[SJ_ODE_MAXEV]; /* +1: rising only, -1: falling only, 0: both */
+    int terminal[SJ_ODE_MAXEV];  /* 1: evolve() stops at the root and returns it */
+    int active[SJ_ODE_MAXEV];    /* 0: ignored */
+    double gtol[SJ_ODE_MAXEV];   /* terminal roots are refined until |g| <= gtol */
+    /* Non-terminal roots: reported with the dense-output state, integration goes on. */
+    void (*report)(int k, double t, const double *y, void *ud);
+    void *ud; /* passed to eval and report */
+} SjEvents;
+
+/* Called after every accepted step with the step's two ends and their
+ * derivatives (for dense output). */
+typedef void (*SjStepHook)(void *ud, double t0, const double *y0, const double *f0, double t1,
+                           const double *y1, const double *f1);
+
+typedef struct SjOde {
+    const SjStepType *type;
+    int n;
+    SjRhs f;
+    void *ud;
+    double h;          /* fixed step, or the adaptive method's next step */
+    double h_max;      /* 0: no limit */
+    double rtol, atol; /* adaptive error control */
+    double scale[SJ_ODE_MAXDIM]; /* component i tolerance: atol*scale[i] + rtol*|y_i| */
+    long max_steps;
+    SjEvents *events;  /* may be NULL */
+    SjStepHook hook;   /* may be NULL */
+    void *hook_ud;
+    volatile int *cancel; /* may be NULL; non-zero stops with SJ_EINTR */
+    /* statistics */
+    long nsteps, nrej, nrhs;
+    /* internal */
+    double f0[SJ_ODE_MAXDIM];
+    int have_f0;
+    double gprev[SJ_ODE_MAXEV];
+    int sign[SJ_ODE_MAXEV];
+    int have_g;
+} SjOde;
+
+enum { SJ_ODE_REACHED = 1, SJ_ODE_EVENT = 2 };
+
+/* Initialises d; scale may be NULL (all 1). h: fixed step, or the first
+ * step of an adaptive method (0: chosen automatically). */
+void sj_ode_init(SjOde *d, const SjStepType *type, int n, SjRhs f, void *ud, double h,
+                 double rtol, double atol, const double *scale);
+
+/* Forget cached derivatives and event signs: call after the right-hand
+ * side changes discontinuously (engine switched) or y was modified. */
+void sj_ode_reset(SjOde *d);
+
+/* Advances (*t, y) towards t_stop. Returns SJ_ODE_REACHED with *t == t_stop
+ * exactly, SJ_ODE_EVENT with *event set and (*t, y) at the root of a
+ * terminal event, or a negative SJ_E* code (y and *t then hold the last
+ * good step): SJ_EMAXSTEPS, SJ_ENONFINITE, SJ_ESTEP, SJ_EUSER, SJ_EINTR. */
+int sj_ode_evolve(SjOde *d, double *t, double *y, double t_stop, int *event);
+
+/* Cubic Hermite interpolation of one step, at t in [t0, t1]. */
+void sj_hermite(int n, double t0, const double *y0, const double *f0, double t1, const double *y1,
+                const double *f1, double t, double *y);
+
+#endif

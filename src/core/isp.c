@@ -1,0 +1,270 @@
+#include "isp.h"
+
+#include <math.h>
+#include <string.h>
+
+static const SjIspTable table1 = {
+    .nM = 7,
+    .nH = 7,
+    .M = {3.0, 3.5, 4.0, 4.5, 5.0, 5.5, 6.0},
+    .H_m = {2000, 5000, 11000, 25000, 30000, 35000, 40000},
+    .isp = {
+        {11300.0, 11493.0, 11848.0, 11729.0, 11554.0, 11363.0, 11000.0},
+        {11492.0, 11760.0, 12322.0, 12230.0, 11969.0, 11700.0, 11430.0},
+        {11338.0, 11610.0, 12253.0, 12176.0, 11870.0, 11563.0, 11258.0},
+        {10926.0, 11302.0, 12018.0, 11925.0, 11592.0, 11251.0, 10914.0},
+        {10322.0, 10704.0, 11511.0, 11423.0, 11053.0, 10687.0, 10321.0},
+        {9583.2, 9984.9, 10858.0, 10744.0, 10348.0, 9957.4, 9568.3},
+        {9000.0, 9200.7, 10105.0, 9989.6, 9568.6, 9141.1, 8729.9},
+    },
+};
+
+const SjIspTable *sj_isp_table1(void) { return &table1; }
+
+int sj_isp_table_check(const SjIspTable *t, SjErr *err)
+{
+    if (t->nM < 2 || t->nM > SJ_ISP_MAXN || t->nH < 2 || t->nH > SJ_ISP_MAXN)
+        return sj_err(err, SJ_EINVAL, "engine.isp_table: needs 2 to %d rows and columns (got %d x %d)",
+                      SJ_ISP_MAXN, t->nM, t->nH);
+    for (int i = 0; i < t->nM; i++)
+        if (!isfinite(t->M[i]) || (i && t->M[i] <= t->M[i - 1]))
+            return sj_err(err, SJ_EINVAL, "engine.isp_table.M[%d]: must be finite and increasing (got %g)",
+                          i + 1, t->M[i]);
+    for (int j = 0; j < t->nH; j++)
+        if (!isfinite(t->H_m[j]) || (j && t->H_m[j] <= t->H_m[j - 1]))
+            return sj_err(err, SJ_EINVAL, "engine.isp_table.H[%d]: must be finite and increasing (got %g)",
+                          j + 1, t->H_m[j]);
+    for (int i = 0; i < t->nM; i++)
+        for (int j = 0; j < t->nH; j++)
+            if (!isfinite(t->isp[i][j]) || t->isp[i][j] <= 0)
+                return sj_err(err, SJ_EINVAL, "engine.isp_table.isp[%d][%d]: must be > 0 (got %g)",
+                              i + 1, j + 1, t->isp[i][j]);
+    return SJ_OK;
+}
+
+/* Derivative at node i of the parabola through nodes i-1, i, i+1 (one-sided
+ * three-point at the ends): shared by both cells that meet at a node, so the
+ * bicubic surface is C1. */
+static double node_slope(const double *x, const double *f, int n, int stride, int i)
+{
+#define F(k) f[(k) * stride]
+    if (n == 2) return (F(1) - F(0)) / (x[1] - x[0]);
+    if (i == 0) {
+        double h0 = x[1] - x[0], h1 = x[2] - x[1];
+        return -(2 * h0 + h1) / (h0 * (h0 + h1)) * F(0) + (h0 + h1) / (h0 * h1) * F(1)
+               - h0 / (h1 * (h0 + h1)) * F(2);
+    }
+    if (i == n - 1) {
+        double h0 = x[n - 2] - x[n - 3], h1 = x[n - 1] - x[n - 2];
+        return h1 / (h0 * (h0 + h1)) * F(n - 3) - (h0 + h1) / (h0 * h1) * F(n - 2)
+               + (2 * h1 + h0) / (h1 * (h0 + h1)) * F(n - 1);
+    }
+    double hl = x[i] - x[i - 1], hr = x[i + 1] - x[i];
+    return (hl * hl * (F(i + 1) - F(i)) + hr * hr * (F(i) - F(i - 1))) / (hl * hr * (hl + hr));
+#undef F
+}
+
+static void build_patches(SjIspModel *m)
+{
+    const SjIspTable *t = &m->tab;
+    double fx[SJ_ISP_MAXN][SJ_ISP_MAXN], fy[SJ_ISP_MAXN][SJ_ISP_MAXN], fxy[SJ_ISP_MAXN][SJ_ISP_MAXN];
+    for (int i = 0; i < t->nM; i++)
+        for (int j = 0; j < t->nH; j++) {
+            fx[i][j] = node_slope(t->M, &t->isp[0][j], t->nM, SJ_ISP_MAXN, i);
+            fy[i][j] = node_slope(t->H_m, &t->isp[i][0], t->nH, 1, j);
+        }
+    for (int i = 0; i < t->nM; i++)
+        for (int j = 0; j < t->nH; j++) fxy[i][j] = node_slope(t->H_m, &fx[i][0], t->nH, 1, j);
+
+    static const double H[4][4] = {{1, 0, 0, 0}, {0, 0, 1, 0}, {-3, 3, -2, -1}, {2, -2, 1, 1}};
+    for (int i = 0; i + 1 < t->nM; i++)
+        for (int j = 0; j + 1 < t->nH; j++) {
+            double hu = t->M[i + 1] - t->M[i], hv = t->H_m[j + 1] - t->H_m[j];
+            double F[4][4];
+            for (int a = 0; a < 2; a++)
+                for (int b = 0; b < 2; b++) {
+                    F[a][b] = t->isp[i + a][j + b];
+                    F[a][b + 2] = fy[i + a][j + b] * hv;
+                    F[a + 2][b] = fx[i + a][j + b] * hu;
+                    F[a + 2][b + 2] = fxy[i + a][j + b] * hu * hv;
+                }
+            double T[4][4] = {{0}};
+            for (int a = 0; a < 4; a++)
+                for (int b = 0; b < 4; b++)
+                    for (int k = 0; k < 4; k++) T[a][b] += H[a][k] * F[k][b];
+            double *c = m->patch[i][j];
+            for (int a = 0; a < 4; a++)
+                for (int b = 0; b < 4; b++) {
+                    double s = 0;
+                    for (int k = 0; k < 4; k++) s += T[a][k] * H[b][k];
+                    c[a * 4 + b] = s;
+                }
+        }
+}
+
+static int cell(const double *x, int n, double v)
+{
+    int i = 0;
+    while (i < n - 2 && v >= x[i + 1]) i++;
+    return i;
+}
+
+/* Normalised fit variables: [-1, 1] over the table. */
+static void fit_xy(const SjIspTable *t, double M, double H, double *x, double *y)
+{
+    double m0 = t->M[0], m1 = t->M[t->nM - 1], h0 = t->H_m[0], h1 = t->H_m[t->nH - 1];
+    *x = (2 * M - m0 - m1) / (m1 - m0);
+    *y = (2 * H - h0 - h1) / (h1 - h0);
+}
+
+static double fit_eval(const SjIspModel *m, double M, double H)
+{
+    double x, y;
+    fit_xy(&m->tab, M, H, &x, &y);
+    double px[SJ_FIT_DEG + 1], py[SJ_FIT_DEG + 1];
+    px[0] = py[0] = 1;
+    for (int k = 1; k <= SJ_FIT_DEG; k++) px[k] = px[k - 1] * x, py[k] = py[k - 1] * y;
+    double s = 0;
+    for (int a = 0; a <= SJ_FIT_DEG; a++)
+        for (int b = 0; b <= SJ_FIT_DEG; b++) s += m->fit[a * (SJ_FIT_DEG + 1) + b] * px[a] * py[b];
+    return s;
+}
+
+/* Least squares by the normal equations (16 unknowns on [-1,1]^2 monomials,
+ * well enough conditioned), solved by Cholesky. */
+static int build_fit(SjIspModel *m)
+{
+    enum { N = (SJ_FIT_DEG + 1) * (SJ_FIT_DEG + 1) };
+    const SjIspTable *t = &m->tab;
+    double A[N][N] = {{0}}, r[N] = {0};
+    for (int i = 0; i < t->nM; i++)
+        for (int j = 0; j < t->nH; j++) {
+            double x, y, phi[N], px[SJ_FIT_DEG + 1], py[SJ_FIT_DEG + 1];
+            fit_xy(t, t->M[i], t->H_m[j], &x, &y);
+            px[0] = py[0] = 1;
+            for (int k = 1; k <= SJ_FIT_DEG; k++) px[k] = px[k - 1] * x, py[k] = py[k - 1] * y;
+            for (int a = 0; a <= SJ_FIT_DEG; a++)
+                for (int b = 0; b <= SJ_FIT_DEG; b++) phi[a * (SJ_FIT_DEG + 1) + b] = px[a] * py[b];
+            /* relative least squares: weight each node by 1/isp */
+            double w = 1.0 / t->isp[i][j];
+            for (int p = 0; p < N; p++) {
+                r[p] += w * w * phi[p] * t->isp[i][j];
+                for (int q = 0; q < N; q++) A[p][q] += w * w * phi[p] * phi[q];
+            }
+        }
+    int n = N;
+    if (t->nM <= SJ_FIT_DEG || t->nH <= SJ_FIT_DEG) {
+        /* too few nodes for the tensor fit: fall back to the table mean */
+        double s = 0;
+        for (int i = 0; i < t->nM; i++)
+            for (int j = 0; j < t->nH; j++) s += t->isp[i][j];
+        memset(m->fit, 0, sizeof m->fit);
+        m->fit[0] = s / (t->nM * t->nH);
+    } else {
+        double L[N][N] = {{0}};
+        for (int i = 0; i < n; i++)
+            for (int j = 0; j <= i; j++) {
+                double s = A[i][j];
+                for (int k = 0; k < j; k++) s -= L[i][k] * L[j][k];
+                if (i == j) {
+                    if (s <= 0) return SJ_EINVAL;
+                    L[i][i] = sqrt(s);
+                } else {
+                    L[i][j] = s / L[j][j];
+                }
+            }
+        double z[N];
+        for (int i = 0; i < n; i++) {
+            double s = r[i];
+            for (int k = 0; k < i; k++) s -= L[i][k] * z[k];
+            z[i] = s / L[i][i];
+        }
+        for (int i = n - 1; i >= 0; i--) {
+            double s = z[i];
+            for (int k = i + 1; k < n; k++) s -= L[k][i] * m->fit[k];
+            m->fit[i] = s / L[i][i];
+        }
+    }
+    double e = 0;
+    for (int i = 0; i < t->nM; i++)
+        for (int j = 0; j < t->nH; j++) {
+            double d = fabs(fit_eval(m, t->M[i], t->H_m[j]) - t->isp[i][j]) / t->isp[i][j];
+            if (d > e) e = d;
+        }
+    m->fit_max_rel_err = e;
+    return SJ_OK;
+}
+
+int sj_isp_init(SjIspModel *m, const SjIspTable *tab, SjIspSource src, SjInterp interp,
+                SjEnvelope env, double isp_const, SjErr *err)
+{
+    memset(m, 0, sizeof *m);
+    m->source = src;
+    m->interp = interp;
+    m->envelope = env;
+    m->isp_const = isp_const;
+    if (src == SJ_ISP_CONST && (!isfinite(isp_const) || isp_const <= 0))
+        return sj_err(err, SJ_EINVAL, "engine.isp: must be > 0 (got %g)", isp_const);
+    m->tab = tab ? *tab : table1;
+    int rc = sj_isp_table_check(&m->tab, err);
+    if (rc) return rc;
+    build_patches(m);
+    if (build_fit(m)) return sj_err(err, SJ_EINVAL, "engine.isp_table: the polynomial fit is singular");
+    return SJ_OK;
+}
+
+int sj_isp_inside(const SjIspModel *m, double M, double H_m)
+{
+    const SjIspTable *t = &m->tab;
+    return M >= t->M[0] && M <= t->M[t->nM - 1] && H_m >= t->H_m[0] && H_m <= t->H_m[t->nH - 1];
+}
+
+/* The source's value at a point inside the table's rectangle. */
+static double eval_in(const SjIspModel *m, double M, double H)
+{
+    const SjIspTable *t = &m->tab;
+    if (m->source == SJ_ISP_FIT) return fit_eval(m, M, H);
+    int i = cell(t->M, t->nM, M), j = cell(t->H_m, t->nH, H);
+    double u = (M - t->M[i]) / (t->M[i + 1] - t->M[i]);
+    double v = (H - t->H_m[j]) / (t->H_m[j + 1] - t->H_m[j]);
+    if (m->interp == SJ_INTERP_LINEAR) {
+        return (1 - u) * (1 - v) * t->isp[i][j] + u * (1 - v) * t->isp[i + 1][j]
+               + (1 - u) * v * t->isp[i][j + 1] + u * v * t->isp[i + 1][j + 1];
+    }
+    const double *c = m->patch[i][j];
+    double r[4];
+    for (int a = 0; a < 4; a++) r[a] = c[a * 4] + v * (c[a * 4 + 1] + v * (c[a * 4 + 2] + v * c[a * 4 + 3]));
+    return r[0] + u * (r[1] + u * (r[2] + u * r[3]));
+}
+
+double sj_isp_eval(const SjIspModel *m, double M, double H_m, int *outside)
+{
+    if (m->source == SJ_ISP_CONST) {
+        if (outside) *outside = 0;
+        return m->isp_const;
+    }
+    const SjIspTable *t = &m->tab;
+    double M0 = t->M[0], M1 = t->M[t->nM - 1], H0 = t->H_m[0], H1 = t->H_m[t->nH - 1];
+    double Mc = M < M0 ? M0 : M > M1 ? M1 : M;
+    double Hc = H_m < H0 ? H0 : H_m > H1 ? H1 : H_m;
+    int out = (Mc != M) || (Hc != H_m);
+    if (outside) *outside = out;
+    if (!out) return eval_in(m, M, H_m);
+    if (m->envelope == SJ_ENV_CUTOFF) return 0.0;
+    double f = eval_in(m, Mc, Hc);
+    if (m->envelope == SJ_ENV_CLAMP) return f;
+    /* extrapolate: the edge cell's secants continue the surface linearly
+     * (for the bilinear source this is exactly the edge cell's bilinear
+     * form); continuous across the envelope's boundary. */
+    double dM = M - Mc, dH = H_m - Hc;
+    double Ma = dM > 0 ? t->M[t->nM - 2] : t->M[1];
+    double Ha = dH > 0 ? t->H_m[t->nH - 2] : t->H_m[1];
+    if (dM != 0) f += dM * (f - eval_in(m, Ma, Hc)) / (Mc - Ma);
+    if (dH != 0) f += dH * (eval_in(m, Mc, Hc) - eval_in(m, Mc, Ha)) / (Hc - Ha);
+    if (dM != 0 && dH != 0) {
+        double fcc = eval_in(m, Mc, Hc), fac = eval_in(m, Ma, Hc);
+        double fca = eval_in(m, Mc, Ha), faa = eval_in(m, Ma, Ha);
+        f += dM * dH * (fcc - fac - fca + faa) / ((Mc - Ma) * (Hc - Ha));
+    }
+    return f > 0 ? f : 0.0;
+}

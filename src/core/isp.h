@@ -1,0 +1,60 @@
+/* Ramjet specific impulse Isp(M, H) in m/s (N s per kg of fuel): from a
+ * table (the paper's Table 1 by default) by bilinear or C1 bicubic Hermite
+ * interpolation (both pass exactly through the nodes), from a least-squares
+ * power-polynomial fit of the table (as the paper did), or a constant.
+ * Outside the table an envelope policy applies:
+ *   extrapolate  linear continuation of the edge cells, floored at zero;
+ *   clamp        the value at the nearest table point;
+ *   cutoff       zero (no thrust outside the envelope).
+ * H in metres at every interface (the table's axis is stored in metres). */
+#ifndef SJ_ISP_H
+#define SJ_ISP_H
+
+#include "sj_error.h"
+
+#define SJ_ISP_MAXN 16
+
+typedef enum { SJ_ISP_TABLE, SJ_ISP_FIT, SJ_ISP_CONST } SjIspSource;
+typedef enum { SJ_INTERP_CUBIC, SJ_INTERP_LINEAR } SjInterp;
+typedef enum { SJ_ENV_EXTRAPOLATE, SJ_ENV_CLAMP, SJ_ENV_CUTOFF } SjEnvelope;
+
+typedef struct SjIspTable {
+    int nM, nH;
+    double M[SJ_ISP_MAXN];
+    double H_m[SJ_ISP_MAXN];
+    double isp[SJ_ISP_MAXN][SJ_ISP_MAXN]; /* isp[iM][iH], m/s */
+} SjIspTable;
+
+#define SJ_FIT_DEG 3 /* tensor degree in M and in H */
+
+typedef struct SjIspModel {
+    SjIspSource source;
+    SjInterp interp;
+    SjEnvelope envelope;
+    double isp_const;
+    SjIspTable tab;
+    double patch[SJ_ISP_MAXN - 1][SJ_ISP_MAXN - 1][16]; /* bicubic coefficients */
+    double fit[(SJ_FIT_DEG + 1) * (SJ_FIT_DEG + 1)];
+    double fit_max_rel_err; /* of the fit against the table's nodes */
+} SjIspModel;
+
+/* The paper's Table 1: M 3.0-6.0, H 2-40 km. */
+const SjIspTable *sj_isp_table1(void);
+
+/* Checks a table (sizes, strictly increasing axes, finite positive values). */
+int sj_isp_table_check(const SjIspTable *t, SjErr *err);
+
+/* Prepares a model; the table is copied (tab may be NULL for Table 1).
+ * The fit is always computed, so fit_max_rel_err is available for any
+ * table source. */
+int sj_isp_init(SjIspModel *m, const SjIspTable *tab, SjIspSource src, SjInterp interp,
+                SjEnvelope env, double isp_const, SjErr *err);
+
+/* Isp at (M, H). *outside (may be NULL) is set to 1 when (M, H) lies
+ * outside the table's envelope, else 0. A constant source is never outside. */
+double sj_isp_eval(const SjIspModel *m, double M, double H_m, int *outside);
+
+/* Is (M, H) inside the table's rectangle? */
+int sj_isp_inside(const SjIspModel *m, double M, double H_m);
+
+#endif

@@ -1,0 +1,25 @@
+# The flight-dynamics core: pure C11 + libm (+ threads and NLopt for the
+# optimiser). No I/O, no Lua, no curses.
+subdir('optim')
+
+core_sources = files(
+  'sj_error.c',
+  'atmosphere.c',
+  'aero.c',
+  'isp.c',
+  'booster.c',
+  'dynamics.c',
+  'integrate.c',
+  'schedule.c',
+  'scenario.c',
+  'trajectory.c',
+  'flight.c',
+) + optim_sources
+
+core_inc = include_directories('.', 'optim')
+core_lib = static_library('skipjet_core', core_sources,
+  include_directories : core_inc,
+  dependencies : [libm, threads, nlopt],
+  pic : true)
+core_dep = declare_dependency(link_with : core_lib, include_directories : core_inc,
+  dependencies : [libm, threads, nlopt])

@@ -1,0 +1,33 @@
+/* Kerosene ramjet: captured air flow G_air = rho V A_c, fuel flow
+ * G = tau G_air / (alpha L0) (throttle tau in [0, 1], excess-air
+ * coefficient alpha, stoichiometric ratio L0), thrust P = Isp(M, H) G. */
+#ifndef SJ_RAMJET_H
+#define SJ_RAMJET_H
+
+#include "isp.h"
+
+typedef struct SjRamjet {
+    const SjIspModel *isp;
+    double capture_m2; /* A_c */
+    double alpha;      /* excess-air coefficient */
+    double L0;         /* stoichiometric air/fuel mass ratio */
+} SjRamjet;
+
+/* Fuel flow at full throttle, kg/s. */
+static inline double sj_ramjet_full_flow(const SjRamjet *r, double rho, double V)
+{
+    return rho * V * r->capture_m2 / (r->alpha * r->L0);
+}
+
+/* Thrust (N) and fuel flow (kg/s) at throttle tau; *outside as sj_isp_eval. */
+static inline void sj_ramjet(const SjRamjet *r, double rho, double V, double M, double H_m,
+                             double tau, double *P_N, double *G_kgs, int *outside)
+{
+    double isp = sj_isp_eval(r->isp, M, H_m, outside);
+    double G = tau * sj_ramjet_full_flow(r, rho, V);
+    if (isp <= 0) G = 0; /* cutoff (or an extrapolated zero): the engine does not run */
+    *G_kgs = G;
+    *P_N = isp * G;
+}
+
+#endif

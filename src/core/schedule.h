@@ -1,0 +1,31 @@
+/* Engine schedules: a sorted list of engine-on intervals [on, off) in
+ * seconds from the start of the basic segment. */
+#ifndef SJ_SCHEDULE_H
+#define SJ_SCHEDULE_H
+
+#include "sj_error.h"
+
+#define SJ_MAX_BURNS 256
+
+typedef struct SjBurn {
+    double on_s;  /* engine switched on */
+    double off_s; /* engine switched off (> on_s) */
+} SjBurn;
+
+typedef struct SjSchedule {
+    int n;
+    SjBurn burn[SJ_MAX_BURNS];
+} SjSchedule;
+
+/* Checks that every interval is finite, non-negative, of positive length,
+ * sorted and non-overlapping. `field` prefixes the message ("schedule"). */
+int sj_schedule_check(const SjSchedule *s, const char *field, SjErr *err);
+
+/* Sorts by on-time and merges intervals that overlap or touch; returns the
+ * resulting number of burns. Used where a parameterisation lets burns merge. */
+int sj_schedule_normalize(SjSchedule *s);
+
+/* Total engine-on time of the schedule, s. */
+double sj_schedule_on_time(const SjSchedule *s);
+
+#endif

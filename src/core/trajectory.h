@@ -1,0 +1,103 @@
+/* A flight's result: rows of state and derived quantities stored column by
+ * column (SI units; theta in radians), the list of events, and the
+ * summary. Owned by the caller; sj_traj_clear() keeps the buffers so one
+ * trajectory can be reused across many runs (the optimiser does). */
+#ifndef SJ_TRAJECTORY_H
+#define SJ_TRAJECTORY_H
+
+#include <stddef.h>
+
+typedef enum {
+    SJ_COL_T, SJ_COL_L, SJ_COL_H, SJ_COL_V, SJ_COL_THETA, SJ_COL_M, SJ_COL_MACH, SJ_COL_QDYN,
+    SJ_COL_RHO, SJ_COL_P, SJ_COL_X, SJ_COL_Y, SJ_COL_G, SJ_COL_HEAT, SJ_COL_Q, SJ_COL_ENGINE,
+    SJ_NCOLS
+} SjColumn;
+
+typedef struct SjColumnInfo {
+    const char *name;  /* "t", "L", ... (the Lua and CSV names) */
+    const char *unit;  /* SI unit at the user interface ("deg" for theta) */
+    const char *what;  /* one-line description */
+    int is_angle;      /* stored in rad, shown in deg */
+} SjColumnInfo;
+
+extern const SjColumnInfo sj_columns[SJ_NCOLS];
+/* Column index by name, -1 if unknown. */
+int sj_column_find(const char *name);
+
+typedef enum {
+    SJ_EV_LAUNCH, SJ_EV_GUIDE_CLEAR, SJ_EV_BOOSTER_OUT, SJ_EV_INTAKE_OPEN, SJ_EV_BOOST_END,
+    SJ_EV_ENGINE_ON, SJ_EV_ENGINE_OFF, SJ_EV_FUEL_OUT, SJ_EV_APOGEE, SJ_EV_PERIGEE,
+    SJ_EV_ENVELOPE_EXIT, SJ_EV_ENVELOPE_ENTER, SJ_EV_THRUST_SHORT, SJ_EV_DESCENT,
+    SJ_EV_IMPACT, SJ_EV_STOP,
+    SJ_NEVKINDS
+} SjEventKind;
+
+extern const char *const sj_event_names[SJ_NEVKINDS];
+
+typedef struct SjEvent {
+    SjEventKind kind;
+    double t, L, H, V, theta, m, M; /* state at the event */
+} SjEvent;
+
+typedef enum {
+    SJ_END_GROUND,      /* impact: the normal end */
+    SJ_END_T_MAX,       /* stop.t_max reached */
+    SJ_END_V_MIN,       /* speed fell below stop.V_min after the boost */
+    SJ_END_THETA_MAX,   /* |theta| exceeded stop.theta_max after the boost */
+    SJ_END_MAX_STEPS,   /* integrator.max_steps exhausted */
+    SJ_END_INTERRUPTED, /* cancelled */
+    SJ_END_ERROR,       /* non-finite state or step failure */
+    SJ_NENDS
+} SjEndReason;
+
+extern const char *const sj_end_names[SJ_NENDS];
+
+typedef struct SjSummary {
+    double range;         /* m, ground range of basic + descent segments */
+    double range_basic;   /* m, basic segment */
+    double range_descent; /* m, descent segment (engine off to the ground) */
+    double duration;      /* s, basic + descent */
+    int burns;            /* engine actuations in the basic segment */
+    double burn_time;     /* s, engine-on time in the basic segment */
+    double fuel_used;     /* kg, ramjet fuel burnt in the basic segment */
+    double mean_speed;    /* m/s, range / duration */
+    double H_min;         /* m, lowest dip (perigee) after the boost; the end altitude if none */
+    double H_max, V_max;  /* after the boost */
+    double theta_min, theta_max;             /* rad, after the boost */
+    double theta_min_basic, theta_max_basic; /* rad, basic segment only */
+    double Q;             /* J/m^2, heat-load bound: integral of rho V^3/2 after the boost */
+    double q_max;         /* Pa, dynamic pressure, after the boost */
+    double heat_rate_max; /* W/m^2 */
+    SjEndReason end_reason;
+    int has_boost;
+    struct { double t, L, H, V, theta, m; } boost_end;
+    double t_basic, L_basic;     /* start of the basic segment */
+    double t_descent, L_descent; /* start of the descent segment */
+    double t_end, L_end, H_end, V_end, m_end;
+    /* the ramjet outside its Isp table while running */
+    int envelope_exits;
+    double envelope_time; /* s */
+    double envelope_M_min, envelope_M_max, envelope_H_min, envelope_H_max; /* while on */
+    /* cruise: the throttle needed (> 1 means the ramjet cannot supply it) */
+    double tau_max;
+    double thrust_short_time; /* s with tau > 1 */
+    long steps, rhs_evals;
+} SjSummary;
+
+typedef struct SjTrajectory {
+    size_t n, cap;
+    double *col[SJ_NCOLS];
+    size_t nev, evcap;
+    SjEvent *ev;
+    SjSummary sum;
+    void *work; /* reusable work space of the flight driver */
+} SjTrajectory;
+
+void sj_traj_init(SjTrajectory *tr);
+void sj_traj_free(SjTrajectory *tr);
+void sj_traj_clear(SjTrajectory *tr);
+/* Appends a row (SJ_NCOLS values) or an event; return SJ_ENOMEM on failure. */
+int sj_traj_push_row(SjTrajectory *tr, const double *row);
+int sj_traj_push_event(SjTrajectory *tr, const SjEvent *e);
+
+#endif

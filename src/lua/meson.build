@@ -1,0 +1,1 @@
+# The Lua binding (filled by the Lua API work).

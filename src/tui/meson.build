@@ -1,0 +1,1 @@
+# The ncurses shell (filled by the TUI work).
