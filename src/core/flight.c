@@ -54,8 +54,8 @@ typedef struct Flight {
     double out_t0, out_dt;
     long out_k;
     /* envelope */
-    int env_out;
-    double env_t;
+    int env_out, env_entered;
+    double env_t, env_enter_t;
     int error;
 } Flight;
 
@@ -204,16 +204,30 @@ static int inside_at(const Flight *F, const double *y)
     return sj_isp_inside(F->isp, V / at.a_mps, H);
 }
 
-/* The ramjet's envelope state changed (or may have) at t. */
+/* The ramjet's envelope state changed (or may have) at t. With the cutoff
+ * policy the vehicle can chatter along an edge (thrust off outside, on
+ * inside); a re-exit within ENV_MERGE_S of re-entering continues the same
+ * excursion, so the report counts excursions, not chatter. */
+#define ENV_MERGE_S 1.0
+
 static void envelope_update(Flight *F, double t, const double *y, int running)
 {
     int out = running && !inside_at(F, y);
+    SjTrajectory *tr = F->tr;
     if (out && !F->env_out) {
-        F->s->envelope_exits++;
-        F->env_t = t;
-        add_event(F, SJ_EV_ENVELOPE_EXIT, t, y);
+        if (F->env_entered && t - F->env_enter_t < ENV_MERGE_S) {
+            F->s->envelope_time -= F->env_enter_t - F->env_t;
+            if (tr->nev && tr->ev[tr->nev - 1].kind == SJ_EV_ENVELOPE_ENTER) tr->nev--;
+        } else {
+            F->s->envelope_exits++;
+            F->env_t = t;
+            add_event(F, SJ_EV_ENVELOPE_EXIT, t, y);
+        }
+        F->env_entered = 0;
     } else if (!out && F->env_out) {
         F->s->envelope_time += t - F->env_t;
+        F->env_enter_t = t;
+        F->env_entered = running;
         if (running) add_event(F, SJ_EV_ENVELOPE_ENTER, t, y);
     }
     F->env_out = out;

@@ -1,0 +1,11 @@
+# Optimiser numerics (schedule parameterisations, penalty functional,
+# minimisers); part of the core library.
+optim_sources = files(
+  'rng.c',
+  'penalty.c',
+  'param.c',
+  'pool.c',
+  'minimize.c',
+  'adaptive.c',
+  'nlopt_method.c',
+)

@@ -1,0 +1,142 @@
+/* Integrators: measured convergence order on problems with known
+ * solutions, adaptive error control, exact landing on t_stop, and event
+ * location against analytic crossing times. */
+#include <string.h>
+
+#include "integrate.h"
+#include "tap.h"
+
+/* y'' = -y: y = (sin t, cos t) */
+static int osc(double t, const double *y, double *dy, void *ud)
+{
+    (void)t, (void)ud;
+    dy[0] = y[1];
+    dy[1] = -y[0];
+    return 0;
+}
+
+/* y' = -2 t y^2 on [0, 4], y(0) = 1: y = 1 / (1 + t^2) (non-linear) */
+static int rational(double t, const double *y, double *dy, void *ud)
+{
+    (void)ud;
+    dy[0] = -2 * t * y[0] * y[0];
+    return 0;
+}
+
+static double fixed_error(const SjStepType *T, SjRhs f, int n, const double *y0, double tend,
+                          int steps, const double *exact)
+{
+    double y[4], f0[4], y1[4], f1[4], e[4];
+    long nrhs = 0;
+    memcpy(y, y0, sizeof(double) * (size_t)n);
+    double h = tend / steps, t = 0;
+    f(t, y, f0, NULL);
+    for (int i = 0; i < steps; i++) {
+        T->step(f, NULL, n, t, y, f0, h, y1, f1, T->adaptive ? e : NULL, &nrhs);
+        t = (i + 1) * h;
+        memcpy(y, y1, sizeof(double) * (size_t)n);
+        memcpy(f0, f1, sizeof(double) * (size_t)n);
+    }
+    double err = 0;
+    for (int i = 0; i < n; i++) err = fmax(err, fabs(y[i] - exact[i]));
+    return err;
+}
+
+static double order(const SjStepType *T, SjRhs f, int n, const double *y0, double tend,
+                    const double *exact, int steps)
+{
+    double e1 = fixed_error(T, f, n, y0, tend, steps, exact);
+    double e2 = fixed_error(T, f, n, y0, tend, 2 * steps, exact);
+    return log2(e1 / e2);
+}
+
+/* events: y = (sin t, cos t) crosses y0 = 0 rising at 2 pi k, falling at pi (2k+1) */
+typedef struct { int n; double t[16]; int k[16]; } Log;
+static void ev_sin(double t, const double *y, double *g, void *ud)
+{
+    (void)t, (void)ud;
+    g[0] = y[0];
+    g[1] = y[1] - 0.5; /* cos t = 0.5: t = pi/3 (falling) */
+}
+static void ev_report(int k, double t, const double *y, void *ud)
+{
+    (void)y;
+    Log *L = ud;
+    if (L->n < 16) L->t[L->n] = t, L->k[L->n++] = k;
+}
+
+int main(void)
+{
+    const double y0[2] = {0, 1}, tend = 10;
+    const double ex[2] = {sin(tend), cos(tend)};
+    const double r0[1] = {1}, rex[1] = {1.0 / 17.0};
+    struct { const SjStepType *T; double lo, hi; int steps; } cases[] = {
+        {&sj_step_rk2, 1.9, 2.1, 200},
+        {&sj_step_rk4, 3.8, 4.2, 100},
+        {&sj_step_dopri5, 4.5, 6.5, 50},
+    };
+    for (int i = 0; i < 3; i++) {
+        double p = order(cases[i].T, osc, 2, y0, tend, ex, cases[i].steps);
+        tap_ok(p >= cases[i].lo && p <= cases[i].hi, "%s order on the oscillator: %.3f in [%.1f, %.1f]",
+               cases[i].T->name, p, cases[i].lo, cases[i].hi);
+        double q = order(cases[i].T, rational, 1, r0, 4, rex, cases[i].steps * 2);
+        tap_ok(q >= cases[i].lo && q <= cases[i].hi, "%s order on y' = -2ty^2: %.3f in [%.1f, %.1f]",
+               cases[i].T->name, q, cases[i].lo, cases[i].hi);
+    }
+
+    /* adaptive: the global error follows the tolerance and t_stop is exact */
+    double prev = INFINITY;
+    for (int k = 0; k < 3; k++) {
+        double rtol = pow(10, -6 - 2 * k);
+        SjOde d;
+        sj_ode_init(&d, &sj_step_dopri5, 2, osc, NULL, 0, rtol, rtol, NULL);
+        double y[2] = {0, 1}, t = 0;
+        int ev;
+        int rc = sj_ode_evolve(&d, &t, y, tend, &ev);
+        double err = fmax(fabs(y[0] - ex[0]), fabs(y[1] - ex[1]));
+        tap_ok(rc == SJ_ODE_REACHED && t == tend, "dopri5 rtol %.0e lands exactly on t_stop", rtol);
+        tap_ok(err < 100 * rtol && err < prev, "dopri5 rtol %.0e: error %.2e (%ld steps)", rtol, err,
+               d.nsteps);
+        prev = err;
+    }
+    /* fixed step shortened to land on t_stop */
+    {
+        SjOde d;
+        sj_ode_init(&d, &sj_step_rk4, 2, osc, NULL, 0.3, 0, 0, NULL);
+        double y[2] = {0, 1}, t = 0;
+        int ev;
+        sj_ode_evolve(&d, &t, y, 1.0, &ev);
+        tap_ok(t == 1.0 && d.nsteps == 4, "rk4 h = 0.3 to t = 1: 4 steps, t exact (%ld)", d.nsteps);
+    }
+    /* events: located roots against the analytic times */
+    for (int m = 0; m < 3; m++) {
+        const SjStepType *T = m == 0 ? &sj_step_rk2 : m == 1 ? &sj_step_rk4 : &sj_step_dopri5;
+        SjOde d;
+        sj_ode_init(&d, T, 2, osc, NULL, m == 2 ? 0 : 0.01, 1e-10, 1e-10, NULL);
+        Log L = {0};
+        SjEvents ev = {.n = 2, .eval = ev_sin, .report = ev_report, .ud = &L};
+        ev.active[0] = ev.active[1] = 1;
+        ev.direction[0] = 0;
+        ev.direction[1] = -1;
+        ev.terminal[1] = 1;
+        ev.gtol[1] = 1e-12;
+        d.events = &ev;
+        double y[2] = {0, 1}, t = 0;
+        int k = -1;
+        int rc = sj_ode_evolve(&d, &t, y, tend, &k);
+        tap_ok(rc == SJ_ODE_EVENT && k == 1, "%s: terminal event fires", T->name);
+        /* rk2 at h = 0.01: its own global error (~1e-5) dominates the root's */
+        double tol = m == 0 ? 1e-4 : 1e-9;
+        tap_ok(fabs(t - M_PI / 3) < tol, "%s: terminal root at pi/3 (err %.2e)", T->name, fabs(t - M_PI / 3));
+        tap_ok(fabs(y[1] - 0.5) <= 1e-12 + (m < 2 ? 1e-9 : 0), "%s: state at the root satisfies g = 0 (%.2e)",
+               T->name, fabs(y[1] - 0.5));
+        ev.active[1] = 0;
+        rc = sj_ode_evolve(&d, &t, y, tend, &k);
+        int ok = rc == SJ_ODE_REACHED && L.n == 3;
+        double worst = 0;
+        for (int i = 0; i < L.n && i < 3; i++) worst = fmax(worst, fabs(L.t[i] - M_PI * (i + 1)));
+        tap_ok(ok && worst < (m == 0 ? 1e-3 : 1e-8), "%s: zero crossings of sin at pi, 2pi, 3pi (%d found, err %.2e)",
+               T->name, L.n, worst);
+    }
+    return tap_done();
+}
