@@ -287,7 +287,9 @@ static int generate(Adaptive *a, int m, const double *start)
         sl->kind = SLOT_PATTERN;
     }
     int left = m - i;
-    int nprobe = getenv("NPROBE") ? atoi(getenv("NPROBE")) : left > 1 ? (left + 1) / 2 : left;
+    /* a quarter of the batch probes (the random steps explore; the probes
+     * shape the step lengths they are drawn with) */
+    int nprobe = m / 4 > 1 ? m / 4 : 1;
     if (nprobe > left) nprobe = left;
     if (nprobe > n) nprobe = n;
     for (int p = 0; p < nprobe; p++) {
