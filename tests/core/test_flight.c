@@ -130,6 +130,7 @@ static void guards(void)
     sc.mode = SJ_MODE_GLIDE;
     sc.start.V = 400;
     sc.start.theta = 89 * SJ_DEG;
+    sc.stop.theta_max = 90 * SJ_DEG;
     sc.start.H = 1000;
     sc.vehicle.K = 0;
     rc = run(&sc);
