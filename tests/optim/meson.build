@@ -1,0 +1,9 @@
+# optimiser tests: parameterisations, penalty functional, minimisers on
+# known optima, reproducibility and run control
+optim_tests = ['param', 'penalty', 'methods', 'control']
+foreach t : optim_tests
+  test('optim_' + t,
+    executable('test_optim_' + t, 'test_optim_' + t + '.c',
+      include_directories : test_inc, dependencies : [core_dep]),
+    suite : ['skipjet', 'optim'], protocol : 'tap', timeout : 300, workdir : src_root)
+endforeach
