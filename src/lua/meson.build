@@ -1,1 +1,29 @@
-# The Lua binding (filled by the Lua API work).
+# The Lua binding: one set of sources, built into the program (sjlua_dep)
+# and as the C module skipjet.so for a stock lua5.4.
+fs = import('fs')
+sjlua_sources = files('lskipjet.c', 'lscenario.c', 'ltrajectory.c')
+sjlua_args = [
+  '-DSKIPJET_SRCDATA="' + src_root / 'share' / 'skipjet' + '"',
+  '-DSKIPJET_DATADIR="' + datadir_abs + '"',
+  '-DSKIPJET_SRCLUA="' + src_root / 'lua' + '"',
+  '-DSKIPJET_LUADIR="' + datadir_abs / 'lua' + '"',
+]
+sjlua_deps = [core_dep, lua]
+if fs.exists('lplot.c')
+  sjlua_sources += files('lplot.c') + plot_sources
+  sjlua_args += '-DSJL_HAVE_PLOT'
+endif
+if fs.exists('loptimize.c')
+  sjlua_sources += files('loptimize.c')
+  sjlua_args += '-DSJL_HAVE_OPTIMIZE'
+endif
+sjlua_inc = include_directories('.', '../plot')
+sjlua_lib = static_library('sjlua', sjlua_sources, c_args : sjlua_args,
+  include_directories : sjlua_inc, dependencies : sjlua_deps, pic : true)
+sjlua_dep = declare_dependency(link_with : sjlua_lib, include_directories : sjlua_inc,
+  dependencies : sjlua_deps)
+
+# `lua5.4 -e 'package.cpath="build/src/lua/?.so;"..package.cpath' -l skipjet`
+skipjet_module = shared_module('skipjet', link_whole : sjlua_lib, name_prefix : '',
+  dependencies : [core_dep, lua.partial_dependency(compile_args : true)],
+  install : true, install_dir : get_option('libdir') / 'lua' / '5.4')

@@ -1,1 +1,3 @@
-# The ncurses shell (filled by the TUI work).
+# The ncurses shell: tui_sources is empty until the TUI is built.
+tui_sources = []
+tui_inc = include_directories('.')

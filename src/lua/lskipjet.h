@@ -1,0 +1,80 @@
+/* The Lua binding of skipjet: `require "skipjet"` (luaopen_skipjet). One
+ * set of sources builds both into the program and as the C module
+ * skipjet.so for a stock lua5.4.
+ *
+ * Registration convention for the binding's parts: each part is a file
+ * src/lua/l<part>.c defining `void sjl_open_<part>(lua_State *L)`, which
+ * adds its functions to the module table at the top of the stack (use
+ * luaL_setfuncs(L, funcs, 0)). luaopen_skipjet calls every part listed in
+ * src/lua/meson.build (SJL_HAVE_<PART> tells it which exist).
+ *
+ * Helpers for the parts (and the TUI) are below: scenarios and
+ * trajectories cross the boundary only through them. Angles are degrees on
+ * the Lua side, radians in the core. */
+#ifndef SJ_LSKIPJET_H
+#define SJ_LSKIPJET_H
+
+#include <lauxlib.h>
+#include <lua.h>
+
+#include "flight.h"
+#include "scenario.h"
+#include "trajectory.h"
+
+#define SJL_SCENARIO "skipjet.Scenario"
+#define SJL_TRAJECTORY "skipjet.Trajectory"
+#define SJL_COLUMN "skipjet.Column"
+
+int luaopen_skipjet(lua_State *L);
+
+/* Converts the scenario (a scenario object or a plain table) at idx into
+ * *out, validating every field; raises a Lua error naming the field. */
+void sjl_toscenario(lua_State *L, int idx, SjScenario *out);
+
+/* Same, but returns 0 and pushes nothing on success, or pushes the error
+ * message and returns -1 (never raises for bad input). */
+int sjl_toscenario_msg(lua_State *L, int idx, SjScenario *out);
+
+/* Validates the table at idx and pushes the normalised scenario object
+ * (every field present, the given values kept exactly). Raises on errors. */
+void sjl_pushscenario_from(lua_State *L, int idx);
+
+/* Pushes a scenario object for a C scenario (angles converted to degrees). */
+void sjl_pushscenario(lua_State *L, const SjScenario *sc);
+
+/* Pushes a new trajectory object that owns *tr (moved: *tr is left
+ * initialised and empty) and a copy of sc; the scenario object at
+ * scenario_idx (0: none) is kept as tr.scenario. */
+void sjl_pushtrajectory(lua_State *L, SjTrajectory *tr, const SjScenario *sc, int scenario_idx);
+
+/* The trajectory object at idx (raises if it is not one). */
+SjTrajectory *sjl_checktrajectory(lua_State *L, int idx);
+SjTrajectory *sjl_totrajectory(lua_State *L, int idx); /* NULL if not one */
+
+/* Pushes the summary of tr as a Lua table (SI units, angles in degrees). */
+void sjl_pushsummary(lua_State *L, const SjTrajectory *tr);
+
+/* The cancel flag the binding hands to long runs (set by the host's SIGINT
+ * handler or the TUI's Esc); NULL when the host has none. */
+void sjl_set_cancel(lua_State *L, volatile int *flag);
+volatile int *sjl_get_cancel(lua_State *L);
+
+/* Directories of shipped data and Lua files (NULL-terminated search list:
+ * $SKIPJET_DATA, the source tree the program was built from, the install
+ * prefix). Returns the first that holds `rel`, written into buf. */
+int sjl_find_data(const char *rel, char *buf, size_t n);
+
+/* Parts of the module. */
+void sjl_open_scenario(lua_State *L);
+void sjl_open_trajectory(lua_State *L);
+#ifdef SJL_HAVE_PLOT
+void sjl_open_plot(lua_State *L);
+#endif
+#ifdef SJL_HAVE_OPTIMIZE
+void sjl_open_optimize(lua_State *L);
+#endif
+
+/* Shortest "%.Ng" that reads back to the same double. */
+void sjl_fmt_number(char *buf, size_t n, double v);
+
+#endif

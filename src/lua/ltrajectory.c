@@ -1,0 +1,416 @@
+/* Trajectories on the Lua side: a userdata that owns the core's columnar
+ * trajectory; columns are views (no copy per access), the summary and the
+ * events are tables built once, csv() writes whole files or nothing. */
+#define _GNU_SOURCE
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "earth.h"
+#include "lskipjet.h"
+
+typedef struct LTraj {
+    SjTrajectory tr;
+    SjScenario sc;
+} LTraj;
+
+typedef struct LColumn {
+    const double *v; /* points into the trajectory (kept alive by the uservalue) */
+    size_t n;
+    int col;
+    double scale;
+} LColumn;
+
+enum { UV_SCENARIO = 1, UV_SUMMARY, UV_EVENTS, UV_COUNT = 3 };
+
+SjTrajectory *sjl_totrajectory(lua_State *L, int idx)
+{
+    LTraj *t = luaL_testudata(L, idx, SJL_TRAJECTORY);
+    return t ? &t->tr : NULL;
+}
+
+SjTrajectory *sjl_checktrajectory(lua_State *L, int idx)
+{
+    return &((LTraj *)luaL_checkudata(L, idx, SJL_TRAJECTORY))->tr;
+}
+
+void sjl_pushtrajectory(lua_State *L, SjTrajectory *tr, const SjScenario *sc, int scenario_idx)
+{
+    if (scenario_idx) scenario_idx = lua_absindex(L, scenario_idx);
+    LTraj *t = lua_newuserdatauv(L, sizeof *t, UV_COUNT);
+    t->tr = *tr;
+    t->sc = *sc;
+    sj_traj_init(tr);
+    luaL_setmetatable(L, SJL_TRAJECTORY);
+    if (scenario_idx) {
+        lua_pushvalue(L, scenario_idx);
+        lua_setiuservalue(L, -2, UV_SCENARIO);
+    }
+}
+
+static int setnum(lua_State *L, const char *k, double v)
+{
+    lua_pushnumber(L, v);
+    lua_setfield(L, -2, k);
+    return 0;
+}
+
+void sjl_pushsummary(lua_State *L, const SjTrajectory *tr)
+{
+    const SjSummary *s = &tr->sum;
+    const double deg = 1 / SJ_DEG;
+    lua_createtable(L, 0, 32);
+    setnum(L, "range", s->range);
+    setnum(L, "range_basic", s->range_basic);
+    setnum(L, "range_descent", s->range_descent);
+    setnum(L, "duration", s->duration);
+    lua_pushinteger(L, s->burns);
+    lua_setfield(L, -2, "burns");
+    setnum(L, "burn_time", s->burn_time);
+    setnum(L, "fuel_used", s->fuel_used);
+    setnum(L, "mean_speed", s->mean_speed);
+    setnum(L, "H_min", s->H_min);
+    setnum(L, "H_max", s->H_max);
+    setnum(L, "V_max", s->V_max);
+    setnum(L, "theta_min", s->theta_min * deg);
+    setnum(L, "theta_max", s->theta_max * deg);
+    setnum(L, "theta_min_basic", s->theta_min_basic * deg);
+    setnum(L, "theta_max_basic", s->theta_max_basic * deg);
+    setnum(L, "Q", s->Q);
+    setnum(L, "q_max", s->q_max);
+    setnum(L, "heat_rate_max", s->heat_rate_max);
+    lua_pushstring(L, sj_end_names[s->end_reason]);
+    lua_setfield(L, -2, "end_reason");
+    setnum(L, "t_end", s->t_end);
+    setnum(L, "H_end", s->H_end);
+    setnum(L, "V_end", s->V_end);
+    setnum(L, "m_end", s->m_end);
+    setnum(L, "t_basic", s->t_basic);
+    setnum(L, "t_descent", s->t_descent);
+    if (s->has_boost) {
+        lua_createtable(L, 0, 6);
+        setnum(L, "t", s->boost_end.t);
+        setnum(L, "L", s->boost_end.L);
+        setnum(L, "H", s->boost_end.H);
+        setnum(L, "V", s->boost_end.V);
+        setnum(L, "theta", s->boost_end.theta * deg);
+        setnum(L, "m", s->boost_end.m);
+        lua_setfield(L, -2, "boost_end");
+    }
+    lua_createtable(L, 0, 6);
+    lua_pushinteger(L, s->envelope_exits);
+    lua_setfield(L, -2, "exits");
+    setnum(L, "time", s->envelope_time);
+    setnum(L, "M_min", s->envelope_M_min);
+    setnum(L, "M_max", s->envelope_M_max);
+    setnum(L, "H_min", s->envelope_H_min);
+    setnum(L, "H_max", s->envelope_H_max);
+    lua_setfield(L, -2, "envelope");
+    setnum(L, "tau_max", s->tau_max);
+    setnum(L, "thrust_short_time", s->thrust_short_time);
+    lua_pushinteger(L, s->steps);
+    lua_setfield(L, -2, "steps");
+    lua_pushinteger(L, s->rhs_evals);
+    lua_setfield(L, -2, "rhs_evals");
+}
+
+static void push_events(lua_State *L, const SjTrajectory *tr)
+{
+    lua_createtable(L, (int)tr->nev, 0);
+    for (size_t i = 0; i < tr->nev; i++) {
+        const SjEvent *e = &tr->ev[i];
+        lua_createtable(L, 0, 8);
+        lua_pushstring(L, sj_event_names[e->kind]);
+        lua_setfield(L, -2, "kind");
+        setnum(L, "t", e->t);
+        setnum(L, "L", e->L);
+        setnum(L, "H", e->H);
+        setnum(L, "V", e->V);
+        setnum(L, "theta", e->theta / SJ_DEG);
+        setnum(L, "m", e->m);
+        setnum(L, "M", e->M);
+        lua_rawseti(L, -2, (lua_Integer)i + 1);
+    }
+}
+
+static int col_index_of(lua_State *L, int arg)
+{
+    const char *name = luaL_checkstring(L, arg);
+    int c = sj_column_find(name);
+    if (c < 0) {
+        luaL_Buffer b;
+        luaL_buffinit(L, &b);
+        for (int i = 0; i < SJ_NCOLS; i++) {
+            luaL_addstring(&b, sj_columns[i].name);
+            if (i + 1 < SJ_NCOLS) luaL_addstring(&b, ", ");
+        }
+        luaL_pushresult(&b);
+        return luaL_error(L, "column: unknown column \"%s\" (columns: %s)", name, lua_tostring(L, -1));
+    }
+    return c;
+}
+
+static int tr_column(lua_State *L)
+{
+    LTraj *t = luaL_checkudata(L, 1, SJL_TRAJECTORY);
+    int c = col_index_of(L, 2);
+    LColumn *col = lua_newuserdatauv(L, sizeof *col, 1);
+    col->v = t->tr.col[c];
+    col->n = t->tr.n;
+    col->col = c;
+    col->scale = sj_columns[c].is_angle ? 1 / SJ_DEG : 1;
+    lua_pushvalue(L, 1);
+    lua_setiuservalue(L, -2, 1);
+    luaL_setmetatable(L, SJL_COLUMN);
+    return 1;
+}
+
+static void push_row(lua_State *L, const LTraj *t, size_t i)
+{
+    lua_createtable(L, 0, SJ_NCOLS);
+    for (int c = 0; c < SJ_NCOLS; c++) {
+        lua_pushnumber(L, t->tr.col[c][i] * (sj_columns[c].is_angle ? 1 / SJ_DEG : 1));
+        lua_setfield(L, -2, sj_columns[c].name);
+    }
+}
+
+static int rows_iter(lua_State *L)
+{
+    LTraj *t = luaL_checkudata(L, lua_upvalueindex(1), SJL_TRAJECTORY);
+    lua_Integer i = lua_tointeger(L, lua_upvalueindex(2));
+    if ((size_t)i >= t->tr.n) return 0;
+    lua_pushinteger(L, i + 1);
+    lua_replace(L, lua_upvalueindex(2));
+    push_row(L, t, (size_t)i);
+    return 1;
+}
+
+static int tr_rows(lua_State *L)
+{
+    luaL_checkudata(L, 1, SJL_TRAJECTORY);
+    lua_pushvalue(L, 1);
+    lua_pushinteger(L, 0);
+    lua_pushcclosure(L, rows_iter, 2);
+    return 1;
+}
+
+/* Writes to a temporary file beside `path` and renames it into place, so
+ * a failed write leaves no half file. */
+static int tr_csv(lua_State *L)
+{
+    LTraj *t = luaL_checkudata(L, 1, SJL_TRAJECTORY);
+    const char *path = luaL_checkstring(L, 2);
+    size_t len = strlen(path);
+    char *tmp = malloc(len + 16);
+    if (!tmp) return luaL_error(L, "csv: out of memory");
+    snprintf(tmp, len + 16, "%s.tmpXXXXXX", path);
+    int fd = mkstemp(tmp);
+    if (fd < 0) {
+        int e = errno;
+        free(tmp);
+        return luaL_error(L, "csv: cannot write '%s': %s", path, strerror(e));
+    }
+    FILE *f = fdopen(fd, "w");
+    int ok = f != NULL;
+    for (int c = 0; ok && c < SJ_NCOLS; c++)
+        ok = fprintf(f, "%s%s [%s]", c ? "," : "", sj_columns[c].name, sj_columns[c].unit) > 0;
+    if (ok) ok = fputc('\n', f) != EOF;
+    char num[40];
+    for (size_t i = 0; ok && i < t->tr.n; i++) {
+        for (int c = 0; ok && c < SJ_NCOLS; c++) {
+            double v = t->tr.col[c][i] * (sj_columns[c].is_angle ? 1 / SJ_DEG : 1);
+            snprintf(num, sizeof num, "%.10g", v);
+            ok = fputs(c ? "," : "", f) != EOF && fputs(num, f) != EOF;
+        }
+        if (ok) ok = fputc('\n', f) != EOF;
+    }
+    int e = errno;
+    if (f) {
+        if (fflush(f) != 0 || fsync(fileno(f)) != 0) ok = 0, e = errno;
+        if (fclose(f) != 0 && ok) ok = 0, e = errno;
+    } else {
+        close(fd);
+    }
+    if (ok && rename(tmp, path) != 0) ok = 0, e = errno;
+    if (!ok) {
+        unlink(tmp);
+        free(tmp);
+        return luaL_error(L, "csv: cannot write '%s': %s", path, strerror(e));
+    }
+    free(tmp);
+    lua_pushinteger(L, (lua_Integer)t->tr.n);
+    return 1;
+}
+
+static int tr_index(lua_State *L)
+{
+    LTraj *t = luaL_checkudata(L, 1, SJL_TRAJECTORY);
+    if (lua_type(L, 2) == LUA_TNUMBER) {
+        lua_Integer i = lua_tointeger(L, 2);
+        if (i < 1 || (size_t)i > t->tr.n) return 0;
+        push_row(L, t, (size_t)i - 1);
+        return 1;
+    }
+    const char *k = luaL_checkstring(L, 2);
+    if (!strcmp(k, "summary") || !strcmp(k, "events")) {
+        int uv = k[0] == 's' ? UV_SUMMARY : UV_EVENTS;
+        if (lua_getiuservalue(L, 1, uv) != LUA_TTABLE) {
+            lua_pop(L, 1);
+            if (uv == UV_SUMMARY) sjl_pushsummary(L, &t->tr);
+            else push_events(L, &t->tr);
+            lua_pushvalue(L, -1);
+            lua_setiuservalue(L, 1, uv);
+        }
+        return 1;
+    }
+    if (!strcmp(k, "scenario")) {
+        if (lua_getiuservalue(L, 1, UV_SCENARIO) != LUA_TTABLE) {
+            lua_pop(L, 1);
+            sjl_pushscenario(L, &t->sc);
+            lua_pushvalue(L, -1);
+            lua_setiuservalue(L, 1, UV_SCENARIO);
+        }
+        return 1;
+    }
+    if (!strcmp(k, "n")) {
+        lua_pushinteger(L, (lua_Integer)t->tr.n);
+        return 1;
+    }
+    luaL_getmetafield(L, 1, "methods");
+    lua_getfield(L, -1, k);
+    return 1;
+}
+
+static int tr_len(lua_State *L)
+{
+    LTraj *t = luaL_checkudata(L, 1, SJL_TRAJECTORY);
+    lua_pushinteger(L, (lua_Integer)t->tr.n);
+    return 1;
+}
+
+static int tr_gc(lua_State *L)
+{
+    LTraj *t = luaL_checkudata(L, 1, SJL_TRAJECTORY);
+    sj_traj_free(&t->tr);
+    return 0;
+}
+
+static int tr_tostring(lua_State *L)
+{
+    LTraj *t = luaL_checkudata(L, 1, SJL_TRAJECTORY);
+    lua_pushfstring(L, "skipjet.Trajectory(%s: %d rows, range %f km, end %s)", t->sc.name, (int)t->tr.n,
+                    t->tr.sum.range / 1e3, sj_end_names[t->tr.sum.end_reason]);
+    return 1;
+}
+
+/* {==== columns ====} */
+
+static int col_index(lua_State *L)
+{
+    LColumn *c = lua_touserdata(L, 1);
+    if (lua_type(L, 2) == LUA_TNUMBER) {
+        lua_Integer i = lua_tointeger(L, 2);
+        if (i < 1 || (size_t)i > c->n) return 0;
+        lua_pushnumber(L, c->v[i - 1] * c->scale);
+        return 1;
+    }
+    const char *k = luaL_checkstring(L, 2);
+    if (!strcmp(k, "name")) return lua_pushstring(L, sj_columns[c->col].name), 1;
+    if (!strcmp(k, "unit")) return lua_pushstring(L, sj_columns[c->col].unit), 1;
+    luaL_getmetafield(L, 1, "methods");
+    lua_getfield(L, -1, k);
+    return 1;
+}
+
+static int col_len(lua_State *L)
+{
+    LColumn *c = luaL_checkudata(L, 1, SJL_COLUMN);
+    lua_pushinteger(L, (lua_Integer)c->n);
+    return 1;
+}
+
+static int col_table(lua_State *L)
+{
+    LColumn *c = luaL_checkudata(L, 1, SJL_COLUMN);
+    lua_createtable(L, (int)c->n, 0);
+    for (size_t i = 0; i < c->n; i++) {
+        lua_pushnumber(L, c->v[i] * c->scale);
+        lua_rawseti(L, -2, (lua_Integer)i + 1);
+    }
+    return 1;
+}
+
+static int col_minmax(lua_State *L)
+{
+    LColumn *c = luaL_checkudata(L, 1, SJL_COLUMN);
+    if (c->n == 0) return 0;
+    double lo = INFINITY, hi = -INFINITY;
+    size_t ilo = 0, ihi = 0;
+    for (size_t i = 0; i < c->n; i++) {
+        if (c->v[i] < lo) lo = c->v[i], ilo = i;
+        if (c->v[i] > hi) hi = c->v[i], ihi = i;
+    }
+    int want_max = lua_toboolean(L, lua_upvalueindex(1));
+    lua_pushnumber(L, (want_max ? hi : lo) * c->scale);
+    lua_pushinteger(L, (lua_Integer)(want_max ? ihi : ilo) + 1);
+    return 2;
+}
+
+static int col_tostring(lua_State *L)
+{
+    LColumn *c = luaL_checkudata(L, 1, SJL_COLUMN);
+    lua_pushfstring(L, "skipjet.Column(%s [%s], %d values)", sj_columns[c->col].name, sj_columns[c->col].unit,
+                    (int)c->n);
+    return 1;
+}
+
+static int l_columns(lua_State *L)
+{
+    lua_createtable(L, SJ_NCOLS, 0);
+    for (int i = 0; i < SJ_NCOLS; i++) {
+        lua_createtable(L, 0, 3);
+        lua_pushstring(L, sj_columns[i].name);
+        lua_setfield(L, -2, "name");
+        lua_pushstring(L, sj_columns[i].unit);
+        lua_setfield(L, -2, "unit");
+        lua_pushstring(L, sj_columns[i].what);
+        lua_setfield(L, -2, "what");
+        lua_rawseti(L, -2, i + 1);
+    }
+    return 1;
+}
+
+void sjl_open_trajectory(lua_State *L)
+{
+    if (luaL_newmetatable(L, SJL_TRAJECTORY)) {
+        static const luaL_Reg mm[] = {{"__index", tr_index}, {"__len", tr_len}, {"__gc", tr_gc},
+                                      {"__tostring", tr_tostring}, {NULL, NULL}};
+        luaL_setfuncs(L, mm, 0);
+        static const luaL_Reg m[] = {{"column", tr_column}, {"rows", tr_rows}, {"csv", tr_csv}, {NULL, NULL}};
+        lua_newtable(L);
+        luaL_setfuncs(L, m, 0);
+        lua_setfield(L, -2, "methods");
+    }
+    lua_pop(L, 1);
+    if (luaL_newmetatable(L, SJL_COLUMN)) {
+        static const luaL_Reg mm[] = {{"__index", col_index}, {"__len", col_len}, {"__tostring", col_tostring},
+                                      {NULL, NULL}};
+        luaL_setfuncs(L, mm, 0);
+        lua_newtable(L);
+        lua_pushcfunction(L, col_table);
+        lua_setfield(L, -2, "table");
+        lua_pushboolean(L, 0);
+        lua_pushcclosure(L, col_minmax, 1);
+        lua_setfield(L, -2, "min");
+        lua_pushboolean(L, 1);
+        lua_pushcclosure(L, col_minmax, 1);
+        lua_setfield(L, -2, "max");
+        lua_setfield(L, -2, "methods");
+    }
+    lua_pop(L, 1);
+    lua_pushcfunction(L, l_columns);
+    lua_setfield(L, -2, "columns");
+}
