@@ -1,0 +1,11 @@
+# gnuplot driver (one process per plot target, over pipes). Uses only
+# libc, libm and pthreads, plus sj_error.c from the core for the error
+# record (plot_sources includes it only through core_sources at link time:
+# link the program and the Lua module with both).
+plot_sources = files(
+  'gp_proc.c',
+  'plot.c',
+  'plot_buf.c',
+  'plot_util.c',
+)
+plot_inc = include_directories('.')
