@@ -13,3 +13,21 @@ endforeach
 
 subdir('optim')
 subdir('plot')
+
+# Lua API through the real program, the C module in a stock lua5.4,
+# SIGINT handling, and every example script.
+lua_interp = find_program('lua5.4', required : false)
+test('lua_api', skipjet_exe, args : ['run', src_root / 'tests/lua/test_api.lua'],
+  suite : ['skipjet', 'lua'], protocol : 'tap', timeout : 300, workdir : src_root)
+if lua_interp.found()
+  test('lua_module', lua_interp,
+    args : [src_root / 'tests/lua/test_module.lua', build_root / 'src/lua'],
+    depends : skipjet_module, suite : ['skipjet', 'lua'], protocol : 'tap', timeout : 120,
+    workdir : src_root)
+endif
+test('lua_sigint', find_program('bash'), args : [src_root / 'tests/lua/test_sigint.sh', skipjet_exe.full_path()],
+  depends : skipjet_exe, suite : ['skipjet', 'lua'], protocol : 'tap', timeout : 120, workdir : src_root)
+foreach ex : ['glide_k', 'cruise_table', 'skip_schedule']
+  test('example_' + ex, skipjet_exe, args : ['run', src_root / 'scripts/examples' / ex + '.lua'],
+    suite : ['skipjet', 'examples'], timeout : 300, workdir : src_root)
+endforeach

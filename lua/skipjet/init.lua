@@ -1,1 +1,0 @@
--- skipjet Lua library
