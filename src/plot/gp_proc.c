@@ -125,12 +125,17 @@ static void last_err_line(const GpProc *g, char *dst, size_t cap)
     dst[n] = '\0';
 }
 
-static void describe_death(int st, char *dst, size_t cap)
+/* "gnuplot was killed by signal 9", naming the executable when it is not
+ * the plain "gnuplot" (SKIPJET_GNUPLOT). */
+static void describe_death(const GpProc *g, int st, char *dst, size_t cap)
 {
-    if (st == -1) snprintf(dst, cap, "ended");
-    else if (WIFSIGNALED(st)) snprintf(dst, cap, "was killed by signal %d", WTERMSIG(st));
-    else if (WIFEXITED(st)) snprintf(dst, cap, "exited with status %d", WEXITSTATUS(st));
-    else snprintf(dst, cap, "ended");
+    char who[300] = "";
+    if (strcmp(g->exe, "gnuplot") != 0) snprintf(who, sizeof who, " (%.200s)", g->exe);
+    if (st != -1 && WIFSIGNALED(st))
+        snprintf(dst, cap, "%s was killed by signal %d", who, WTERMSIG(st));
+    else if (st != -1 && WIFEXITED(st))
+        snprintf(dst, cap, "%s exited with status %d", who, WEXITSTATUS(st));
+    else snprintf(dst, cap, "%s ended", who);
 }
 
 static int spawn(GpProc *g, SjErr *err)
@@ -369,10 +374,10 @@ int gp_batch(GpProc *g, const char *cmds, size_t len, int *died, SjErr *err)
                 plot_buf_free(&in);
                 close_all(g);
                 if (died) *died = 1;
-                char last[160], why[64];
-                describe_death(st, why, sizeof why);
+                char last[160], why[400];
+                describe_death(g, st, why, sizeof why);
                 last_err_line(g, last, sizeof last);
-                return sj_err(err, SJ_EIO, "gnuplot %s%s%s; it is restarted on the next plot",
+                return sj_err(err, SJ_EIO, "gnuplot%s%s%s; it is restarted on the next plot",
                               why, last[0] ? ": " : "", last);
             }
             continue;
@@ -428,7 +433,7 @@ int gp_batch(GpProc *g, const char *cmds, size_t len, int *died, SjErr *err)
         close_all(g);
         int st = reap(g, 1000);
         if (died) *died = 1;
-        char last[160], why[64];
+        char last[160], why[400];
         last_err_line(g, last, sizeof last);
         int nerr;
         char first[SJ_ERRMSG_MAX];
@@ -437,8 +442,8 @@ int gp_batch(GpProc *g, const char *cmds, size_t len, int *died, SjErr *err)
             return sj_err(err, SJ_EIO,
                           "gnuplot did not answer within %d ms and was stopped; "
                           "it is restarted on the next plot", g->timeout_ms);
-        describe_death(st, why, sizeof why);
-        return sj_err(err, SJ_EIO, "gnuplot %s%s%s; it is restarted on the next plot", why,
+        describe_death(g, st, why, sizeof why);
+        return sj_err(err, SJ_EIO, "gnuplot%s%s%s; it is restarted on the next plot", why,
                       last[0] ? ": " : "", last);
     }
 

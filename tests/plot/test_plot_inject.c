@@ -1,0 +1,103 @@
+/* User text cannot run gnuplot commands: titles, legend labels, axis
+ * labels, reference labels, font and file names with quotes, newlines and
+ * backquotes are drawn as text through a real gnuplot, and no file that
+ * such a payload tries to create appears. Needs gnuplot. */
+#include "plot_test.h"
+
+static char dir[512];
+
+static int text_has(const SjPlotResult *r, const char *needle)
+{
+    for (int i = 0; i < r->nlines; i++)
+        if (strstr(r->lines[i], needle)) return 1;
+    return 0;
+}
+
+int main(void)
+{
+    if (!have_gnuplot()) {
+        printf("1..0 # SKIP no gnuplot\n");
+        return 0;
+    }
+    test_outdir(dir, sizeof dir, "inject");
+    char pwned[600];
+    snprintf(pwned, sizeof pwned, "%s/pwned", dir);
+    /* payloads, each trying to create the file "pwned" */
+    char pay[6][1200];
+    snprintf(pay[0], sizeof pay[0], "x'; system(\"touch %s\"); '", pwned);
+    snprintf(pay[1], sizeof pay[1], "x\"; system(\"touch %s\"); print \"", pwned);
+    snprintf(pay[2], sizeof pay[2], "x`touch %s`y", pwned);
+    snprintf(pay[3], sizeof pay[3], "a\nsystem(\"touch %s\")\n", pwned);
+    snprintf(pay[4], sizeof pay[4], "x' noenhanced\nsystem('touch %s')\nprint '", pwned);
+    snprintf(pay[5], sizeof pay[5], "\\'; system('touch %s') #", pwned);
+    const char *shown[6] = {"x'; system(", "x\"; system(", "x`touch", "a system(", "noenhanced",
+                            "\\'; system("};
+
+    SjPlotter *p = sj_plotter_new();
+    SjErr e = {0};
+    SjPlotResult r;
+    TestTraj tr;
+    test_traj_make(&tr, 1001, 0, "skip");
+    for (int i = 0; i < 6; i++) {
+        unlink(pwned);
+        /* as the title, a series label, a reference label and an axis label */
+        TestTraj t2;
+        test_traj_make(&t2, 1001, 0.5, pay[i]);
+        t2.cols[TC_H].label = pay[i];
+        SjPlotSeries ss[2] = {tr.s, t2.s};
+        SjPlotRef ref = {"H", 25000, pay[i]};
+        const char *pan[] = {"L:H"};
+        SjPlotSpec sp = {.term = SJ_PLOT_TEXT, .width = 200, .height = 40, .title = pay[i],
+                         .npanels = 1, .panels = pan, .refs = &ref, .nrefs = 1};
+        int rc = sj_plot(p, ss, 2, &sp, &r, &e);
+        tap_ok(rc == SJ_OK && !file_exists(pwned),
+               "payload %d in title, labels and legend runs nothing%s%s", i + 1, rc ? ": " : "",
+               rc ? e.msg : "");
+        tap_ok(rc == SJ_OK && text_has(&r, shown[i]), "payload %d is drawn as text ('%s')", i + 1,
+               shown[i]);
+        if (i == 0)
+            for (int k = 0; k < 4 && rc == SJ_OK; k++) tap_diag("%s", r.lines[k]);
+        /* and in a PNG, with the payload in the font name */
+        char path[1024];
+        snprintf(path, sizeof path, "%s/inject%d.png", dir, i);
+        SjPlotSpec sp2 = sp;
+        sp2.term = SJ_PLOT_AUTO;
+        sp2.path = path;
+        sp2.width = 500;
+        sp2.height = 300;
+        sp2.font = pay[i];
+        rc = sj_plot(p, ss, 2, &sp2, &r, &e);
+        tap_ok(!file_exists(pwned), "payload %d in a PNG (and its font) runs nothing (%s)", i + 1,
+               rc ? e.msg : "ok");
+        test_traj_free(&t2);
+    }
+
+    /* a file name with a quote, a backquote and a space is written as named */
+    char path[1200];
+    snprintf(path, sizeof path, "%s/it's a `plot`.png", dir);
+    unlink(pwned);
+    SjPlotSpec sp = {.path = path, .width = 300, .height = 200};
+    int rc = sj_plot(p, &tr.s, 1, &sp, &r, &e);
+    tap_ok(rc == SJ_OK && file_size(path) > 0 && !file_exists(pwned),
+           "a file name with ' ` and a space is written as named%s%s", rc ? ": " : "",
+           rc ? e.msg : "");
+    snprintf(path, sizeof path, "%s/x'; system('touch %s'); '.png", dir, pwned);
+    rc = sj_plot(p, &tr.s, 1, &sp, &r, &e);
+    sp.path = path;
+    rc = sj_plot(p, &tr.s, 1, &sp, &r, &e);
+    tap_ok(!file_exists(pwned), "a file name payload runs nothing");
+
+    /* a panel name is a column name, never spliced into commands */
+    char pan[1300];
+    snprintf(pan, sizeof pan, "L:H'; system('touch %s'); '", pwned);
+    const char *pans[] = {pan};
+    SjPlotSpec sp3 = {.term = SJ_PLOT_TEXT, .npanels = 1, .panels = pans};
+    rc = sj_plot(p, &tr.s, 1, &sp3, &r, &e);
+    tap_ok(rc == SJ_EINVAL && !file_exists(pwned), "a panel payload is an unknown column: %s",
+           e.msg);
+
+    test_traj_free(&tr);
+    sj_plotter_free(p);
+    rm_rf_flat(dir);
+    return tap_done();
+}
