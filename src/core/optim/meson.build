@@ -8,4 +8,5 @@ optim_sources = files(
   'minimize.c',
   'adaptive.c',
   'nlopt_method.c',
+  'schedule_opt.c',
 )

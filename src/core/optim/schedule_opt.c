@@ -1,0 +1,410 @@
+#include "schedule_opt.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "earth.h"
+
+/* {==== summary quantities ====} */
+
+static const struct {
+    const char *name;
+    double floor; /* smallest default eps, SI */
+    int angle;
+} qty_info[SJ_NSQ] = {
+    [SJ_SQ_RANGE] = {"range", 1000, 0},
+    [SJ_SQ_RANGE_BASIC] = {"range_basic", 1000, 0},
+    [SJ_SQ_RANGE_DESCENT] = {"range_descent", 1000, 0},
+    [SJ_SQ_DURATION] = {"duration", 1, 0},
+    [SJ_SQ_BURNS] = {"burns", 0.5, 0},
+    [SJ_SQ_BURN_TIME] = {"burn_time", 1, 0},
+    [SJ_SQ_FUEL_USED] = {"fuel_used", 0.1, 0},
+    [SJ_SQ_MEAN_SPEED] = {"mean_speed", 1, 0},
+    [SJ_SQ_H_MIN] = {"H_min", 10, 0},
+    [SJ_SQ_H_MAX] = {"H_max", 10, 0},
+    [SJ_SQ_V_MAX] = {"V_max", 1, 0},
+    [SJ_SQ_THETA_MIN] = {"theta_min", 0.1 * SJ_DEG, 1},
+    [SJ_SQ_THETA_MAX] = {"theta_max", 0.1 * SJ_DEG, 1},
+    [SJ_SQ_THETA_MIN_BASIC] = {"theta_min_basic", 0.1 * SJ_DEG, 1},
+    [SJ_SQ_THETA_MAX_BASIC] = {"theta_max_basic", 0.1 * SJ_DEG, 1},
+    [SJ_SQ_Q] = {"Q", 1, 0},
+    [SJ_SQ_Q_MAX] = {"q_max", 10, 0},
+    [SJ_SQ_HEAT_RATE_MAX] = {"heat_rate_max", 1, 0},
+    [SJ_SQ_ENVELOPE_TIME] = {"envelope_time", 0.5, 0},
+    [SJ_SQ_ENVELOPE_EXITS] = {"envelope_exits", 0.5, 0},
+};
+
+const char *sj_sched_qty_name(SjSchedQty q)
+{
+    return (unsigned)q < SJ_NSQ ? qty_info[q].name : "?";
+}
+
+int sj_sched_qty_parse(const char *name)
+{
+    for (int q = 0; name && q < SJ_NSQ; q++)
+        if (strcmp(name, qty_info[q].name) == 0) return q;
+    return -1;
+}
+
+int sj_sched_qty_is_angle(SjSchedQty q)
+{
+    return (unsigned)q < SJ_NSQ && qty_info[q].angle;
+}
+
+double sj_sched_qty_value(const SjSummary *s, SjSchedQty q)
+{
+    switch (q) {
+    case SJ_SQ_RANGE: return s->range;
+    case SJ_SQ_RANGE_BASIC: return s->range_basic;
+    case SJ_SQ_RANGE_DESCENT: return s->range_descent;
+    case SJ_SQ_DURATION: return s->duration;
+    case SJ_SQ_BURNS: return s->burns;
+    case SJ_SQ_BURN_TIME: return s->burn_time;
+    case SJ_SQ_FUEL_USED: return s->fuel_used;
+    case SJ_SQ_MEAN_SPEED: return s->mean_speed;
+    case SJ_SQ_H_MIN: return s->H_min;
+    case SJ_SQ_H_MAX: return s->H_max;
+    case SJ_SQ_V_MAX: return s->V_max;
+    case SJ_SQ_THETA_MIN: return s->theta_min;
+    case SJ_SQ_THETA_MAX: return s->theta_max;
+    case SJ_SQ_THETA_MIN_BASIC: return s->theta_min_basic;
+    case SJ_SQ_THETA_MAX_BASIC: return s->theta_max_basic;
+    case SJ_SQ_Q: return s->Q;
+    case SJ_SQ_Q_MAX: return s->q_max;
+    case SJ_SQ_HEAT_RATE_MAX: return s->heat_rate_max;
+    case SJ_SQ_ENVELOPE_TIME: return s->envelope_time;
+    case SJ_SQ_ENVELOPE_EXITS: return s->envelope_exits;
+    case SJ_NSQ: break;
+    }
+    return NAN;
+}
+
+/* {==== options ====} */
+
+void sj_sched_options_init(SjSchedOptions *o)
+{
+    memset(o, 0, sizeof *o);
+    o->param = SJ_PARAM_PAPER;
+    o->from_scenario = 1;
+    o->objective = SJ_SOBJ_RANGE;
+    sj_opt_options_init(&o->opt);
+}
+
+/* Flies sc as it is (no rows) into tr; returns the simulate status. */
+static int fly_plain(const SjScenario *sc, SjTrajectory *tr, SjErr *err)
+{
+    SjScenario *copy = malloc(sizeof *copy);
+    if (!copy) return sj_err(err, SJ_ENOMEM, "scenario: out of memory");
+    *copy = *sc;
+    copy->output.dt = 0;
+    int rc = sj_simulate(copy, NULL, tr, err);
+    free(copy);
+    return rc;
+}
+
+/* Burns, horizon and t_d: from the options, else from a flight of the
+ * scenario's own schedule (tr, flown by the caller; NULL if none):
+ *   T_on    total engine-on time the fuel allows, fuel / (mean fuel flow
+ *           of that flight), or at the start conditions' flow without one;
+ *   t_d     3 T_on / n (at least 10 s): room for burns three times the
+ *           average length;
+ *   horizon max(1.5 x the time the fuel ran out, 4 T_on, 1000 s). */
+static int derive_param(const SjScenario *sc, const SjSchedOptions *o, const SjTrajectory *tr,
+                        SjParam *p, SjErr *err)
+{
+    int n = o->burns;
+    if (n == 0) n = sc->schedule.n > 0 ? sc->schedule.n : 15;
+    if (n < 1 || n > SJ_MAX_BURNS)
+        return sj_err(err, SJ_EINVAL, "opts.burns: must be in 1..%d (got %d)", SJ_MAX_BURNS,
+                      o->burns);
+    double T_on = 0, t_fuel = 0;
+    if (tr && tr->sum.burn_time > 0 && tr->sum.fuel_used > 0) {
+        T_on = sc->vehicle.fuel * tr->sum.burn_time / tr->sum.fuel_used;
+        t_fuel = tr->sum.t_descent - tr->sum.t_basic;
+    } else {
+        /* fuel flow at the start conditions: rho V A_c / (alpha L0), with
+         * the standard atmosphere's density roughly as exp(-H / 7 km) */
+        double S = SJ_PI * sc->vehicle.diameter * sc->vehicle.diameter / 4;
+        double A = sc->engine.capture > 0 ? sc->engine.capture : S;
+        double rho = 1.225 * exp(-sc->start.H / 7000.0);
+        double G = rho * fmax(sc->start.V, 100) * A / (sc->engine.alpha * sc->engine.L0);
+        T_on = G > 0 ? sc->vehicle.fuel / G : 1000;
+    }
+    if (!(T_on > 0) || !isfinite(T_on)) T_on = 1000;
+    double burn_max = o->burn_max_s > 0 ? o->burn_max_s : fmax(3 * T_on / n, 10);
+    double horizon = o->horizon_s > 0 ? o->horizon_s : fmax(fmax(1.5 * t_fuel, 4 * T_on), 1000);
+    if (o->burn_max_s < 0 || !isfinite(o->burn_max_s))
+        return sj_err(err, SJ_EINVAL, "opts.burn_max: must be > 0 s, 0 meaning derived (got %g)",
+                      o->burn_max_s);
+    if (o->horizon_s < 0 || !isfinite(o->horizon_s))
+        return sj_err(err, SJ_EINVAL, "opts.horizon: must be > 0 s, 0 meaning derived (got %g)",
+                      o->horizon_s);
+    SjParamSpec spec = {.kind = o->param, .burns = n, .horizon_s = horizon,
+                        .burn_max_s = burn_max, .burn_min_s = o->burn_min_s, .t0_s = 0};
+    int rc = sj_param_init(p, &spec, "opts", err);
+    if (rc < 0) return rc;
+    if (o->lower || o->upper) {
+        if (!o->lower || !o->upper)
+            return sj_err(err, SJ_EINVAL, "opts.bounds: give both lower and upper bounds");
+        memcpy(p->lower, o->lower, (size_t)p->dim * sizeof *p->lower);
+        memcpy(p->upper, o->upper, (size_t)p->dim * sizeof *p->upper);
+    }
+    return sj_param_check_bounds(p, err);
+}
+
+static int check_scenario(const SjScenario *sc, SjErr *err)
+{
+    int rc = sj_scenario_check(sc, err);
+    if (rc < 0) return rc;
+    if (sc->mode != SJ_MODE_SKIP)
+        return sj_err(err, SJ_EINVAL,
+                      "scenario.mode: the schedule optimiser needs mode 'skip' (got '%s')",
+                      sj_mode_name(sc->mode));
+    return SJ_OK;
+}
+
+int sj_sched_param(const SjScenario *sc, const SjSchedOptions *o, SjParam *p, SjErr *err)
+{
+    int rc = check_scenario(sc, err);
+    if (rc < 0) return rc;
+    SjTrajectory tr;
+    sj_traj_init(&tr);
+    int flown = 0;
+    if (sc->schedule.n > 0 && (o->horizon_s == 0 || o->burn_max_s == 0)) {
+        flown = fly_plain(sc, &tr, NULL) == SJ_OK;
+    }
+    rc = derive_param(sc, o, flown ? &tr : NULL, p, err);
+    sj_traj_free(&tr);
+    return rc;
+}
+
+/* {==== the evaluation ====} */
+
+typedef struct Work {
+    SjScenario sc;
+    SjTrajectory tr;
+} Work;
+
+typedef struct Ctx {
+    const SjSchedOptions *o;
+    const SjScenario *sc;
+    SjParam param;
+    int nwork;
+    Work *work;
+    int ncon;         /* all constraints */
+    int fuel_con;     /* index of the range constraint of the fuel objective, or -1 */
+    int user_con0;    /* first user constraint */
+    double unit;
+    volatile int *cancel;
+} Ctx;
+
+static int eval_flight(void *ud, int thread, const double *x, double *phi, double *c)
+{
+    Ctx *k = ud;
+    if (thread < 0 || thread >= k->nwork) return SJ_EINVAL;
+    Work *w = &k->work[thread];
+    int n = sj_param_to_schedule(&k->param, x, &w->sc.schedule, NULL);
+    if (n < 0) return n;
+    int rc = sj_simulate(&w->sc, k->cancel, &w->tr, NULL);
+    if (rc == SJ_EINTR || rc == SJ_ENOMEM) return rc;
+    const SjSummary *s = &w->tr.sum;
+    int landed = rc == SJ_OK && s->end_reason == SJ_END_GROUND;
+    const SjSchedOptions *o = k->o;
+    for (int j = 0; j < o->ncon; j++) {
+        const SjSchedConstraint *q = &o->con[j];
+        double v = sj_sched_qty_value(s, q->qty);
+        c[j] = q->kind == SJ_SCON_MIN ? q->bound - v : v - q->bound;
+    }
+    if (k->fuel_con >= 0) c[k->fuel_con] = o->required_range_m - s->range;
+    switch (o->objective) {
+    case SJ_SOBJ_RANGE: *phi = k->unit / fmax(s->range, 1000); break;
+    case SJ_SOBJ_FUEL: *phi = s->fuel_used / k->sc->vehicle.fuel; break;
+    case SJ_SOBJ_USER:
+        if (!landed) return 1;
+        return o->user(o->user_ud, thread, &w->sc.schedule, &w->tr, phi, c + k->user_con0);
+    }
+    if (!landed) *phi += 10;
+    return 0;
+}
+
+/* {==== the run ====} */
+
+static int build_constraints(Ctx *k, SjSchedResult *res, SjConstraint *con, SjErr *err)
+{
+    const SjSchedOptions *o = k->o;
+    int n = 0;
+    if (o->ncon < 0 || (o->ncon > 0 && !o->con))
+        return sj_err(err, SJ_EINVAL, "opts.constraints: bad count %d", o->ncon);
+    if (o->user_ncon < 0 || (o->user_ncon > 0 && !o->user_con))
+        return sj_err(err, SJ_EINVAL, "opts.constraints: bad user count %d", o->user_ncon);
+    int total = o->ncon + (o->objective == SJ_SOBJ_FUEL) + o->user_ncon;
+    if (total > SJ_MAX_CONSTRAINTS)
+        return sj_err(err, SJ_EINVAL, "opts.constraints: at most %d (got %d)", SJ_MAX_CONSTRAINTS,
+                      total);
+    for (int j = 0; j < o->ncon; j++) {
+        const SjSchedConstraint *q = &o->con[j];
+        if ((unsigned)q->qty >= SJ_NSQ)
+            return sj_err(err, SJ_EINVAL, "opts.constraints[%d]: unknown quantity %d", j + 1,
+                          (int)q->qty);
+        if (q->kind != SJ_SCON_MIN && q->kind != SJ_SCON_MAX && q->kind != SJ_SCON_EQ)
+            return sj_err(err, SJ_EINVAL, "opts.constraints[%d]: unknown kind %d", j + 1,
+                          (int)q->kind);
+        if (!isfinite(q->bound))
+            return sj_err(err, SJ_EINVAL, "opts.constraints[%d] (%s): bound must be finite (got %g)",
+                          j + 1, sj_sched_qty_name(q->qty), q->bound);
+        if (q->eps < 0 || !isfinite(q->eps))
+            return sj_err(err, SJ_EINVAL, "opts.constraints[%d] (%s): eps must be > 0, 0 meaning "
+                          "the default (got %g)", j + 1, sj_sched_qty_name(q->qty), q->eps);
+        double eps = q->eps > 0 ? q->eps : fmax(1e-3 * fabs(q->bound), qty_info[q->qty].floor);
+        con[n] = (SjConstraint){q->kind == SJ_SCON_EQ ? SJ_CON_EQ : SJ_CON_LE, eps, q->k0, NULL};
+        double shown = sj_sched_qty_is_angle(q->qty) ? q->bound / SJ_DEG : q->bound;
+        snprintf(res->con_name[n], sizeof res->con_name[n], "%s %s %g",
+                 sj_sched_qty_name(q->qty),
+                 q->kind == SJ_SCON_MIN ? ">=" : q->kind == SJ_SCON_MAX ? "<=" : "==", shown);
+        n++;
+    }
+    k->fuel_con = -1;
+    if (o->objective == SJ_SOBJ_FUEL) {
+        if (!(o->required_range_m > 0) || !isfinite(o->required_range_m))
+            return sj_err(err, SJ_EINVAL,
+                          "opts.range: the fuel objective needs a required range > 0 m (got %g)",
+                          o->required_range_m);
+        double eps = o->required_eps_m > 0 ? o->required_eps_m : 1000;
+        con[n] = (SjConstraint){SJ_CON_LE, eps, 0, NULL};
+        snprintf(res->con_name[n], sizeof res->con_name[n], "range >= %g", o->required_range_m);
+        k->fuel_con = n++;
+    }
+    if (o->objective == SJ_SOBJ_USER && !o->user)
+        return sj_err(err, SJ_EINVAL, "opts.objective: 'user' needs a function");
+    k->user_con0 = n;
+    for (int j = 0; j < o->user_ncon; j++) {
+        con[n] = o->user_con[j];
+        snprintf(res->con_name[n], sizeof res->con_name[n], "%s",
+                 o->user_con[j].name ? o->user_con[j].name : "user");
+        n++;
+    }
+    for (int j = 0; j < n; j++) con[j].name = res->con_name[j];
+    k->ncon = n;
+    res->ncon = n;
+    return SJ_OK;
+}
+
+void sj_sched_result_free(SjSchedResult *res)
+{
+    if (!res) return;
+    sj_opt_result_free(&res->opt);
+    sj_traj_free(&res->trajectory);
+    sj_traj_init(&res->trajectory);
+}
+
+int sj_sched_optimize(const SjScenario *sc, const SjSchedOptions *o, SjSchedResult *res,
+                      SjErr *err)
+{
+    memset(res, 0, sizeof *res);
+    sj_traj_init(&res->trajectory);
+    res->initial_range_m = NAN;
+    int rc = check_scenario(sc, err);
+    if (rc < 0) return rc;
+    if (o->objective != SJ_SOBJ_RANGE && o->objective != SJ_SOBJ_FUEL &&
+        o->objective != SJ_SOBJ_USER)
+        return sj_err(err, SJ_EINVAL, "opts.objective: unknown objective %d", (int)o->objective);
+    if (o->search_rtol < 0 || !isfinite(o->search_rtol))
+        return sj_err(err, SJ_EINVAL, "opts.search_rtol: must be >= 0, 0 meaning the scenario's "
+                      "(got %g)", o->search_rtol);
+    if (o->range_unit_m < 0 || !isfinite(o->range_unit_m))
+        return sj_err(err, SJ_EINVAL, "opts.range_unit: must be > 0 m (got %g)", o->range_unit_m);
+
+    /* the scenario's own schedule, flown once: the reference range and the
+     * numbers the default box comes from */
+    SjTrajectory tr0;
+    sj_traj_init(&tr0);
+    int flown = sc->schedule.n > 0 && fly_plain(sc, &tr0, NULL) == SJ_OK;
+    if (flown && tr0.sum.end_reason == SJ_END_GROUND) res->initial_range_m = tr0.sum.range;
+
+    Ctx k = {.o = o, .sc = sc};
+    k.unit = o->range_unit_m > 0 ? o->range_unit_m : 1e6;
+    k.cancel = o->opt.cancel;
+    rc = derive_param(sc, o, flown ? &tr0 : NULL, &k.param, err);
+    sj_traj_free(&tr0);
+    if (rc < 0) return rc;
+    res->param = k.param;
+
+    SjConstraint con[SJ_MAX_CONSTRAINTS];
+    rc = build_constraints(&k, res, con, err);
+    if (rc < 0) return rc;
+
+    double x0[SJ_PARAM_MAX_DIM];
+    sj_param_center(&k.param, x0);
+    if (o->from_scenario && sc->schedule.n == k.param.burns) {
+        double xs[SJ_PARAM_MAX_DIM];
+        if (sj_param_from_schedule(&k.param, &sc->schedule, xs, NULL) >= 0)
+            memcpy(x0, xs, sizeof xs);
+    }
+
+    SjOptOptions opt = o->opt;
+    opt.dim = k.param.dim;
+    opt.lower = k.param.lower;
+    opt.upper = k.param.upper;
+    opt.x0 = x0;
+    opt.ncon = k.ncon;
+    opt.con = con;
+    rc = sj_opt_method_check(opt.method, err);
+    if (rc < 0) return rc;
+    if (opt.threads < 0)
+        return sj_err(err, SJ_EINVAL, "opts.threads: must be >= 0, 0 meaning the core count "
+                      "(got %d)", opt.threads);
+    k.nwork = opt.threads > 0 ? opt.threads : sj_opt_default_threads();
+    k.work = calloc((size_t)k.nwork, sizeof *k.work);
+    if (!k.work) return sj_err(err, SJ_ENOMEM, "opts.threads: out of memory for %d", k.nwork);
+    double rtol_floor = o->search_rtol;
+    for (int t = 0; t < k.nwork; t++) {
+        Work *w = &k.work[t];
+        w->sc = *sc;
+        w->sc.output.dt = 0;
+        if (w->sc.integrator.method == SJ_METHOD_DOPRI5 && w->sc.integrator.rtol < rtol_floor)
+            w->sc.integrator.rtol = rtol_floor;
+        sj_traj_init(&w->tr);
+    }
+
+    rc = sj_optimize(&opt, eval_flight, &k, &res->opt, err);
+
+    for (int t = 0; t < k.nwork; t++) sj_traj_free(&k.work[t].tr);
+    free(k.work);
+    if (rc < 0) return rc;
+
+    /* the best schedule, flown with the scenario's own settings */
+    res->best = *sc;
+    if (sj_param_to_schedule(&k.param, res->opt.x, &res->schedule, NULL) < 0)
+        res->schedule = sc->schedule;
+    res->best.schedule = res->schedule;
+    rc = sj_simulate(&res->best, NULL, &res->trajectory, err);
+    if (rc < 0 && rc != SJ_EINTR) {
+        sj_sched_result_free(res);
+        return rc;
+    }
+    res->flight_ok = rc == SJ_OK && res->trajectory.sum.end_reason == SJ_END_GROUND;
+
+    /* constraint values of that flight; the user's from the search */
+    SjPenalty pen;
+    sj_penalty_init(&pen, k.ncon, con, NULL, NULL);
+    const SjSummary *s = &res->trajectory.sum;
+    for (int j = 0; j < k.ncon; j++) {
+        double v = res->opt.constraints[j];
+        if (j < o->ncon) {
+            const SjSchedConstraint *q = &o->con[j];
+            double qv = sj_sched_qty_value(s, q->qty);
+            v = q->kind == SJ_SCON_MIN ? q->bound - qv : qv - q->bound;
+        } else if (j == k.fuel_con) {
+            v = o->required_range_m - s->range;
+        }
+        res->con[j] = con[j];
+        res->con_value[j] = v;
+        res->con_holds[j] = sj_penalty_holds(&pen, j, v);
+    }
+    res->feasible = res->flight_ok;
+    for (int j = 0; j < k.ncon; j++)
+        if (!res->con_holds[j]) res->feasible = 0;
+    return SJ_OK;
+}
