@@ -504,6 +504,8 @@ static void state_event(Flight *F, int k, double t, double *y)
 
 /* {==== driver ====} */
 
+size_t sj_flight_work_size(void) { return sizeof(Work); }
+
 static const SjStepType *step_type(SjMethod m)
 {
     return m == SJ_METHOD_RK2 ? &sj_step_rk2 : m == SJ_METHOD_RK4 ? &sj_step_rk4 : &sj_step_dopri5;

@@ -17,4 +17,9 @@
  * trajectory then holds what was computed up to that point. */
 int sj_simulate(const SjScenario *sc, volatile int *cancel, SjTrajectory *tr, SjErr *err);
 
+/* Bytes of the work space sj_simulate keeps in tr->work (allocated on the
+ * first run when NULL). A caller that makes many trajectories may lend one
+ * buffer of this size to each run and take it back afterwards. */
+size_t sj_flight_work_size(void);
+
 #endif

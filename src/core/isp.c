@@ -198,7 +198,7 @@ static int build_fit(SjIspModel *m)
 int sj_isp_init(SjIspModel *m, const SjIspTable *tab, SjIspSource src, SjInterp interp,
                 SjEnvelope env, double isp_const, SjErr *err)
 {
-    memset(m, 0, sizeof *m);
+    /* no memset: the patches are written by build_patches, the fit by build_fit */
     m->source = src;
     m->interp = interp;
     m->envelope = env;
@@ -208,8 +208,10 @@ int sj_isp_init(SjIspModel *m, const SjIspTable *tab, SjIspSource src, SjInterp 
     m->tab = tab ? *tab : table1;
     int rc = sj_isp_table_check(&m->tab, err);
     if (rc) return rc;
-    build_patches(m);
-    if (build_fit(m)) return sj_err(err, SJ_EINVAL, "engine.isp_table: the polynomial fit is singular");
+    if (src == SJ_ISP_TABLE) build_patches(m);
+    m->fit_max_rel_err = NAN;
+    if (src == SJ_ISP_FIT && build_fit(m))
+        return sj_err(err, SJ_EINVAL, "engine.isp_table: the polynomial fit is singular");
     return SJ_OK;
 }
 

@@ -45,8 +45,8 @@ const SjIspTable *sj_isp_table1(void);
 int sj_isp_table_check(const SjIspTable *t, SjErr *err);
 
 /* Prepares a model; the table is copied (tab may be NULL for Table 1).
- * The fit is always computed, so fit_max_rel_err is available for any
- * table source. */
+ * Only what the source needs is built: the bicubic patches for a table,
+ * the least-squares fit (and fit_max_rel_err, NaN otherwise) for a fit. */
 int sj_isp_init(SjIspModel *m, const SjIspTable *tab, SjIspSource src, SjInterp interp,
                 SjEnvelope env, double isp_const, SjErr *err);
 

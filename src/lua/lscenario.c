@@ -158,7 +158,8 @@ static const Field *find_field(const char *group, const char *key)
     for (size_t i = 0; i < NFIELDS; i++) {
         const Field *f = &fields[i];
         if ((group == NULL) != (f->group == NULL)) continue;
-        if (group && strcmp(group, f->group)) continue;
+        if (group && (group[0] != f->group[0] || strcmp(group, f->group))) continue;
+        if (key[0] != f->key[0]) continue;
         if (!strcmp(key, f->key)) return f;
     }
     return NULL;
@@ -364,7 +365,12 @@ static int parse_group(lua_State *L, const char *group, int idx, SjScenario *sc)
         const Field *f = find_field(group, key);
         if (!f) return unknown(L, group, key);
         char path[64];
-        snprintf(path, sizeof path, "%s.%s", group, key);
+        size_t gl = strlen(group), kl = strlen(key);
+        if (gl + kl + 2 > sizeof path) kl = sizeof path - gl - 2;
+        memcpy(path, group, gl);
+        path[gl] = '.';
+        memcpy(path + gl + 1, key, kl);
+        path[gl + 1 + kl] = 0;
         if (set_field(L, f, path, -1, sc)) return -1;
         lua_pop(L, 1);
     }

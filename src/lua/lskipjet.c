@@ -8,6 +8,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
+#include <time.h>
 
 #include "atmosphere.h"
 #include "earth.h"
@@ -192,8 +193,20 @@ static int l_simulate(lua_State *L)
     sjl_toscenario(L, 1, &sc);
     SjTrajectory tr;
     sj_traj_init(&tr);
+    /* lend the run a work space kept in the registry: trajectories made in
+     * a loop then allocate only their own rows */
+    static const char WORK_KEY = 'w';
+    if (lua_rawgetp(L, LUA_REGISTRYINDEX, &WORK_KEY) != LUA_TUSERDATA) {
+        lua_pop(L, 1);
+        lua_newuserdatauv(L, sj_flight_work_size(), 0);
+        lua_pushvalue(L, -1);
+        lua_rawsetp(L, LUA_REGISTRYINDEX, &WORK_KEY);
+    }
+    tr.work = lua_touserdata(L, -1);
+    lua_pop(L, 1); /* the registry keeps it alive */
     SjErr err = {0};
     int rc = sj_simulate(&sc, sjl_get_cancel(L), &tr, &err);
+    tr.work = NULL;
     if (rc == SJ_EINTR) {
         sj_traj_free(&tr);
         return luaL_error(L, "interrupted!");
@@ -206,6 +219,32 @@ static int l_simulate(lua_State *L)
     if (sc_idx) lua_pop(L, 1);
     sjl_pushtrajectory(L, &tr, &sc, sc_idx);
     return 1;
+}
+
+/* sj._time_core(sc [, seconds]): CPU microseconds per sj_simulate call in a C
+ * loop (no Lua in the loop); for scripts/bench to measure the binding's
+ * overhead. Not part of the stable API. */
+static int l_time_core(lua_State *L)
+{
+    SjScenario sc;
+    sjl_toscenario(L, 1, &sc);
+    double budget = luaL_optnumber(L, 2, 1.0);
+    SjTrajectory tr;
+    sj_traj_init(&tr);
+    struct timespec t0, t1;
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t0);
+    long n = 0;
+    double el;
+    do {
+        if (sj_simulate(&sc, sjl_get_cancel(L), &tr, NULL)) break;
+        n++;
+        clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t1);
+        el = (double)(t1.tv_sec - t0.tv_sec) + 1e-9 * (double)(t1.tv_nsec - t0.tv_nsec);
+    } while (el < budget);
+    sj_traj_free(&tr);
+    lua_pushnumber(L, n ? el / (double)n * 1e6 : 0);
+    lua_pushinteger(L, n);
+    return 2;
 }
 
 /* {==== scenario files (sandboxed) and presets ====} */
@@ -355,7 +394,8 @@ int luaopen_skipjet(lua_State *L)
 {
     static const luaL_Reg f[] = {
         {"atmosphere", l_atmosphere}, {"gravity", l_gravity}, {"isp", l_isp}, {"simulate", l_simulate},
-        {"load", l_load}, {"preset", l_preset}, {"data_path", l_data_path}, {NULL, NULL}};
+        {"load", l_load}, {"preset", l_preset}, {"data_path", l_data_path}, {"_time_core", l_time_core},
+        {NULL, NULL}};
     luaL_newlib(L, f);
     lua_pushliteral(L, SKIPJET_VERSION);
     lua_setfield(L, -2, "version");

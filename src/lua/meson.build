@@ -9,8 +9,16 @@ sjlua_args = [
   '-DSKIPJET_LUADIR="' + datadir_abs / 'lua' + '"',
 ]
 sjlua_deps = [core_dep, lua]
+# the gnuplot driver as a library of its own (used by sj.plot and the TUI)
+plot_dep = declare_dependency()
+if plot_sources.length() > 0
+  plot_lib = static_library('sjplot', plot_sources, include_directories : [plot_inc, core_inc],
+    pic : true)
+  plot_dep = declare_dependency(link_with : plot_lib, include_directories : plot_inc)
+endif
 if fs.exists('lplot.c')
-  sjlua_sources += files('lplot.c') + plot_sources
+  sjlua_sources += files('lplot.c')
+  sjlua_deps += plot_dep
   sjlua_args += '-DSJL_HAVE_PLOT'
 endif
 if fs.exists('loptimize.c')

@@ -22,10 +22,12 @@
  * had a success and a failure (or after 3n probes with some progress),
  * the basis is rotated onto the progress made since the last rotation
  * (Rosenbrock's construction, with Gram-Schmidt). When a local run stalls
- * (all steps tiny, or no improvement for a while), it restarts: from the
- * global best with fresh steps and a random basis, and every third time
- * from the best of a batch of uniform random points. Penalty coefficients
- * are raised between batches while the best point violates a constraint.
+ * (all steps tiny, or no improvement for a while), it restarts: mostly
+ * with a kick from the global best (basin hopping: a Gaussian jump of 5,
+ * 10 or 20 % of the box, taken as the new centre even when worse), every
+ * fourth time from the best of a batch of uniform random points. Penalty
+ * coefficients are raised between batches while the best point violates
+ * a constraint.
  *
  * Nothing here depends on the number of threads: the batch contents come
  * from the seeded generator and the results are consumed in order. */
@@ -85,6 +87,8 @@ typedef struct Adaptive {
     double *cc;
     int okc;
     int uniform_next; /* the next batch is a uniform restart sample */
+    int kick_next;    /* the next batch starts at kick[] */
+    double *kick;
     long since_improve;
     long patience;
     long raise_at;
@@ -269,8 +273,10 @@ static int generate(Adaptive *a, int m, const double *start)
 {
     int n = a->n, i = 0;
     if (start) {
+        /* the start point, and the others around it */
         Slot *sl = &a->slot[i++];
         memcpy(sl->u, start, (size_t)n * sizeof *sl->u);
+        memcpy(a->uc, start, (size_t)n * sizeof *a->uc);
         sl->kind = SLOT_START;
     }
     if (a->uniform_next) {
@@ -402,31 +408,34 @@ static int all_tried(const Adaptive *a)
     return 1;
 }
 
+/* A new local run. Mostly a kick (basin hopping): the global best moved
+ * by a Gaussian step of 5, 10 or 20 % of the box in turn, evaluated as the
+ * first point of the next batch and taken as the new centre even if it is
+ * worse; every fourth restart a batch of uniform random points instead.
+ * The global best is kept by the run bookkeeping whatever happens. */
 static void restart(Adaptive *a)
 {
     SjOptRun *r = a->r;
     r->restarts++;
-    if (r->restarts % 3 == 0 || !r->have_best) {
+    int type = r->restarts % 4;
+    a->okc = 0;
+    a->fc = HUGE_VAL;
+    if (type == 0 || !r->have_best) {
         a->uniform_next = 1;
-        a->okc = 0;
-        a->fc = HUGE_VAL;
         identity_basis(a);
         reset_steps(a, STEP_INIT);
         return;
     }
-    /* from the global best: its parameters, fresh steps, a random basis */
+    static const double kick[] = {0, 0.05, 0.1, 0.2};
     for (int k = 0; k < a->n; k++) {
         int i = a->act[k];
-        double w = r->hi[i] - r->lo[i];
-        a->uc[k] = (r->best.x[i] - r->lo[i]) / w;
+        double u = (r->best.x[i] - r->lo[i]) / (r->hi[i] - r->lo[i]);
+        a->kick[k] = u + kick[type] * sj_rng_normal(&a->rng);
     }
-    clamp01(a->uc, a->n);
-    a->fc = r->best.val;
-    a->objc = r->best.obj;
-    memcpy(a->cc, r->best.c, (size_t)r->ncon * sizeof *a->cc);
-    a->okc = 1;
+    clamp01(a->kick, a->n);
+    a->kick_next = 1;
     random_basis(a);
-    reset_steps(a, r->restarts % 3 == 1 ? STEP_INIT : 2 * STEP_INIT);
+    reset_steps(a, kick[type]);
 }
 
 /* {==== the method ====} */
@@ -453,6 +462,7 @@ static void adaptive_free(Adaptive *a)
     free(a->ord);
     free(a->uc);
     free(a->cc);
+    free(a->kick);
 }
 
 int sj_opt_adaptive(SjOptRun *r, const double *x0, SjErr *err)
@@ -481,10 +491,11 @@ int sj_opt_adaptive(SjOptRun *r, const double *x0, SjErr *err)
     a.lam = calloc((size_t)n, sizeof *a.lam);
     a.ord = calloc((size_t)n, sizeof *a.ord);
     a.uc = calloc((size_t)n, sizeof *a.uc);
+    a.kick = calloc((size_t)n, sizeof *a.kick);
     a.cc = calloc(nc, sizeof *a.cc);
     a.slot = calloc((size_t)a.B, sizeof *a.slot);
     if (!a.D || !a.s || !a.succ || !a.fail || !a.acc || !a.move ||
-        !a.lam || !a.ord || !a.uc || !a.cc || !a.slot)
+        !a.lam || !a.ord || !a.uc || !a.cc || !a.slot || !a.kick)
         goto nomem;
     for (int i = 0; i < a.B; i++) {
         a.slot[i].u = calloc((size_t)n, sizeof(double));
@@ -519,8 +530,9 @@ int sj_opt_adaptive(SjOptRun *r, const double *x0, SjErr *err)
     while (sj_optrun_check(r) == SJ_STOP_NONE) {
         long left = sj_optrun_remaining(r);
         int m = left < a.B ? (int)left : a.B;
-        generate(&a, m, first ? start : NULL);
+        generate(&a, m, first ? start : a.kick_next ? a.kick : NULL);
         first = 0;
+        a.kick_next = 0;
         for (int i = 0; i < m; i++) {
             clamp01(a.slot[i].u, a.n);
             to_x(&a, a.slot[i].u, a.slot[i].x);
