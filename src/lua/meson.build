@@ -34,4 +34,4 @@ sjlua_dep = declare_dependency(link_with : sjlua_lib, include_directories : sjlu
 # `lua5.4 -e 'package.cpath="build/src/lua/?.so;"..package.cpath' -l skipjet`
 skipjet_module = shared_module('skipjet', link_whole : sjlua_lib, name_prefix : '',
   dependencies : [core_dep, lua.partial_dependency(compile_args : true)],
-  install : true, install_dir : get_option('libdir') / 'lua' / '5.4')
+  install : true, install_dir : get_option('prefix') / 'lib' / 'lua' / '5.4')
