@@ -4,7 +4,7 @@ skipjet_deps = [core_dep, sjlua_dep, lua, libm]
 skipjet_args = []
 if tui_sources.length() > 0
   skipjet_sources += tui_sources
-  skipjet_deps += [curses]
+  skipjet_deps += [curses, plot_dep]
   skipjet_args += '-DSJ_HAVE_TUI'
 endif
 skipjet_exe = executable('skipjet', skipjet_sources,
