@@ -660,6 +660,7 @@ typedef struct Build {
     long max_points;
     SjPlotStyle style;
     int key_top;        /* graphic multi-panel: legend in the top margin */
+    double pw, ph;      /* plot area of one panel, in character cells */
     double key_y;       /* its centre, screen coordinates */
 } Build;
 
@@ -670,6 +671,53 @@ static int label_of(const SjPlotSeries *s) { return s->label && s->label[0]; }
 static void add_clause(PlotBuf *cl, int *nclause)
 {
     plot_buf_puts(cl, (*nclause)++ ? ", \\\n  " : "plot ");
+}
+
+/* The data range of panel k in display units, over every series and the
+ * horizontal/vertical reference lines; NaN when there is no data. */
+static void data_range(const Build *B, int k, double *xlo, double *xhi, double *ylo, double *yhi)
+{
+    const Panel *pa = &B->pan[k];
+    *xlo = *ylo = INFINITY;
+    *xhi = *yhi = -INFINITY;
+    for (int i = 0; i < B->ns; i++) {
+        const SjPlotSeries *s = &B->s[i];
+        const SjPlotColumn *cx = find_col(s, pa->x.name), *cy = find_col(s, pa->y.name);
+        if (!cx || !cy || !cx->v || !cy->v) continue;
+        double sx = cx->scale ? cx->scale : pa->x.scale, sy = cy->scale ? cy->scale : pa->y.scale;
+        for (size_t r = 0; r < s->n; r++) {
+            double x = cx->v[r] * sx, y = cy->v[r] * sy;
+            if (!isfinite(x) || !isfinite(y)) continue;
+            if (x < *xlo) *xlo = x;
+            if (x > *xhi) *xhi = x;
+            if (y < *ylo) *ylo = y;
+            if (y > *yhi) *yhi = y;
+        }
+    }
+    for (int r = 0; r < B->sp->nrefs; r++) {
+        const SjPlotRef *rf = &B->sp->refs[r];
+        if (!rf->column || !isfinite(rf->value)) continue;
+        if (strcmp(rf->column, pa->y.name) == 0) {
+            double y = rf->value * pa->y.scale;
+            if (y < *ylo) *ylo = y;
+            if (y > *yhi) *yhi = y;
+        }
+    }
+    if (!(*xlo <= *xhi)) *xlo = *xhi = NAN;
+    if (!(*ylo <= *yhi)) *ylo = *yhi = NAN;
+}
+
+/* A 1-2-5 step giving about `count` intervals over `range`; 0 when there
+ * is no range (gnuplot then chooses). */
+static double tic_step(double range, double count)
+{
+    if (!(range > 0) || !isfinite(range)) return 0;
+    if (count < 2) count = 2;
+    double raw = range / count;
+    double mag = pow(10, floor(log10(raw)));
+    double f = raw / mag;
+    double step = f <= 1.4 ? 1 : f <= 3 ? 2 : f <= 7 ? 5 : 10;
+    return step * mag;
 }
 
 /* Emits one panel: data files, axes, reference lines, the plot command.
@@ -830,12 +878,12 @@ static int emit_panel(Build *B, int k, int full_key, int show_xlabel, SjErr *err
     if (nkey == 0) {
         plot_buf_puts(b, "unset key\n");
     } else if (text) {
-        plot_buf_puts(b, "set key top right horizontal noenhanced\n");
+        plot_buf_puts(b, "set key inside top right horizontal noenhanced\n");
     } else if (top) {
         plot_buf_printf(b, "set key at screen 0.5, screen %.4f center center horizontal "
                            "maxrows 2 samplen 2.5 width 2 noenhanced\n", B->key_y);
     } else {
-        plot_buf_puts(b, "set key top right opaque box lc rgb '#bbbbbb' samplen 2.5 "
+        plot_buf_puts(b, "set key inside top right opaque box lc rgb '#bbbbbb' samplen 2.5 "
                          "spacing 1.1 noenhanced\n");
     }
     double head = text ? 0.15 : nkey && !top ? 0.06 + 0.06 * nkey : 0.0;
@@ -843,6 +891,20 @@ static int emit_panel(Build *B, int k, int full_key, int show_xlabel, SjErr *err
     double side = B->style != SJ_PLOT_LINES && !text ? 0.03 : 0.0;
     plot_buf_printf(b, "set offsets graph %.2f, graph %.2f, graph %.3f, graph %.3f\n", side, side,
                     head, bottom_room);
+    /* Tic steps for the size of the panel: gnuplot picks them from the
+     * range alone, which crowds small panels with labels. */
+    double xlo, xhi, ylo, yhi;
+    data_range(B, k, &xlo, &xhi, &ylo, &yhi);
+    double ystep = tic_step((yhi - ylo) * (1 + head + bottom_room), B->ph / (text ? 2.0 : 3.0));
+    double xstep = tic_step((xhi - xlo) * (1 + 2 * side), B->pw / (text ? 9.0 : 12.0));
+    /* A value that is zero but for rounding (H = -5e-8 m at impact) would
+     * make gnuplot extend the axis by a whole tic: start the axis at 0. */
+    int ysnap = ylo < 0 && -ylo < 1e-6 * (yhi - ylo);
+    plot_buf_puts(b, ysnap ? "set yrange [0:*]\n" : "set yrange [*:*]\n");
+    if (ystep > 0) plot_buf_printf(b, "set ytics %.10g\n", ystep);
+    else plot_buf_puts(b, "set ytics autofreq\n");
+    if (xstep > 0) plot_buf_printf(b, "set xtics %.10g\n", xstep);
+    else plot_buf_puts(b, "set xtics autofreq\n");
     if (cl.oom) {
         plot_buf_free(&cl);
         return sj_err(err, SJ_ENOMEM, "plot: out of memory");
@@ -896,6 +958,14 @@ static int build(Build *B, SjErr *err)
             plot_buf_puts(b, " noenhanced\n");
         }
         if (!text) plot_buf_puts(b, "set lmargin 12\nset rmargin 4\n");
+        /* the plot area in character cells, roughly */
+        if (text) {
+            B->pw = tg->w - 14;
+            B->ph = tg->h - 4 - (has_title ? 1 : 0);
+        } else {
+            B->pw = tg->w / (0.62 * tg->fs) - 16;
+            B->ph = tg->h / (1.55 * tg->fs) - 4.5 - (has_title ? 1.5 : 0);
+        }
         return emit_panel(B, 0, 1, 1, err);
     }
 
@@ -936,6 +1006,8 @@ static int build(Build *B, SjErr *err)
     }
     double vs = shared ? (text ? 1.4 : 1.5) * chy : (text ? 2 : 3.8) * chy;
     double hs = (text ? 12 : 15) * chx;
+    B->pw = ((rm - lm) - (cols - 1) * hs) / cols / chx;
+    B->ph = ((tm - bm) - (rows - 1) * vs) / rows / chy;
     plot_buf_printf(b, "set multiplot layout %d,%d rowsfirst margins %.4f,%.4f,%.4f,%.4f "
                        "spacing %.4f,%.4f",
                     rows, cols, lm, rm, bm, tm, hs, vs);

@@ -56,18 +56,36 @@ static const ColInfo col_info[] = {
     {"K", 1, "lift-to-drag ratio K", "K"},
     {"V0", 1, "initial speed V₀ [m/s]", "V0 [m/s]"},
     {"H0", 1e-3, "initial altitude H₀ [km]", "H0 [km]"},
+    /* scenario paths (the axes of sweeps) */
+    {"start.V", 1, "initial speed V₀ [m/s]", "V0 [m/s]"},
+    {"start.H", 1e-3, "initial altitude H₀ [km]", "H0 [km]"},
+    {"start.theta", DEG, "initial path angle θ₀ [deg]", "theta0 [deg]"},
+    {"vehicle.K", 1, "lift-to-drag ratio K", "K"},
+    {"vehicle.mass", 1, "initial mass [kg]", "mass [kg]"},
+    {"vehicle.fuel", 1, "ramjet fuel [kg]", "fuel [kg]"},
+    {"boost.theta0", DEG, "launch angle θ₀ [deg]", "theta0 [deg]"},
+    {"boost.fuel", 1, "booster fuel [kg]", "booster fuel [kg]"},
 };
+
+static const ColInfo *lookup(const char *name)
+{
+    for (size_t i = 0; i < sizeof col_info / sizeof col_info[0]; i++)
+        if (strcmp(col_info[i].name, name) == 0) return &col_info[i];
+    return NULL;
+}
 
 int sj_plot_column_info(const char *name, double *scale, const char **label_utf8,
                         const char **label_ascii)
 {
-    for (size_t i = 0; i < sizeof col_info / sizeof col_info[0]; i++) {
-        if (strcmp(col_info[i].name, name) == 0) {
-            if (scale) *scale = col_info[i].scale;
-            if (label_utf8) *label_utf8 = col_info[i].utf8;
-            if (label_ascii) *label_ascii = col_info[i].ascii;
-            return 1;
-        }
+    const ColInfo *c = lookup(name);
+    /* "summary.range", "start.V": the units of the last part */
+    const char *dot = strrchr(name, '.');
+    if (!c && dot && dot[1]) c = lookup(dot + 1);
+    if (c) {
+        if (scale) *scale = c->scale;
+        if (label_utf8) *label_utf8 = c->utf8;
+        if (label_ascii) *label_ascii = c->ascii;
+        return 1;
     }
     if (scale) *scale = 1;
     if (label_utf8) *label_utf8 = name;

@@ -53,8 +53,10 @@ typedef struct SjPlotTable {
 } SjPlotTable;
 
 /* Display conversion of a known column name: scale (SI -> display unit) and
- * the axis label (UTF-8 for the graphic terminals, ASCII for text). Unknown
- * names get scale 1 and the name as label. Returns 1 if the name is known. */
+ * the axis label (UTF-8 for the graphic terminals, ASCII for text). A dotted
+ * name ("start.V", a sweep axis) not in the table takes the units of its
+ * last part. Unknown names get scale 1 and the name as label. Returns 1 if
+ * the name is known. */
 int sj_plot_column_info(const char *name, double *scale, const char **label_utf8,
                         const char **label_ascii);
 
