@@ -5,9 +5,9 @@
 #include "atmosphere.h"
 #include "earth.h"
 
-void sj_dyn_forces(const SjDynamics *d, const double *y, SjForces *f)
+/* the flight condition at (H, V): air, Mach, dynamic pressure, gravity, heat rate */
+static void condition(double H, double V, SjForces *f)
 {
-    double H = y[SJ_Y_H], V = y[SJ_Y_V];
     SjAtmos at;
     sj_atmosphere(H, &at);
     f->rho = at.rho_kgm3;
@@ -16,13 +16,19 @@ void sj_dyn_forces(const SjDynamics *d, const double *y, SjForces *f)
     f->q = 0.5 * at.rho_kgm3 * V * V;
     f->g = sj_gravity(H);
     f->heat_rate = f->q * V;
-    sj_aero_forces(&d->aero, at.rho_kgm3, V, d->lift_on, &f->X, &f->Y);
+}
+
+void sj_dyn_forces(const SjDynamics *d, const double *y, SjForces *f)
+{
+    double H = y[SJ_Y_H], V = y[SJ_Y_V];
+    condition(H, V, f);
+    sj_aero_forces(&d->aero, f->rho, V, d->lift_on, &f->X, &f->Y);
     f->outside = 0;
     f->tau = 0;
     switch (d->engine) {
     case SJ_ENG_RAMJET:
         f->tau = d->throttle;
-        sj_ramjet(&d->ramjet, at.rho_kgm3, V, f->M, H, d->throttle, &f->P, &f->G, &f->outside);
+        sj_ramjet(&d->ramjet, f->rho, V, f->M, H, d->throttle, &f->P, &f->G, &f->outside);
         break;
     case SJ_ENG_BOOSTER:
         f->P = d->booster_thrust_N;
@@ -54,21 +60,14 @@ int sj_dyn_rhs(double t, const double *y, double *dy, void *ud)
 void sj_cruise_forces(const SjDynamics *d, const double *y, SjForces *f)
 {
     double H = d->cruise_H, V = d->cruise_V, m = y[SJ_Y_M];
-    SjAtmos at;
-    sj_atmosphere(H, &at);
-    f->rho = at.rho_kgm3;
-    f->a = at.a_mps;
-    f->M = V / at.a_mps;
-    f->q = 0.5 * at.rho_kgm3 * V * V;
-    f->g = sj_gravity(H);
-    f->heat_rate = f->q * V;
+    condition(H, V, f);
     double geff = f->g - V * V / (SJ_R_EARTH + H);
     f->Y = m * geff;                       /* lift balances weight less centripetal relief */
     f->X = d->aero.K > 0 ? f->Y / d->aero.K : INFINITY;
     f->P = f->X;                           /* thrust balances drag */
     double isp = sj_isp_eval(d->ramjet.isp, f->M, H, &f->outside);
     f->G = isp > 0 ? f->P / isp : INFINITY;
-    double full = sj_ramjet_full_flow(&d->ramjet, at.rho_kgm3, V);
+    double full = sj_ramjet_full_flow(&d->ramjet, f->rho, V);
     f->tau = full > 0 ? f->G / full : INFINITY;
 }
 

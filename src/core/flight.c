@@ -390,6 +390,22 @@ static void end_flight(Flight *F, SjEndReason why, double t, const double *y)
     F->phase = PH_DONE;
 }
 
+/* the boost is over: record its end state and start the basic segment */
+static void end_boost(Flight *F, double t, double *y)
+{
+    SjSummary *s = F->s;
+    s->has_boost = 1;
+    s->boost_end.t = t;
+    s->boost_end.L = y[SJ_Y_L];
+    s->boost_end.H = y[SJ_Y_H];
+    s->boost_end.V = y[SJ_Y_V];
+    s->boost_end.theta = y[SJ_Y_TH];
+    s->boost_end.m = y[SJ_Y_M];
+    add_event(F, SJ_EV_BOOST_END, t, y);
+    start_basic(F, t, y);
+    push_row(F, t, y);
+}
+
 static void time_event(Flight *F, double t, double *y)
 {
     const SjScenario *sc = F->sc;
@@ -404,7 +420,8 @@ static void time_event(Flight *F, double t, double *y)
             return;
         }
         set_engine(F, SJ_ENG_OFF, t, y);
-        goto boost_end;
+        end_boost(F, t, y);
+        return;
     case PH_COAST:
         F->phase = PH_HYBRID;
         F->m_fuel_out = y[SJ_Y_M] - sc->boost.ramjet_fuel;
@@ -431,17 +448,6 @@ static void time_event(Flight *F, double t, double *y)
     }
     default: return;
     }
-boost_end:
-    F->s->has_boost = 1;
-    F->s->boost_end.t = t;
-    F->s->boost_end.L = y[SJ_Y_L];
-    F->s->boost_end.H = y[SJ_Y_H];
-    F->s->boost_end.V = y[SJ_Y_V];
-    F->s->boost_end.theta = y[SJ_Y_TH];
-    F->s->boost_end.m = y[SJ_Y_M];
-    add_event(F, SJ_EV_BOOST_END, t, y);
-    start_basic(F, t, y);
-    push_row(F, t, y);
 }
 
 static void state_event(Flight *F, int k, double t, double *y)
@@ -462,16 +468,7 @@ static void state_event(Flight *F, int k, double t, double *y)
         add_event(F, SJ_EV_FUEL_OUT, t, y);
         if (F->phase == PH_HYBRID) {
             set_engine(F, SJ_ENG_OFF, t, y);
-            F->s->has_boost = 1;
-            F->s->boost_end.t = t;
-            F->s->boost_end.L = y[SJ_Y_L];
-            F->s->boost_end.H = y[SJ_Y_H];
-            F->s->boost_end.V = y[SJ_Y_V];
-            F->s->boost_end.theta = y[SJ_Y_TH];
-            F->s->boost_end.m = y[SJ_Y_M];
-            add_event(F, SJ_EV_BOOST_END, t, y);
-            start_basic(F, t, y);
-            push_row(F, t, y);
+            end_boost(F, t, y);
             return;
         }
         if (F->cruise) {

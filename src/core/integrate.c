@@ -156,32 +156,48 @@ static double first_step(SjOde *d, double t, const double *y, double t_stop)
     return h > 0 ? h : 1e-6;
 }
 
-/* Root of g_k on the step's dense output by the Illinois variant of
- * regula falsi (bracket [ta, tb] with ga, gb of opposite signs). */
+/* A bracket [ta, tb] of a root (ga, gb of opposite signs) narrowed by the
+ * Illinois variant of regula falsi: the end that stays twice has its value
+ * halved, which keeps the convergence superlinear. */
+typedef struct Bracket {
+    double ta, tb, ga, gb;
+    int side;
+} Bracket;
+
+static double bracket_next(const Bracket *b)
+{
+    double tm = b->tb - b->gb * (b->tb - b->ta) / (b->gb - b->ga);
+    return tm > b->ta && tm < b->tb ? tm : 0.5 * (b->ta + b->tb);
+}
+
+static void bracket_update(Bracket *b, double tm, double gm)
+{
+    if (sgn(gm) == sgn(b->ga)) {
+        b->ta = tm, b->ga = gm;
+        if (b->side == -1) b->gb *= 0.5;
+        b->side = -1;
+    } else {
+        b->tb = tm, b->gb = gm;
+        if (b->side == 1) b->ga *= 0.5;
+        b->side = 1;
+    }
+}
+
+/* Root of g_k on the step's dense output. */
 static double locate(SjOde *d, int k, double t0, const double *y0, const double *f0, double t1,
                      const double *y1, const double *f1, double ga, double gb)
 {
-    double ta = t0, tb = t1, y[SJ_ODE_MAXDIM], g[SJ_ODE_MAXEV];
-    int side = 0;
+    Bracket b = {t0, t1, ga, gb, 0};
+    double y[SJ_ODE_MAXDIM], g[SJ_ODE_MAXEV];
     for (int it = 0; it < 60; it++) {
-        double tm = tb - gb * (tb - ta) / (gb - ga);
-        if (!(tm > ta && tm < tb)) tm = 0.5 * (ta + tb);
+        double tm = bracket_next(&b);
         sj_hermite(d->n, t0, y0, f0, t1, y1, f1, tm, y);
         d->events->eval(tm, y, g, d->events->ud);
-        double gm = g[k];
-        if (gm == 0) return tm;
-        if (sgn(gm) == sgn(ga)) {
-            ta = tm, ga = gm;
-            if (side == -1) gb *= 0.5;
-            side = -1;
-        } else {
-            tb = tm, gb = gm;
-            if (side == 1) ga *= 0.5;
-            side = 1;
-        }
-        if (tb - ta <= 1e-12 * fmax(1.0, fabs(tb))) break;
+        if (g[k] == 0) return tm;
+        bracket_update(&b, tm, g[k]);
+        if (b.tb - b.ta <= 1e-12 * fmax(1.0, fabs(b.tb))) break;
     }
-    return tb;
+    return b.tb;
 }
 
 int sj_ode_evolve(SjOde *d, double *t, double *y, double t_stop, int *event)
@@ -261,26 +277,16 @@ int sj_ode_evolve(SjOde *d, double *t, double *y, double t_stop, int *event)
         }
         if (kt >= 0) {
             /* step exactly to the terminal root, refining with real steps */
-            double ta = *t, tb = t1, ga = d->gprev[kt], gb = g1[kt], tr = tt;
-            double ys[SJ_ODE_MAXDIM], fs[SJ_ODE_MAXDIM], gs[SJ_ODE_MAXEV];
-            int side = 0;
+            Bracket br = {*t, t1, d->gprev[kt], g1[kt], 0};
+            double tr = tt, ys[SJ_ODE_MAXDIM], fs[SJ_ODE_MAXDIM], gs[SJ_ODE_MAXEV];
             for (int it = 0; it < 60; it++) {
                 if (tr <= *t) tr = *t + 1e-12 * fmax(1.0, fabs(*t));
                 if (d->type->step(d->f, d->ud, n, *t, y, d->f0, tr - *t, ys, fs, NULL, &d->nrhs))
                     return SJ_EUSER;
                 ev->eval(tr, ys, gs, ev->ud);
-                if (fabs(gs[kt]) <= ev->gtol[kt] || tb - ta <= 1e-13 * fmax(1.0, fabs(tb))) break;
-                if (sgn(gs[kt]) == sgn(ga)) {
-                    ta = tr, ga = gs[kt];
-                    if (side == -1) gb *= 0.5;
-                    side = -1;
-                } else {
-                    tb = tr, gb = gs[kt];
-                    if (side == 1) ga *= 0.5;
-                    side = 1;
-                }
-                tr = tb - gb * (tb - ta) / (gb - ga);
-                if (!(tr > ta && tr < tb)) tr = 0.5 * (ta + tb);
+                if (fabs(gs[kt]) <= ev->gtol[kt] || br.tb - br.ta <= 1e-13 * fmax(1.0, fabs(br.tb))) break;
+                bracket_update(&br, tr, gs[kt]);
+                tr = bracket_next(&br);
             }
             for (int j = 0; j < nrep; j++)
                 if (trep[j] < tr && ev->report) {

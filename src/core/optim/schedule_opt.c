@@ -218,13 +218,15 @@ static int eval_flight(void *ud, int thread, const double *x, double *phi, doubl
         c[j] = q->kind == SJ_SCON_MIN ? q->bound - v : v - q->bound;
     }
     if (k->fuel_con >= 0) c[k->fuel_con] = o->required_range_m - s->range;
-    switch (o->objective) {
-    case SJ_SOBJ_RANGE: *phi = k->unit / fmax(s->range, 1000); break;
-    case SJ_SOBJ_FUEL: *phi = s->fuel_used / k->sc->vehicle.fuel; break;
-    case SJ_SOBJ_USER:
-        if (!landed) return 1;
-        return o->user(o->user_ud, thread, &w->sc.schedule, &w->tr, phi, c + k->user_con0);
+    for (int j = 0; j < o->user_ncon; j++) c[k->user_con0 + j] = 0;
+    if (o->objective == SJ_SOBJ_USER && !landed) return 1;
+    if (o->user && landed) {
+        rc = o->user(o->user_ud, thread, &w->sc.schedule, &w->tr,
+                     o->objective == SJ_SOBJ_USER ? phi : NULL, c + k->user_con0);
+        if (rc != 0) return rc;
     }
+    if (o->objective == SJ_SOBJ_RANGE) *phi = k->unit / fmax(s->range, 1000);
+    else if (o->objective == SJ_SOBJ_FUEL) *phi = s->fuel_used / k->sc->vehicle.fuel;
     if (!landed) *phi += 10;
     return 0;
 }
@@ -278,6 +280,9 @@ static int build_constraints(Ctx *k, SjSchedResult *res, SjConstraint *con, SjEr
     }
     if (o->objective == SJ_SOBJ_USER && !o->user)
         return sj_err(err, SJ_EINVAL, "opts.objective: 'user' needs a function");
+    if (o->user_ncon > 0 && !o->user)
+        return sj_err(err, SJ_EINVAL, "opts.constraints: %d user constraints need a function",
+                      o->user_ncon);
     k->user_con0 = n;
     for (int j = 0; j < o->user_ncon; j++) {
         con[n] = o->user_con[j];

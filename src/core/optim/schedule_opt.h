@@ -9,7 +9,9 @@
  *          Phi = L_unit / L, L_unit = 1000 km, so Phi ~ 0.2 at 5000 km;
  *   fuel   minimise the fuel burnt, Phi = fuel_used / fuel, subject to
  *          range >= required_range (added as a constraint);
- *   user   a caller's function of the flight (e.g. a Lua function).
+ *   user   a caller's function of the flight (e.g. a Lua function), to
+ *          minimise; keep it positive and of order one, like the paper's
+ *          1/L, since the composite multiplies it by (1 + penalties).
  * A flight that does not end on the ground (V_min or theta guard, t_max,
  * step budget, integration error) counts as very bad: for range and fuel
  * Phi = 10 + (its value as if it had landed), so any complete flight ranks
@@ -76,10 +78,12 @@ typedef struct SjSchedConstraint {
     double k0;    /* initial penalty coefficient; 0: 1 */
 } SjSchedConstraint;
 
-/* A caller's objective (and extra constraints) computed from a complete
- * flight: *phi the objective to minimise, c[0..user_ncon) the values of
- * the constraints declared in user_con. Called on the optimiser's worker
- * threads, concurrently; a non-zero return marks a failed evaluation. */
+/* A caller's objective and/or extra constraints computed from a complete
+ * flight (one that ended on the ground; not called for the others): *phi
+ * the objective to minimise (phi is NULL unless objective = user), and
+ * c[0..user_ncon) the values of the constraints declared in user_con.
+ * Called on the optimiser's worker threads, concurrently; a non-zero
+ * return marks a failed evaluation. */
 typedef int (*SjSchedUserFn)(void *ud, int thread, const SjSchedule *s, const SjTrajectory *tr,
                              double *phi, double *c);
 
