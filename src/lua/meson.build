@@ -7,6 +7,7 @@ sjlua_args = [
   '-DSKIPJET_DATADIR="' + datadir_abs + '"',
   '-DSKIPJET_SRCLUA="' + src_root / 'lua' + '"',
   '-DSKIPJET_LUADIR="' + datadir_abs / 'lua' + '"',
+  '-DSKIPJET_BUILDDIR="' + build_root + '"',
 ]
 sjlua_deps = [core_dep, lua]
 # the gnuplot driver as a library of its own (used by sj.plot and the TUI)

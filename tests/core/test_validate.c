@@ -97,6 +97,19 @@ int main(void)
         int named = strstr(err.msg, cases[i].field) != NULL && strstr(err.msg, cases[i].value) != NULL;
         tap_ok(rc == SJ_EINVAL && named && tr.n == 0, "%s: \"%s\"", cases[i].what, err.msg);
     }
+    /* a run that blows up stops with the time and the state in the message */
+    SjScenario boom = ok;
+    boom.vehicle.K = 1e308; /* lift overflows */
+    boom.integrator.method = SJ_METHOD_RK2;
+    memset(&err, 0, sizeof err);
+    int rc = sj_simulate(&boom, NULL, &tr, &err);
+    tap_ok(rc == SJ_ENONFINITE && strstr(err.msg, "non-finite state at t = ") && strstr(err.msg, "H = ") &&
+               tr.sum.end_reason == SJ_END_ERROR,
+           "a non-finite state stops the run: \"%s\"", err.msg);
+    boom.integrator.method = SJ_METHOD_DOPRI5;
+    rc = sj_simulate(&boom, NULL, &tr, &err);
+    tap_ok(rc < 0 && strstr(err.msg, "at t = ") && tr.sum.end_reason == SJ_END_ERROR,
+           "dopri5 stops too: \"%s\"", err.msg);
     sj_traj_free(&tr);
     return tap_done();
 }

@@ -9,3 +9,23 @@ foreach t : plot_tests
     suite : ['skipjet', 'plot'], protocol : 'tap', timeout : 120,
     workdir : src_root)
 endforeach
+
+# sj.plot and sj.gnuplot: through the program, through the C module in a
+# stock lua5.4, and without gnuplot (by SKIPJET_GNUPLOT and by PATH).
+test('plot_lua', skipjet_exe, args : ['run', src_root / 'tests/plot/test_lplot.lua'],
+  suite : ['skipjet', 'plot'], protocol : 'tap', timeout : 300, workdir : src_root)
+plot_lua54 = find_program('lua5.4', required : false)
+if plot_lua54.found()
+  test('plot_lua_module', plot_lua54,
+    args : [src_root / 'tests/plot/test_lplot.lua', build_root / 'src/lua'],
+    depends : skipjet_module, suite : ['skipjet', 'plot'], protocol : 'tap', timeout : 300,
+    workdir : src_root)
+endif
+test('plot_lua_nognuplot', skipjet_exe,
+  args : ['run', src_root / 'tests/plot/test_lplot_nognuplot.lua'],
+  env : ['SKIPJET_GNUPLOT=/nonexistent/gnuplot'],
+  suite : ['skipjet', 'plot'], protocol : 'tap', timeout : 120, workdir : src_root)
+test('plot_lua_nopath', skipjet_exe,
+  args : ['run', src_root / 'tests/plot/test_lplot_nognuplot.lua'],
+  env : ['PATH=/nonexistent-bin', 'SKIPJET_GNUPLOT='],
+  suite : ['skipjet', 'plot'], protocol : 'tap', timeout : 120, workdir : src_root)
