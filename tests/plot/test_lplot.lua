@@ -5,8 +5,13 @@
 -- tables and sweep rows, spec errors.
 local here = arg[0]:match("^(.*)/") or "."
 package.path = here .. "/../lua/?.lua;" .. package.path
-if arg[1] then package.cpath = arg[1] .. "/?.so;" .. package.cpath end
 local T = require "tap"
+if arg[1] and os.getenv("SKIPJET_SANITIZED") == "1" then
+  -- a sanitized module cannot load into an unsanitized interpreter
+  T.skip("sj.plot from stock lua5.4", "sanitizer build")
+  T.done()
+end
+if arg[1] then package.cpath = arg[1] .. "/?.so;" .. package.cpath end
 local sj = require "skipjet"
 
 if not pcall(sj.gnuplot, "print 1") then
