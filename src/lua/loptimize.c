@@ -71,6 +71,7 @@ typedef struct LOpt {
     int fn_ref;         /* objective function, or LUA_NOREF */
     int ncfn;
     int cfn_ref[MAX_USER];
+    char cfn_name[MAX_USER][32];
     int progress_ref;
     int errored;
     char errmsg[512];
@@ -259,8 +260,10 @@ static void parse_constraints(lua_State *L, int idx, LOpt *lo, SjSchedConstraint
         if (lo->ncfn + *ncon >= SJ_MAX_CONSTRAINTS - 1)
             luaL_error(L, "optimize: opts.constraints: at most %d", SJ_MAX_CONSTRAINTS - 1);
         lo->cfn_ref[lo->ncfn] = luaL_ref(L, LUA_REGISTRYINDEX);
-        SjConstraint *u = &ucon[lo->ncfn++];
+        SjConstraint *u = &ucon[lo->ncfn];
         memset(u, 0, sizeof *u);
+        snprintf(lo->cfn_name[lo->ncfn], sizeof lo->cfn_name[0], "constraints[%d]", (int)i);
+        u->name = lo->cfn_name[lo->ncfn++];
         u->eps = opt_number(L, e, "eps", 1);
         u->k0 = opt_number(L, e, "k0", 0);
         u->kind = SJ_CON_LE;
@@ -503,6 +506,14 @@ static void push_result(lua_State *L, int sc_idx, SjSchedResult *r, const SjSche
         lua_pushstring(L, r->con_name[j]);
         lua_setfield(L, -2, "name");
         double scale = 1;
+        if (o->objective == SJ_SOBJ_FUEL && j == o->ncon) {
+            lua_pushliteral(L, "range");
+            lua_setfield(L, -2, "quantity");
+            lua_pushliteral(L, "min");
+            lua_setfield(L, -2, "kind");
+            setnum(L, "bound", o->required_range_m);
+            setnum(L, "actual", o->required_range_m - r->con_value[j]);
+        }
         if (j < o->ncon) {
             const SjSchedConstraint *q = &o->con[j];
             scale = sj_sched_qty_is_angle(q->qty) ? 1 / SJ_DEG : 1;

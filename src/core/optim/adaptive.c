@@ -517,7 +517,7 @@ int sj_opt_adaptive(SjOptRun *r, const double *x0, SjErr *err)
 
     a.fc = HUGE_VAL;
     a.patience = 30L * n > 300 ? 30L * n : 300;
-    a.raise_every = 10L * n > 100 ? 10L * n : 100;
+    a.raise_every = 25L * n > 250 ? 25L * n : 250;
     a.raise_at = a.raise_every;
     identity_basis(&a);
     reset_steps(&a, STEP_INIT);
