@@ -29,3 +29,7 @@ test('plot_lua_nopath', skipjet_exe,
   args : ['run', src_root / 'tests/plot/test_lplot_nognuplot.lua'],
   env : ['PATH=/nonexistent-bin', 'SKIPJET_GNUPLOT='],
   suite : ['skipjet', 'plot'], protocol : 'tap', timeout : 120, workdir : src_root)
+
+# scripts/bench plot runs this (figures, not a test)
+executable('bench_plot', 'bench_plot.c', plot_sources,
+  include_directories : [plot_inc, core_inc], dependencies : [core_dep])
