@@ -791,10 +791,12 @@ static int emit_panel(Build *B, int k, int full_key, int show_xlabel, SjErr *err
             if (bars)
                 plot_buf_printf(&ekey, ", \\\n  keyentry with filledcurves fs solid 0.85 "
                                        "noborder lc rgb '#808080' title 'engine on (bars)'");
+            else if (text) /* dumb draws no sample for a fill: name the mark */
+                plot_buf_printf(&ekey, ", \\\n  keyentry with points pt 0 lc rgb '%s' "
+                                       "title 'engine on: X'", ENGINE_COLOR);
             else
-                plot_buf_printf(&ekey, ", \\\n  keyentry with filledcurves fs %s noborder "
-                                       "lc rgb '%s' title 'engine on'",
-                                text ? "solid 1" : "transparent solid 0.22",
+                plot_buf_printf(&ekey, ", \\\n  keyentry with filledcurves fs transparent "
+                                       "solid 0.22 noborder lc rgb '%s' title 'engine on'",
                                 B->ns == 1 ? ENGINE_COLOR : palette[0]);
             nkey++;
         }
@@ -895,7 +897,7 @@ static int emit_panel(Build *B, int k, int full_key, int show_xlabel, SjErr *err
      * range alone, which crowds small panels with labels. */
     double xlo, xhi, ylo, yhi;
     data_range(B, k, &xlo, &xhi, &ylo, &yhi);
-    double ystep = tic_step((yhi - ylo) * (1 + head + bottom_room), B->ph / (text ? 2.0 : 3.0));
+    double ystep = tic_step((yhi - ylo) * (1 + head + bottom_room), B->ph / 3.0);
     double xstep = tic_step((xhi - xlo) * (1 + 2 * side), B->pw / (text ? 9.0 : 12.0));
     /* A value that is zero but for rounding (H = -5e-8 m at impact) would
      * make gnuplot extend the axis by a whole tic: start the axis at 0. */
@@ -997,7 +999,7 @@ static int build(Build *B, SjErr *err)
      * room for two rows when there are more than two entries. */
     int key_rows = entries == 0 ? 0 : entries <= 2 ? 1 : 2;
     double lm = (text ? 10 : 12.5) * chx, rm = 1.0 - (text ? 3 : 4) * chx;
-    double bm = (text ? 2 : 3.6) * chy;
+    double bm = (text ? 3 : 3.6) * chy;
     double tm = 1.0 - (has_title ? (text ? 2 : 2.4) : (text ? 1 : 0.8)) * chy;
     if (!text && key_rows) {
         B->key_top = 1;
