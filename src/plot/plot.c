@@ -30,6 +30,7 @@ struct SjPlotter {
     char **lines;        /* text result */
     int nlines;
     char *path;          /* file result */
+    char tmp_out[1100];  /* the temporary output file while a file plot runs */
     struct SjPlotter *next; /* registry for the exit cleanup */
 };
 
@@ -41,6 +42,8 @@ static pthread_once_t reg_once = PTHREAD_ONCE_INIT;
 
 static void rm_tmpdir(SjPlotter *p)
 {
+    if (p->tmp_out[0] && p->owner == getpid()) unlink(p->tmp_out);
+    p->tmp_out[0] = '\0';
     if (!p->tmpdir[0] || p->owner != getpid()) return;
     DIR *d = opendir(p->tmpdir);
     if (d) {
@@ -570,10 +573,10 @@ static int make_tmp_output(const char *path, Target *tg, SjErr *err)
     const char *base = slash ? slash + 1 : path;
     if (!*base) return sj_err(err, SJ_EINVAL, "plot.path: '%.200s' is not a file name", path);
     int dirlen = slash ? (int)(slash - path) + 1 : 0;
-    static unsigned counter;
+    static unsigned counter; /* shared by the plotters of all threads */
     for (int attempt = 0; attempt < 100; attempt++) {
         unsigned r = (unsigned)getpid() * 2654435761u ^ (unsigned)time(NULL) ^
-                     (++counter * 40503u);
+                     (__atomic_add_fetch(&counter, 1, __ATOMIC_RELAXED) * 40503u);
         snprintf(tg->tmp, sizeof tg->tmp, "%.*s.%.180s.sjtmp%06x", dirlen, path, base,
                  r & 0xffffff);
         int fd = open(tg->tmp, O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
@@ -1067,6 +1070,7 @@ static int draw(SjPlotter *p, const SjPlotSeries *s, int ns, const SjPlotSpec *s
     if (is_file_term(tg.term)) {
         rc = make_tmp_output(sp->path, &tg, err);
         if (rc < 0) return rc;
+        snprintf(p->tmp_out, sizeof p->tmp_out, "%s", tg.tmp);
     }
     rc = build(&B, err);
     if (rc == SJ_OK && is_file_term(tg.term)) plot_buf_puts(&p->cmds, "set output\n");
@@ -1083,6 +1087,7 @@ static int draw(SjPlotter *p, const SjPlotSeries *s, int ns, const SjPlotSpec *s
                         strerror(errno));
         if (rc < 0) unlink(tg.tmp);
         else p->path = strdup(sp->path);
+        p->tmp_out[0] = '\0';
     }
     if (rc < 0) {
         free_result(p);
