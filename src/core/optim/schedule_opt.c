@@ -226,7 +226,14 @@ static int eval_flight(void *ud, int thread, const double *x, double *phi, doubl
         if (rc != 0) return rc;
     }
     if (o->objective == SJ_SOBJ_RANGE) *phi = k->unit / fmax(s->range, 1000);
-    else if (o->objective == SJ_SOBJ_FUEL) *phi = s->fuel_used / k->sc->vehicle.fuel;
+    else if (o->objective == SJ_SOBJ_FUEL) {
+        /* the fuel the schedule asks for: what it burnt, plus its burn time
+         * left unserved (after the fuel ran out) at the mean flow, so the
+         * schedules that run dry are not all equal */
+        double unserved = fmax(0, sj_schedule_on_time(&w->sc.schedule) - s->burn_time);
+        double flow = s->burn_time > 0 ? s->fuel_used / s->burn_time : 0;
+        *phi = (s->fuel_used + flow * unserved) / k->sc->vehicle.fuel;
+    }
     if (!landed) *phi += 10;
     return 0;
 }

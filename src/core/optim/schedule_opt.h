@@ -8,7 +8,11 @@
  *   range  (default) maximise the range for the fuel on board:
  *          Phi = L_unit / L, L_unit = 1000 km, so Phi ~ 0.2 at 5000 km;
  *   fuel   minimise the fuel burnt, Phi = fuel_used / fuel, subject to
- *          range >= required_range (added as a constraint);
+ *          range >= required_range (added as a constraint); a schedule
+ *          asking for more burn time than the fuel allows also counts its
+ *          unserved burn time at its mean fuel flow (otherwise every
+ *          schedule that runs dry has Phi = 1 and the search sees a flat
+ *          plateau);
  *   user   a caller's function of the flight (e.g. a Lua function), to
  *          minimise; keep it positive and of order one, like the paper's
  *          1/L, since the composite multiplies it by (1 + penalties).
