@@ -74,6 +74,31 @@ function P.crossing(xs, ys, level)
   end
 end
 
+--- Reads a CSV written by P.csv: a list of rows (numbers converted).
+function P.read_csv(path)
+  local f = io.open(path)
+  if not f then return nil end
+  local header, rows = nil, {}
+  for line in f:lines() do
+    local cells = {}
+    for c in (line .. ","):gmatch("([^,]*),") do cells[#cells + 1] = c end
+    if not header then header = cells else
+      local r = {}
+      for i, h in ipairs(header) do r[h] = tonumber(cells[i]) or cells[i] end
+      rows[#rows + 1] = r
+    end
+  end
+  f:close()
+  return rows
+end
+
+--- Runs another figure's script (same folder) with the same arguments.
+function P.run(name, ...)
+  local dir = arg and arg[0] and arg[0]:match("^(.*)/") or "scripts/paper"
+  local chunk = assert(loadfile(dir .. "/" .. name .. ".lua"))
+  return chunk(...)
+end
+
 P.K = { 1.5, 2.5, 3.5 }
 P.sj = sj
 return P
