@@ -723,6 +723,29 @@ static double tic_step(double range, double count)
     return step * mag;
 }
 
+/* The widest y tic label of panel k in characters, as "%g" prints the
+ * multiples of the tic step that emit_panel will choose. */
+static int ytic_chars(const Build *B, int k)
+{
+    double xlo, xhi, ylo, yhi;
+    data_range(B, k, &xlo, &xhi, &ylo, &yhi);
+    if (isnan(ylo)) return 3;
+    double range = yhi - ylo;
+    if (!(range > 0)) range = fabs(yhi) > 0 ? fabs(yhi) * 0.02 : 1; /* gnuplot widens it */
+    double step = tic_step(range * 1.2, B->ph / 3.0);
+    if (!(step > 0)) return 3;
+    double lo = floor(ylo / step) * step, hi = ceil((yhi + 0.2 * range) / step) * step;
+    int w = 1;
+    char buf[64];
+    for (int i = 0; i < 200 && lo + i * step <= hi + 0.5 * step; i++) {
+        double v = lo + i * step;
+        if (fabs(v) < 1e-9 * step) v = 0;
+        int n = snprintf(buf, sizeof buf, "%g", v);
+        if (n > w) w = n;
+    }
+    return w;
+}
+
 /* Emits one panel: data files, axes, reference lines, the plot command.
  * full_key: the legend lists the series and the engine shading (first
  * panel); otherwise only this panel's reference lines. */
@@ -962,7 +985,7 @@ static int build(Build *B, SjErr *err)
             }
             plot_buf_puts(b, " noenhanced\n");
         }
-        if (!text) plot_buf_puts(b, "set lmargin 12\nset rmargin 4\n");
+        if (!text) plot_buf_puts(b, "set rmargin 4\n"); /* room for the last x tic label */
         /* the plot area in character cells, roughly */
         if (text) {
             B->pw = tg->w - 14;
@@ -1001,7 +1024,7 @@ static int build(Build *B, SjErr *err)
     /* gnuplot packs a horizontal legend into as many columns as fit; keep
      * room for two rows when there are more than two entries. */
     int key_rows = entries == 0 ? 0 : entries <= 2 ? 1 : 2;
-    double lm = (text ? 10 : 12.5) * chx, rm = 1.0 - (text ? 3 : 4) * chx;
+    double rm = 1.0 - (text ? 3 : 4) * chx;
     double bm = (text ? 3 : 3.6) * chy;
     double tm = 1.0 - (has_title ? (text ? 2 : 2.4) : (text ? 1 : 0.8)) * chy;
     if (!text && key_rows) {
@@ -1010,9 +1033,18 @@ static int build(Build *B, SjErr *err)
         tm -= (0.5 + 1.1 * key_rows) * chy;
     }
     double vs = shared ? (text ? 1.4 : 1.5) * chy : (text ? 2 : 3.8) * chy;
-    double hs = (text ? 12 : 15) * chx;
-    B->pw = ((rm - lm) - (cols - 1) * hs) / cols / chx;
     B->ph = ((tm - bm) - (rows - 1) * vs) / rows / chy;
+    /* The left margin holds the widest tic labels and the y label; gnuplot
+     * places the label from its own (generous) estimate of their width, so
+     * too small a margin pushes the label off the page. */
+    int tw = 3;
+    for (int k = 0; k < n; k++) {
+        int w = ytic_chars(B, k);
+        if (w > tw) tw = w;
+    }
+    double lm = text ? (tw + 3 > 10 ? tw + 3 : 10) * chx : (tw * 1.4 + 8.5) * chx;
+    double hs = text ? (tw + 5 > 12 ? tw + 5 : 12) * chx : (tw * 1.4 + 11) * chx;
+    B->pw = ((rm - lm) - (cols - 1) * hs) / cols / chx;
     plot_buf_printf(b, "set multiplot layout %d,%d rowsfirst margins %.4f,%.4f,%.4f,%.4f "
                        "spacing %.4f,%.4f",
                     rows, cols, lm, rm, bm, tm, hs, vs);
