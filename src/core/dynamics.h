@@ -42,7 +42,9 @@ void sj_dyn_forces(const SjDynamics *d, const double *y, SjForces *f);
 int sj_dyn_rhs(double t, const double *y, double *dydt, void *ud);
 
 /* Cruise at fixed (H, V): forces at mass y[SJ_Y_M]; the throttle is the
- * one that makes thrust equal drag (f->tau, may exceed 1). */
+ * one that makes thrust equal drag (f->tau, may exceed 1). Where the Isp is
+ * zero (the cutoff policy outside the table) G and tau are infinite: the
+ * flight driver then flies no cruise. */
 void sj_cruise_forces(const SjDynamics *d, const double *y, SjForces *f);
 int sj_cruise_rhs(double t, const double *y, double *dydt, void *ud);
 

@@ -335,6 +335,16 @@ static void start_basic(Flight *F, double t, double *y)
         sj_cruise_forces(&F->dyn, y, &f);
         s->tau_max = f.tau;
         if (f.tau > 1) add_event(F, SJ_EV_THRUST_SHORT, t, y);
+        if (!isfinite(f.G)) {
+            /* no Isp here (cutoff outside the table): no cruise at all */
+            F->cruise = 0;
+            F->ode.f = sj_dyn_rhs;
+            F->engine_on = 0;
+            s->burns = 0;
+            set_engine(F, SJ_ENG_OFF, t, y);
+            add_event(F, SJ_EV_ENGINE_OFF, t, y);
+            start_descent(F, t, y);
+        }
         return;
     }
     /* skip: engine state from the schedule at the segment's start */

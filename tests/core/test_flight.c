@@ -174,6 +174,12 @@ static void envelope(void)
     tap_ok(tr.sum.envelope_exits == 1 && tr.sum.envelope_time > 0 && tr.sum.envelope_M_max > 6,
            "cruise at M %.2f is reported outside the table for %.0f s", tr.sum.envelope_M_max,
            tr.sum.envelope_time);
+    /* with the cutoff policy there is no thrust out there: no cruise, only the descent */
+    sc.engine.envelope = SJ_ENV_CUTOFF;
+    int rc = run(&sc);
+    tap_ok(rc == 0 && tr.sum.range_basic == 0 && tr.sum.range_descent > 0 && tr.sum.fuel_used == 0 &&
+               isinf(tr.sum.tau_max) && tr.sum.end_reason == SJ_END_GROUND,
+           "cruise beyond the table with cutoff: no cruise, a %.0f km descent", tr.sum.range_descent / 1e3);
 }
 
 int main(void)
