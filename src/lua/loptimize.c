@@ -76,7 +76,8 @@ typedef struct LOpt {
     int errored;
     char errmsg[512];
     volatile int *host_cancel; /* the host's Ctrl-C flag (may be NULL) */
-    volatile int stop_flag;    /* the run's cancel flag: Ctrl-C or a callback error */
+    volatile int stop_flag;    /* the run's cancel flag: Ctrl-C or a callback error; written
+                                  only by progress_fn, between batches */
     SjSchedObjective objective;
     double unit;
     int dim;
@@ -349,7 +350,8 @@ static void set_error(LOpt *lo, const char *what, const char *msg)
         snprintf(lo->errmsg, sizeof lo->errmsg, "%s: %s", what, msg ? msg : "(error object)");
         lo->errored = 1;
     }
-    lo->stop_flag = 1;
+    /* the run stops at the next progress call, on the owning thread:
+     * workers never write the flag they poll */
 }
 
 /* calls the function `ref` with (summary, schedule) on thread co; returns
@@ -401,7 +403,10 @@ static int progress_fn(void *ud, const SjOptProgress *p)
 {
     LOpt *lo = ud;
     if (lo->host_cancel && *lo->host_cancel) lo->stop_flag = 1;
-    if (lo->errored) return 1;
+    if (lo->errored) {
+        lo->stop_flag = 1;
+        return 1;
+    }
     if (lo->progress_ref == LUA_NOREF) return 0;
     lua_State *L = lo->L;
     pthread_mutex_lock(&lo->mu);

@@ -7,3 +7,7 @@ foreach t : optim_tests
       include_directories : test_inc, dependencies : [core_dep]),
     suite : ['skipjet', 'optim'], protocol : 'tap', timeout : 300, workdir : src_root)
 endforeach
+
+# sj.optimize through the real program
+test('optim_lua', skipjet_exe, args : ['run', src_root / 'tests/optim/test_optimize.lua'],
+  suite : ['skipjet', 'optim'], protocol : 'tap', timeout : 300, workdir : src_root)

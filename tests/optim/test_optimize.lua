@@ -1,0 +1,102 @@
+-- sj.optimize through the real `skipjet run`: result fields, the best
+-- scenario re-flown, reproducibility across thread counts, constraints,
+-- bounds, progress stopping a run, function objectives, bad options.
+package.path = (arg[0]:match("^(.*)/") or ".") .. "/../lua/?.lua;" .. package.path
+local T = require "tap"
+local sj = require "skipjet"
+
+local sc = sj.preset("fig7")
+
+-- a short run and its result
+local r = sj.optimize(sc, { evals = 160, seed = 5, threads = 2 })
+T.ok(r.evals == 160 and r.method == "adaptive" and r.seed == 5 and r.threads == 2 and r.stop == "evals",
+  "result: evals, method, seed, threads, stop")
+T.ok(r.param == "paper" and r.burns == 15 and r.dim == 29 and #r.x == 29 and r.x_names[29] == "T_k",
+  "paper parameterisation, 15 burns, 29 parameters named")
+T.ok(r.summary.range >= r.initial_range, ("starts from the preset's schedule: %.1f km >= %.1f km"):format(
+  r.summary.range / 1e3, r.initial_range / 1e3))
+T.ok(r.flight_ok and r.feasible and #r.constraints == 0, "the flight lands; no constraints")
+T.ok(#r.history >= 1 and r.history[1].eval == 1 and r.history[#r.history].range == r.summary.range,
+  "history of improvements ends at the result's range")
+local sched = r.best_scenario.schedule
+T.ok(#sched >= 1 and sched[1][1] == 0 and sched[1][2] > 0, "best_scenario has the schedule as {on, off} pairs")
+local again = sj.simulate(r.best_scenario)
+T.ok(again.summary.range == r.summary.range, "sj.simulate(best_scenario) flies the same range")
+T.ok(r.trajectory:column("H") ~= nil and r.trajectory.summary.range == r.summary.range,
+  "r.trajectory is a trajectory object")
+
+-- same seed, 1 thread: the same result
+local r1 = sj.optimize(sc, { evals = 160, seed = 5, threads = 1 })
+local same = r1.value == r.value
+for i = 1, #r.x do same = same and r1.x[i] == r.x[i] end
+T.ok(same, "threads = 1 and 2 give identical x and value")
+
+-- parameterisations and bounds
+local d = sj.optimize(sc, { evals = 40, param = "direct", bounds = { dur = { 10, 120 } } })
+T.ok(d.param == "direct" and d.dim == 30 and d.x_names[2] == "dur[1]", "direct: 30 parameters")
+local okb = true
+for i = 2, 30, 2 do okb = okb and d.x[i] >= 10 and d.x[i] <= 120 end
+T.ok(okb, "bounds by group keep every dur[i] in [10, 120]")
+local u = sj.optimize(sc, { evals = 40, param = "duty", burns = 8 })
+T.ok(u.burns == 8 and u.dim == 15 and u.summary.burns <= 8, "duty with 8 burns: 15 parameters")
+
+-- constraints: named, with values of the final flight
+local c = sj.optimize(sc, { evals = 120, constraints = { H_max = 60000, H_min = { min = 15000, eps = 50 },
+  envelope = false, { fn = function(s) return s.theta_max_basic - 30 end, eps = 0.5 } } })
+T.ok(#c.constraints == 3 and c.constraints[1].name == "H_max <= 60000" and c.constraints[2].name == "H_min >= 15000"
+  and c.constraints[3].name == "constraints[1]", "constraints sorted by name, then functions")
+local h = c.constraints[1]
+T.ok(h.quantity == "H_max" and h.kind == "max" and h.actual == c.summary.H_max and h.value == h.actual - 60000
+  and h.eps == 60 and h.holds == (h.value <= h.eps), "a constraint reports quantity, actual, value, eps, holds")
+T.ok(c.constraints[2].eps == 50 and c.constraints[3].holds, "given eps kept; the function constraint holds")
+local th = sj.optimize(sc, { evals = 40, constraints = { theta_max_basic = 30, theta_min_basic = -30 } })
+T.ok(th.constraints[1].name == "theta_max_basic <= 30" and th.constraints[2].name == "theta_min_basic >= -30"
+  and math.abs(th.constraints[1].actual - th.summary.theta_max_basic) < 1e-9, "theta bounds in degrees")
+
+-- objectives
+local f = sj.optimize(sc, { evals = 120, seed = 3, objective = "fuel", range = 5000e3 })
+T.ok(f.constraints[1].quantity == "range" and f.constraints[1].holds and f.summary.fuel_used < 360,
+  ("fuel objective: %.1f kg for %.0f km"):format(f.summary.fuel_used, f.summary.range / 1e3))
+local g = sj.optimize(sc, { evals = 64, seed = 2, objective = function(s, schedule)
+  assert(type(schedule) == "table" and #schedule >= 1)
+  return 1e6 / s.range
+end })
+local g0 = sj.optimize(sc, { evals = 64, seed = 2 })
+T.ok(g.value == g0.value and g.summary.range == g0.summary.range, "a function objective equal to the default gives the same run")
+
+-- progress: called, can stop the run, keeps the best so far
+local calls, last = 0, nil
+local p = sj.optimize(sc, { evals = 100000, progress_every = 20, progress = function(q)
+  calls = calls + 1
+  last = q
+  return q.evals < 60
+end })
+T.ok(p.stop == "progress" and last.evals == 60 and calls == 3 and p.evals < 70,
+  "progress returning false at 60 evaluations stops the run")
+T.ok(p.summary.range == last.range and type(last.x) == "table" and #last.x == 29, "the best so far is returned")
+
+-- target
+local t = sj.optimize(sc, { evals = 100000, target = 5800e3 })
+T.ok(t.stop == "target" and t.summary.range >= 5800e3 and t.evals < 100000, "target range stops the run")
+
+-- errors name the option and the value
+T.raises(function() sj.optimize(sc, { burns = 0 }) end, "opts.burns: must be in 1..256 (got 0)", "0 burns")
+T.raises(function() sj.optimize(sc, { method = "simplex" }) end, "unknown method 'simplex'", "unknown method")
+T.raises(function() sj.optimize(sc, { evals = -5 }) end, "opts.evals: must be >= 1 (got -5)", "negative budget")
+T.raises(function() sj.optimize(sc, { bounds = { T_k = { 5000, 1000 } } }) end, "lower 5000 > upper 1000",
+  "bounds upside down")
+T.raises(function() sj.optimize(sc, { evls = 10 }) end, "opts.evls: unknown option", "unknown option")
+T.raises(function() sj.optimize(sc, { param = "spline" }) end, "unknown parameterisation 'spline'", "unknown param")
+T.raises(function() sj.optimize(sc, { constraints = { H_mim = 1 } }) end, "opts.constraints.H_mim: unknown quantity",
+  "unknown constraint quantity")
+T.raises(function() sj.optimize(sc, { objective = "speed" }) end, "opts.objective", "unknown objective")
+T.raises(function() sj.optimize(sc, { objective = "fuel" }) end, "opts.range", "fuel without a range")
+T.raises(function() sj.optimize(sc:with { mode = "cruise" }) end, "scenario.mode", "cruise scenario")
+T.raises(function() sj.optimize(sc, { evals = 30, objective = function() error("boom") end }) end, "boom",
+  "an error in the objective is raised after the run")
+T.raises(function() sj.optimize(sc, { evals = 30, objective = function() return "x" end }) end,
+  "must return a number", "an objective must return a number")
+T.raises(function() sj.optimize(sc, { evals = 100, progress_every = 10, progress = function() error("pboom") end }) end,
+  "pboom", "an error in progress is raised")
+
+T.done()
