@@ -1121,6 +1121,15 @@ static int draw(SjPlotter *p, const SjPlotSeries *s, int ns, const SjPlotSpec *s
         else p->path = strdup(sp->path);
         p->tmp_out[0] = '\0';
     }
+    /* gnuplot has read the data once it answered, so the files go now
+     * (nothing is left behind if the program is killed later), except for
+     * a window, which reads them again when the user zooms.
+     * SKIPJET_PLOT_KEEP=1 keeps them, to rerun sj_plotter_last_commands. */
+    if (tg.term != SJ_PLOT_WINDOW && !getenv("SKIPJET_PLOT_KEEP")) {
+        pthread_mutex_lock(&reg_lock);
+        rm_tmpdir(p);
+        pthread_mutex_unlock(&reg_lock);
+    }
     if (rc < 0) {
         free_result(p);
         return rc;

@@ -138,7 +138,8 @@ typedef struct SjPlotter SjPlotter;
 
 /* A plotter owns one gnuplot process (started on first use, restarted on the
  * next call when it died) and a private temporary folder for data files,
- * removed by sj_plotter_free and at exit. The executable is $SKIPJET_GNUPLOT
+ * removed as soon as gnuplot has read them (a window's at the next plot, by
+ * sj_plotter_free or at exit; SKIPJET_PLOT_KEEP=1 keeps them for debugging). The executable is $SKIPJET_GNUPLOT
  * if set, else "gnuplot" on PATH. NULL when out of memory. Not thread-safe:
  * use one plotter per thread. Ignores SIGPIPE for the process if it had the
  * default action (so a dead gnuplot is an EPIPE, not a crash). */

@@ -189,7 +189,12 @@ static void test_tmpfiles(TestTraj *tr)
     int rc = text_plot(p, tr, &e);
     char dd[1024];
     data_dir(p, dd, sizeof dd);
-    tap_ok(rc == SJ_OK && dd[0] && dir_count(dd) > 0, "data files in a private folder");
+    tap_ok(rc == SJ_OK && dd[0] && !file_exists(dd),
+           "the data files are gone once gnuplot has read them");
+    setenv("SKIPJET_PLOT_KEEP", "1", 1);
+    rc = text_plot(p, tr, &e);
+    data_dir(p, dd, sizeof dd);
+    tap_ok(rc == SJ_OK && dd[0] && dir_count(dd) > 0, "SKIPJET_PLOT_KEEP=1 keeps them");
     sj_plotter_free(p);
     tap_ok(dd[0] && !file_exists(dd), "sj_plotter_free removes the folder");
 
@@ -204,7 +209,7 @@ static void test_tmpfiles(TestTraj *tr)
         if (text_plot(q, tr, &e2) == SJ_OK) {
             char d2[1024];
             data_dir(q, d2, sizeof d2);
-            if (write(fds[1], d2, strlen(d2)) < 0) _exit(2);
+            if (!file_exists(d2) || write(fds[1], d2, strlen(d2)) < 0) _exit(2);
         }
         exit(0); /* runs the atexit cleanup */
     }
@@ -217,6 +222,7 @@ static void test_tmpfiles(TestTraj *tr)
     if (n > 0) d2[n] = '\0';
     tap_ok(n > 0 && WIFEXITED(st) && WEXITSTATUS(st) == 0 && !file_exists(d2),
            "exit removes the folder of a plotter never freed");
+    unsetenv("SKIPJET_PLOT_KEEP");
 }
 
 static void test_silent(TestTraj *tr)

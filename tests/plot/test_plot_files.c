@@ -53,7 +53,9 @@ int main(void)
     SjPlotRef ref = {"H", 22000, "constraint H = 22 km"};
     SjPlotSpec sp = {.path = path, .npanels = 1, .panels = lh, .title = "skip trajectory",
                      .refs = &ref, .nrefs = 1};
+    setenv("SKIPJET_PLOT_KEEP", "1", 1); /* keep the data files to measure them */
     int rc = sj_plot(p, &tr.s, 1, &sp, &r, &e);
+    unsetenv("SKIPJET_PLOT_KEEP");
     int png = png_ok(path, 1200, 800, &gw, &gh);
     tap_ok(rc == SJ_OK && png && r.term == SJ_PLOT_PNG,
            "PNG by extension, default 1200x800 (got %ux%u)%s%s", gw, gh, rc ? ": " : "",

@@ -124,7 +124,9 @@ int main(void)
         const char *pan[] = {"L:H"};
         SjPlotSpec sp = {.term = SJ_PLOT_TEXT, .width = 100, .height = 30, .npanels = 1,
                          .panels = pan};
+        setenv("SKIPJET_PLOT_KEEP", "1", 1); /* keep the data files to measure them */
         int rc = sj_plot(p, &big.s, 1, &sp, &r, &e);
+        unsetenv("SKIPJET_PLOT_KEEP");
         /* the data file of series 0, panel 0 holds (x, y) pairs of doubles */
         const char *cmds = sj_plotter_last_commands(p);
         const char *q = strstr(cmds, "d0_0.bin");
