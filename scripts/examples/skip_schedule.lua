@@ -1,7 +1,10 @@
 -- A skip flight with a hand-written engine schedule: the Fig. 7 vehicle
 -- with 12 burns of 100 s every 300 s; the summary and the engine events.
+-- usage: skipjet run scripts/examples/skip_schedule.lua [OUTDIR]   (writes skip_schedule.png; default ./out)
 local sj = require "skipjet"
 local report = require "skipjet.report"
+local out = arg and arg[1] or "out"
+os.execute(("mkdir -p '%s'"):format(out))
 
 local schedule = {}
 for i = 0, 11 do schedule[#schedule + 1] = { 300 * i, 300 * i + 100 } end
@@ -14,3 +17,5 @@ for _, e in ipairs(tr.events) do
     print(("%8.1f  %-12s %7.2f  %7.1f  %6.1f"):format(e.t, e.kind, e.H / 1e3, e.V, e.m))
   end
 end
+print("wrote " .. sj.plot(tr, { panels = { "t:H", "t:V", "t:theta" }, png = out .. "/skip_schedule.png",
+                               title = "Skip flight with 12 burns of 100 s every 300 s" }))
