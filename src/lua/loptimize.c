@@ -40,7 +40,7 @@
  *   progress_every
  *
  * Result: best_scenario, trajectory, summary, value, x, history ({eval, value,
- * objective[, range]} at each improvement), constraints ({name, quantity, value,
+ * objective, wall_s[, range]} at each improvement), constraints ({name, quantity, value,
  * actual, bound, eps, holds, k}), feasible, flight_ok, evals, failed_evals,
  * wall_s, method, seed, threads, param, stop, restarts, initial_range, dim.
  *
@@ -499,6 +499,7 @@ static void push_result(lua_State *L, int sc_idx, SjSchedResult *r, const SjSche
         lua_setfield(L, -2, "eval");
         setnum(L, "value", op->history[i].value);
         setnum(L, "objective", op->history[i].objective);
+        setnum(L, "wall_s", op->history[i].wall_s);
         if (o->objective == SJ_SOBJ_RANGE && op->history[i].objective < 10)
             setnum(L, "range", lo->unit / op->history[i].objective);
         lua_rawseti(L, -2, (lua_Integer)i + 1);

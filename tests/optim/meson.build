@@ -11,3 +11,6 @@ endforeach
 # sj.optimize through the real program
 test('optim_lua', skipjet_exe, args : ['run', src_root / 'tests/optim/test_optimize.lua'],
   suite : ['skipjet', 'optim'], protocol : 'tap', timeout : 300, workdir : src_root)
+
+# benchmark (not a test): scripts/bench-optim runs it from build-release
+bench_optim = executable('bench_optim', 'bench_optim.c', dependencies : [core_dep])

@@ -115,7 +115,8 @@ static void history_add(SjOptRun *r)
         r->hist = h;
         r->caphist = cap;
     }
-    r->hist[r->nhist++] = (SjOptHistory){r->evals, r->best.val, r->best.obj};
+    r->hist[r->nhist++] =
+        (SjOptHistory){r->evals, r->best.val, r->best.obj, sj_optrun_now() - r->t_start};
 }
 
 static void call_progress(SjOptRun *r)

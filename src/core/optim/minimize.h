@@ -98,6 +98,7 @@ typedef struct SjOptHistory {
     long eval;        /* evaluation count at which the best improved */
     double value;     /* best composite value then */
     double objective; /* its objective */
+    double wall_s;    /* wall time since the start of the run */
 } SjOptHistory;
 
 /* Owned by the caller; release with sj_opt_result_free. */
