@@ -1,0 +1,368 @@
+/* Simulation and plot workers of the TUI (see tui_work.h). */
+#define _POSIX_C_SOURCE 200809L
+#include "tui_work.h"
+
+#include <errno.h>
+#include <pthread.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+#include <unistd.h>
+
+#include "sj_plot.h"
+
+const char *const tui_view_names[TUI_NVIEWS] = {"H-L", "V-t", "theta-t", "m-t", "Q-t", "Fig. 8"};
+const char *const tui_view_files[TUI_NVIEWS] = {"HL", "Vt", "thetat", "mt", "Qt", "fig8"};
+
+static double now_ms(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return ts.tv_sec * 1e3 + ts.tv_nsec / 1e6;
+}
+
+TuiRun *tui_run_ref(TuiRun *r)
+{
+    if (r) atomic_fetch_add(&r->refs, 1);
+    return r;
+}
+
+void tui_run_unref(TuiRun *r)
+{
+    if (r && atomic_fetch_sub(&r->refs, 1) == 1) {
+        sj_traj_free(&r->tr);
+        free(r);
+    }
+}
+
+TuiRun *tui_run_simulate(const SjScenario *sc, volatile int *cancel)
+{
+    TuiRun *r = calloc(1, sizeof *r);
+    if (!r) return NULL;
+    atomic_init(&r->refs, 1);
+    r->sc = *sc;
+    sj_traj_init(&r->tr);
+    SjErr err = {0};
+    double t0 = now_ms();
+    r->rc = sj_simulate(&r->sc, cancel, &r->tr, &err);
+    r->ms = now_ms() - t0;
+    if (r->rc < 0) snprintf(r->err, sizeof r->err, "%s", err.msg);
+    snprintf(r->label, sizeof r->label, "%s", sc->name[0] ? sc->name : "scenario");
+    /* the driver's work space is only needed while running */
+    return r;
+}
+
+static int wake_fd = -1;
+
+static void wake(void)
+{
+    if (wake_fd >= 0) {
+        char c = 'w';
+        ssize_t n = write(wake_fd, &c, 1);
+        (void)n;
+    }
+}
+
+/* {==== simulation worker ====} */
+
+static struct {
+    pthread_t th;
+    pthread_mutex_t mu;
+    pthread_cond_t cv;
+    int started, quit;
+    int has_req;
+    SjScenario req;
+    unsigned long req_gen;
+    volatile int cancel;
+    int running;
+    TuiRun *done;
+} S = {.mu = PTHREAD_MUTEX_INITIALIZER, .cv = PTHREAD_COND_INITIALIZER};
+
+static void *sim_main(void *arg)
+{
+    (void)arg;
+    SjScenario *sc = malloc(sizeof *sc);
+    if (!sc) return NULL;
+    pthread_mutex_lock(&S.mu);
+    for (;;) {
+        while (!S.quit && !S.has_req) pthread_cond_wait(&S.cv, &S.mu);
+        if (S.quit) break;
+        *sc = S.req;
+        unsigned long gen = S.req_gen;
+        S.has_req = 0;
+        S.cancel = 0;
+        S.running = 1;
+        pthread_mutex_unlock(&S.mu);
+        TuiRun *r = tui_run_simulate(sc, &S.cancel);
+        pthread_mutex_lock(&S.mu);
+        S.running = 0;
+        if (!r) continue;
+        r->gen = gen;
+        if (S.has_req || S.quit) { /* superseded */
+            tui_run_unref(r);
+            continue;
+        }
+        if (S.done) tui_run_unref(S.done);
+        S.done = r;
+        wake();
+    }
+    pthread_mutex_unlock(&S.mu);
+    free(sc);
+    return NULL;
+}
+
+void tui_sim_request(const SjScenario *sc, unsigned long gen)
+{
+    pthread_mutex_lock(&S.mu);
+    S.req = *sc;
+    S.req_gen = gen;
+    S.has_req = 1;
+    S.cancel = 1; /* a newer change supersedes the running one */
+    pthread_cond_signal(&S.cv);
+    pthread_mutex_unlock(&S.mu);
+}
+
+TuiRun *tui_sim_take(void)
+{
+    pthread_mutex_lock(&S.mu);
+    TuiRun *r = S.done;
+    S.done = NULL;
+    pthread_mutex_unlock(&S.mu);
+    return r;
+}
+
+int tui_sim_busy(void)
+{
+    pthread_mutex_lock(&S.mu);
+    int b = S.running || S.has_req;
+    pthread_mutex_unlock(&S.mu);
+    return b;
+}
+
+/* {==== plot worker ====} */
+
+static struct {
+    pthread_t th;
+    pthread_mutex_t mu;
+    pthread_cond_t cv;
+    int started, quit, running;
+    int has_text, has_png;
+    TuiPlotReq text, png;
+    char png_path[1024];
+    unsigned long gen;
+    TuiPlotOut *out_text, *out_png;
+} P = {.mu = PTHREAD_MUTEX_INITIALIZER, .cv = PTHREAD_COND_INITIALIZER};
+
+void tui_plot_out_free(TuiPlotOut *o)
+{
+    if (!o) return;
+    for (int i = 0; i < o->nlines; i++) free(o->lines[i]);
+    free(o->lines);
+    free(o);
+}
+
+static void req_release(TuiPlotReq *rq)
+{
+    tui_run_unref(rq->run);
+    tui_run_unref(rq->pin);
+    rq->run = rq->pin = NULL;
+}
+
+static void fill_cols(SjPlotColumn *c, const TuiRun *r, int bars)
+{
+    int k = 0;
+    for (int i = 0; i < SJ_NCOLS; i++) {
+        if (i == SJ_COL_ENGINE && !bars) continue;
+        c[k].name = sj_columns[i].name;
+        c[k].v = r->tr.col[i];
+        c[k].scale = 0;
+        c[k].label = NULL;
+        k++;
+    }
+}
+
+static TuiPlotOut *do_plot(SjPlotter *pl, const TuiPlotReq *rq)
+{
+    TuiPlotOut *o = calloc(1, sizeof *o);
+    if (!o) return NULL;
+    o->is_png = rq->png != NULL;
+    o->w = rq->w;
+    o->h = rq->h;
+    static const char *const pan[TUI_NVIEWS][3] = {
+        {"L:H"}, {"t:V"}, {"t:theta"}, {"t:m"}, {"t:Q"}, {"t:H", "t:V", "t:theta"},
+    };
+    SjPlotColumn c[2][SJ_NCOLS];
+    SjPlotSeries s[2];
+    char pinlabel[96];
+    int ns = 0;
+    const TuiRun *runs[2] = {rq->run, rq->pin};
+    for (int i = 0; i < 2; i++) {
+        const TuiRun *r = runs[i];
+        if (!r || r->tr.n < 2) continue;
+        fill_cols(c[ns], r, rq->bars && i == 0);
+        s[ns].label = r->label;
+        if (i == 1) {
+            snprintf(pinlabel, sizeof pinlabel, "pinned %s", r->label);
+            s[ns].label = pinlabel;
+        }
+        s[ns].n = r->tr.n;
+        s[ns].ncols = SJ_NCOLS - (rq->bars && i == 0 ? 0 : 1);
+        s[ns].cols = c[ns];
+        ns++;
+    }
+    if (!ns) {
+        o->rc = SJ_EINVAL;
+        snprintf(o->msg, sizeof o->msg, "no trajectory to plot");
+        return o;
+    }
+    SjPlotSpec sp = {0};
+    sp.npanels = rq->view == TUI_VIEW_FIG8 ? 3 : 1;
+    sp.panels = pan[rq->view];
+    sp.no_engine = !rq->bars;
+    sp.no_key = ns < 2 && !rq->png;
+    char title[160];
+    if (rq->png) {
+        sp.term = SJ_PLOT_PNG;
+        sp.path = rq->png;
+        snprintf(title, sizeof title, "%s: %s", rq->run ? rq->run->label : "skipjet",
+                 tui_view_names[rq->view]);
+        sp.title = title;
+        sp.no_engine = 0;
+    } else {
+        sp.term = SJ_PLOT_TEXT;
+        sp.width = rq->w;
+        sp.height = rq->h;
+        sp.color = SJ_PLOT_MONO;
+    }
+    SjPlotResult res;
+    SjErr err = {0};
+    o->rc = sj_plot(pl, s, ns, &sp, &res, &err);
+    if (o->rc < 0) {
+        snprintf(o->msg, sizeof o->msg, "plot: %s", err.msg);
+        return o;
+    }
+    if (rq->png) {
+        snprintf(o->path, sizeof o->path, "%s", res.path ? res.path : rq->png);
+        return o;
+    }
+    o->lines = calloc((size_t)(res.nlines > 0 ? res.nlines : 1), sizeof *o->lines);
+    if (!o->lines) return o;
+    for (int i = 0; i < res.nlines; i++) {
+        o->lines[i] = strdup(res.lines[i]);
+        if (!o->lines[i]) break;
+        o->nlines = i + 1;
+    }
+    return o;
+}
+
+static void *plot_main(void *arg)
+{
+    (void)arg;
+    SjPlotter *pl = sj_plotter_new();
+    if (pl) sj_plotter_set_timeout(pl, 8000);
+    pthread_mutex_lock(&P.mu);
+    for (;;) {
+        while (!P.quit && !P.has_text && !P.has_png) pthread_cond_wait(&P.cv, &P.mu);
+        if (P.quit) break;
+        TuiPlotReq rq;
+        int png = P.has_png;
+        if (png) rq = P.png, P.has_png = 0;
+        else rq = P.text, P.has_text = 0;
+        unsigned long gen = ++P.gen;
+        P.running = 1;
+        pthread_mutex_unlock(&P.mu);
+        TuiPlotOut *o = NULL;
+        if (pl) o = do_plot(pl, &rq);
+        else if ((o = calloc(1, sizeof *o))) o->rc = SJ_ENOMEM, snprintf(o->msg, sizeof o->msg, "plot: out of memory");
+        req_release(&rq);
+        pthread_mutex_lock(&P.mu);
+        P.running = 0;
+        if (o) {
+            o->gen = gen;
+            TuiPlotOut **slot = o->is_png ? &P.out_png : &P.out_text;
+            tui_plot_out_free(*slot);
+            *slot = o;
+            wake();
+        }
+    }
+    pthread_mutex_unlock(&P.mu);
+    sj_plotter_free(pl);
+    return NULL;
+}
+
+void tui_plot_request(const TuiPlotReq *rq)
+{
+    pthread_mutex_lock(&P.mu);
+    TuiPlotReq *slot = rq->png ? &P.png : &P.text;
+    int *has = rq->png ? &P.has_png : &P.has_text;
+    if (*has) req_release(slot);
+    *slot = *rq;
+    tui_run_ref(slot->run);
+    tui_run_ref(slot->pin);
+    if (rq->png) {
+        snprintf(P.png_path, sizeof P.png_path, "%s", rq->png);
+        slot->png = P.png_path;
+    }
+    *has = 1;
+    pthread_cond_signal(&P.cv);
+    pthread_mutex_unlock(&P.mu);
+}
+
+TuiPlotOut *tui_plot_take(void)
+{
+    pthread_mutex_lock(&P.mu);
+    TuiPlotOut *o = P.out_png;
+    if (o) P.out_png = NULL;
+    else o = P.out_text, P.out_text = NULL;
+    pthread_mutex_unlock(&P.mu);
+    return o;
+}
+
+int tui_plot_busy(void)
+{
+    pthread_mutex_lock(&P.mu);
+    int b = P.running || P.has_text || P.has_png;
+    pthread_mutex_unlock(&P.mu);
+    return b;
+}
+
+/* {==== start / stop ====} */
+
+int tui_work_start(int fd)
+{
+    wake_fd = fd;
+    if (pthread_create(&S.th, NULL, sim_main, NULL)) return -1;
+    S.started = 1;
+    if (pthread_create(&P.th, NULL, plot_main, NULL)) return -1;
+    P.started = 1;
+    return 0;
+}
+
+void tui_work_stop(void)
+{
+    if (S.started) {
+        pthread_mutex_lock(&S.mu);
+        S.quit = 1;
+        S.cancel = 1;
+        pthread_cond_signal(&S.cv);
+        pthread_mutex_unlock(&S.mu);
+        pthread_join(S.th, NULL);
+        S.started = 0;
+        tui_run_unref(S.done);
+        S.done = NULL;
+    }
+    if (P.started) {
+        pthread_mutex_lock(&P.mu);
+        P.quit = 1;
+        pthread_cond_signal(&P.cv);
+        pthread_mutex_unlock(&P.mu);
+        pthread_join(P.th, NULL);
+        P.started = 0;
+        if (P.has_text) req_release(&P.text);
+        if (P.has_png) req_release(&P.png);
+        tui_plot_out_free(P.out_text);
+        tui_plot_out_free(P.out_png);
+        P.out_text = P.out_png = NULL;
+    }
+}

@@ -1,0 +1,68 @@
+/* Background work of the TUI: the simulation worker (one run at a time, a
+ * newer request cancels an older run) and the plot worker (owns the gnuplot
+ * plotter; text plots for the pane and PNG exports). Both wake the UI by
+ * writing a byte to a pipe; results are taken with the *_take calls. */
+#ifndef SJ_TUI_WORK_H
+#define SJ_TUI_WORK_H
+
+#include <stdatomic.h>
+
+#include "flight.h"
+
+/* A finished run, shared read-only between threads by reference count. */
+typedef struct TuiRun {
+    atomic_int refs;
+    unsigned long gen;   /* request number (newer is larger) */
+    SjScenario sc;
+    SjTrajectory tr;
+    int rc;              /* sj_simulate's status */
+    char err[SJ_ERRMSG_MAX];
+    double ms;           /* wall time of the run */
+    char label[80];      /* legend label */
+} TuiRun;
+
+TuiRun *tui_run_ref(TuiRun *r);
+void tui_run_unref(TuiRun *r);
+/* Simulates synchronously (used by the optimiser thread). NULL on ENOMEM. */
+TuiRun *tui_run_simulate(const SjScenario *sc, volatile int *cancel);
+
+/* The views of the plot pane. */
+enum { TUI_VIEW_HL, TUI_VIEW_VT, TUI_VIEW_THT, TUI_VIEW_MT, TUI_VIEW_QT, TUI_VIEW_FIG8, TUI_NVIEWS };
+extern const char *const tui_view_names[TUI_NVIEWS]; /* "H-L", ... */
+extern const char *const tui_view_files[TUI_NVIEWS]; /* "HL", ... for file names */
+
+/* {==== workers ====} */
+
+int tui_work_start(int wake_fd);
+void tui_work_stop(void);
+
+/* Simulation: the newest request wins. */
+void tui_sim_request(const SjScenario *sc, unsigned long gen);
+/* The newest finished run not taken yet (a reference), or NULL. */
+TuiRun *tui_sim_take(void);
+int tui_sim_busy(void);
+
+/* Plot: text for the pane (w x h cells) or a PNG file. */
+typedef struct TuiPlotReq {
+    TuiRun *run, *pin; /* references taken by the request */
+    int view, w, h;
+    int bars;          /* engine-on shading */
+    const char *png;   /* NULL: text */
+} TuiPlotReq;
+void tui_plot_request(const TuiPlotReq *rq);
+
+typedef struct TuiPlotOut {
+    int is_png;
+    int rc;
+    char msg[SJ_ERRMSG_MAX + 64];
+    char path[1024];
+    int w, h, nlines;
+    char **lines;
+    unsigned long gen;
+} TuiPlotOut;
+/* A finished plot (caller frees with tui_plot_out_free), or NULL. */
+TuiPlotOut *tui_plot_take(void);
+void tui_plot_out_free(TuiPlotOut *o);
+int tui_plot_busy(void);
+
+#endif
