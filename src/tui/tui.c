@@ -51,10 +51,13 @@ static void on_sigint(int sig)
 {
     (void)sig;
     int e = errno;
-    if (T.lua_busy) sj_script_interrupt();
-    char c = 'i';
-    ssize_t n = write(wake_pipe[1], &c, 1);
-    (void)n;
+    if (T.lua_busy) {
+        sj_script_interrupt();
+    } else {
+        char c = 'i';
+        ssize_t n = write(wake_pipe[1], &c, 1);
+        (void)n;
+    }
     errno = e;
 }
 
@@ -198,7 +201,8 @@ static void layout(void)
     lay.status = (Box){H - 1, 0, 1, W};
     int ch = 0;
     if (!T.zoom || T.mode == MODE_CONSOLE) {
-        ch = T.con_big ? (H - 2) / 2 : (H / 5 < 4 ? 4 : H / 5);
+        ch = T.con_big ? (H - 2) * 2 / 3 : (H / 5 < 4 ? 4 : H / 5);
+        if (T.mode == MODE_CONSOLE && !T.con_big && ch < 8) ch = 8;
         if (T.mode != MODE_CONSOLE && !T.con_open && !T.con_big) ch = H >= 30 ? ch : 3;
     }
     lay.con = (Box){H - 1 - ch, 0, ch, W};
@@ -337,6 +341,10 @@ static void draw_plot(void)
         return;
     }
     TuiPlotOut *o = T.plot;
+    if (b.h < 6) {
+        putc_clip(b.y + b.h / 2, b.x + 2, b.w - 4, A(C_DIM, A_DIM), "(plot hidden: too few rows)");
+        return;
+    }
     if (!o) {
         putc_clip(b.y + b.h / 2, b.x + 2, b.w - 4, A(C_DIM, A_DIM), T.run ? "plotting..." : "simulating...");
         return;
@@ -619,7 +627,7 @@ static void request_plot(void)
     layout();
     if (lay.small || !T.run) return;
     if (T.view == TUI_VIEW_FIG8 && lay.plot.h < 21) return;
-    if (lay.plot.w < 20 || lay.plot.h < 5) return;
+    if (lay.plot.w < 20 || lay.plot.h < 6) return;
     TuiPlotReq rq = {T.run, T.pin, T.view, lay.plot.w, lay.plot.h, T.bars, NULL};
     tui_plot_request(&rq);
     T.plot_w = lay.plot.w;
@@ -985,9 +993,14 @@ static void key(int fn, wint_t wc)
             snprintf(text, sizeof text, "%s", T.line.buf);
             tui_history_add(&T.hist, text);
             tui_line_set(&T.line, "");
-            T.msg[0] = 0;
+            tui_console_flush(&T, CL_OUT);
+            char echo[TUI_LINE_MAX + 4];
+            snprintf(echo, sizeof echo, "> %s\n", text);
+            tui_console_append(&T, echo, strlen(echo), CL_IN);
+            tui_msg(&T, 0, "running... (Ctrl-C stops)");
             draw();
             tui_console_eval(&T, text);
+            if (!strcmp(T.msg, "running... (Ctrl-C stops)")) T.msg[0] = 0;
         } else if (a == ACT_LE_CANCEL) {
             close_console();
         } else if (a == ACT_LE_PREV || a == ACT_LE_NEXT) {

@@ -536,9 +536,6 @@ void tui_console_eval(Tui *t, const char *line)
     lua_State *L = t->L;
     int top = lua_gettop(L);
     tui_console_flush(t, CL_OUT);
-    char echo[TUI_LINE_MAX + 4];
-    snprintf(echo, sizeof echo, "> %s", line);
-    con_lines(t, echo, CL_IN);
     while (*line == ' ') line++;
     if (!*line) return;
     if (!strcmp(line, ":clear")) {

@@ -1,0 +1,185 @@
+#!/usr/bin/env bash
+# TUI tests: drive the real skipjet program in tmux (a private server per
+# test, fixed size, LANG=C.UTF-8), send keys, poll capture-pane as a user
+# would look at the screen. TAP output. Skips (77) without tmux.
+# Usage: tui_test.sh SKIPJET_EXE
+set -u
+EXE=${1:?usage: tui_test.sh SKIPJET_EXE}
+case $EXE in /*) ;; *) EXE=$PWD/$EXE ;; esac
+command -v tmux >/dev/null 2>&1 || { echo "1..0 # SKIP tmux is not installed"; exit 77; }
+
+export LANG=C.UTF-8 LC_ALL=C.UTF-8
+unset NO_COLOR
+WORK=$(mktemp -d "${TMPDIR:-/tmp}/skipjet-tui-test.XXXXXX")
+export HOME=$WORK/home XDG_STATE_HOME=$WORK/state
+mkdir -p "$HOME"
+cd "$WORK" || exit 1
+SOCKS=()
+cleanup() {
+    for s in "${SOCKS[@]}"; do tmux -L "$s" kill-server >/dev/null 2>&1; done
+    rm -rf "$WORK"
+}
+trap cleanup EXIT
+
+N=0 FAILED=0
+ok() { N=$((N + 1)); echo "ok $N - $1"; }
+not_ok() {
+    N=$((N + 1)); FAILED=$((FAILED + 1)); echo "not ok $N - $1"
+    if [ -n "${S:-}" ]; then tmux -L "$S" capture-pane -p -t "$S" 2>/dev/null | sed 's/^/# /'; fi
+}
+check() { if "$@"; then ok "$DESC"; else not_ok "$DESC"; fi; }
+
+# start [ENV=VALUE ...] [-- ARGS]: a new private server running skipjet,
+# wrapped so that its exit status shows on the screen afterwards
+start() {
+    S=sjtui$$-${N}-$RANDOM
+    SOCKS+=("$S")
+    local envs=() args=()
+    while [ $# -gt 0 ]; do
+        if [ "$1" = -- ]; then shift; args=("$@"); break; fi
+        envs+=("$1"); shift
+    done
+    local cmd
+    cmd="env ${envs[*]:-} '$EXE' ${args[*]:-}; echo \"[exit=\$?]\"; sleep 60"
+    tmux -L "$S" -f /dev/null new-session -d -s "$S" -x "${W:-80}" -y "${H:-24}" "$cmd"
+    tmux -L "$S" set-option -t "$S" -g status off >/dev/null 2>&1
+}
+stop() { tmux -L "$S" kill-server >/dev/null 2>&1; }
+screen() { tmux -L "$S" capture-pane -p -t "$S"; }
+keys() { tmux -L "$S" send-keys -t "$S" "$@"; }
+lit() { tmux -L "$S" send-keys -t "$S" -l -- "$@"; }
+# wait_for REGEX [SECONDS]: polls the screen
+wait_for() {
+    local i n=$(( ${2:-5} * 10 ))
+    for ((i = 0; i < n; i++)); do
+        screen | grep -Eq -- "$1" && return 0
+        sleep 0.1
+    done
+    return 1
+}
+wait_gone() {
+    local i n=$(( ${2:-5} * 10 ))
+    for ((i = 0; i < n; i++)); do
+        screen | grep -Eq -- "$1" || return 0
+        sleep 0.1
+    done
+    return 1
+}
+range_km() { screen | sed -n 's/.*range  *\([0-9][0-9.]*\) km.*/\1/p' | head -1; }
+ready() { wait_for 'range +[0-9.]+ km' 10 && wait_for 'L \[km\]' 10; }
+# the K row of the editor is the 7th row: name, vehicle, mass, fuel, diameter, cx, K
+goto_K() { keys g j j j j j j; }
+edit_K() { goto_K; keys Enter; wait_for 'vehicle.K = ' && keys C-u && lit "$1" && keys Enter; }
+
+echo "1..22"
+
+# 1
+DESC="opens on the fig7 preset with its results and a plot"
+start
+check ready
+DESC="the editor shows the scenario's fields with units"
+check wait_for 'mass +600 kg'
+stop
+
+# 3-5
+start; ready
+R0=$(range_km); R1=
+edit_K -1
+DESC="a bad value (vehicle.K = -1) shows the binding's message and keeps the old value"
+check eval 'wait_for "vehicle.K: must be >= 0" && screen | grep -Eq "^ *K +3.5"'
+edit_K 2.5
+DESC="a good edit (vehicle.K = 2.5) changes the range shown"
+check eval 'wait_for "K +2.5" && wait_for "modified" && for i in $(seq 50); do R1=$(range_km); [ -n "$R1" ] && [ "$R1" != "$R0" ] && break; sleep 0.1; done; [ -n "$R1" ] && [ "$R1" != "$R0" ]'
+keys u
+DESC="undo restores the old value and range ($R0 km)"
+check eval 'wait_for "K +3.5" && wait_for "range +$R0 km" && wait_gone "modified"'
+stop
+
+# 6-9 console
+start; ready
+keys :
+wait_for 'Lua console  Enter runs'
+lit 'print(2+3)'; keys Enter
+DESC="the console evaluates print(2+3)"
+check wait_for '^5$'
+lit 'error("boom")'; keys Enter
+DESC="a Lua error shows in the console with a traceback"
+check eval 'wait_for "console:1: boom" && wait_for "stack traceback"'
+lit 'while true do end'; keys Enter
+sleep 0.5
+keys C-c
+DESC="Ctrl-C stops 'while true do end' and the console keeps working"
+check eval 'wait_for "interrupted!" && lit "print(\"still\" .. \"here\")" && keys Enter && wait_for "^stillhere$"'
+lit 'scenario = scenario:with{["vehicle.mass"] = 650}'; keys Enter
+DESC="assigning scenario in the console updates the editor"
+check eval 'wait_for "accepted into the editor" && wait_for "mass +650 kg"'
+lit 'scenario = 5'; keys Enter
+DESC="a bad scenario from the console is refused and the editor keeps its own"
+check eval 'wait_for "scenario not accepted" && screen | grep -Eq "mass +650 kg"'
+keys Escape
+DESC="the console history is kept in \$XDG_STATE_HOME/skipjet/history"
+check grep -qx 'print(2+3)' "$XDG_STATE_HOME/skipjet/history"
+stop
+
+# 12-13 help, views
+start; ready
+keys '?'
+DESC="? opens the help with every key"
+check eval 'wait_for "skipjet help" && wait_for "Ctrl-S"'
+keys Escape
+DESC="Esc closes the help"
+check eval 'wait_gone "skipjet help" && wait_for "range +[0-9.]+ km"'
+keys v
+DESC="v cycles the plot view (H-L -> V-t)"
+check eval 'wait_for "view V-t" && wait_for "V \[m/s\]"'
+keys v v v v z
+DESC="the Fig. 8 view draws H, V and theta panels (zoomed at 80x24)"
+check eval 'wait_for "view Fig. 8" && wait_for "theta \[deg\]" && wait_for "H \[km\]"'
+stop
+
+# 16 PNG export
+start; ready
+keys e
+wait_for 'export plot to PNG: '
+keys C-u; lit "$WORK/plot.png"; keys Enter
+DESC="e exports the plot to a PNG file"
+check eval 'wait_for "wrote .*plot.png" 15 && [ "$(head -c 4 "$WORK/plot.png" | od -An -c | tr -d " ")" = "211PNG" ]'
+# 17 save round trip
+edit_K 2.5; wait_for 'K +2.5'
+keys C-s
+wait_for 'save scenario as: '
+keys C-u; lit "$WORK/saved.lua"; keys Enter
+DESC="Ctrl-S saves a scenario file that sj.load reads back"
+check eval 'wait_for "saved .*saved.lua" && [ "$("$EXE" run -e "print(require(\"skipjet\").load(arg[1]).vehicle.K)" "$WORK/saved.lua")" = 2.5 ]'
+keys C-s; wait_for 'save scenario as: '
+keys C-u; lit "$WORK/plot.png"; keys Enter
+DESC="saving over another existing file asks first"
+check eval 'wait_for "exists. Overwrite" && keys n && wait_for "not saved" && [ "$(head -c 4 "$WORK/plot.png" | od -An -c | tr -d " ")" = "211PNG" ]'
+stop
+
+# 19 quit with unsaved changes
+start; ready
+edit_K 3; wait_for 'K +3 '
+keys q
+DESC="quitting with unsaved changes asks, n stays, y quits and restores the terminal"
+check eval 'wait_for "Quit without saving" && keys n && wait_gone "Quit without saving" && screen | grep -q "range" && keys q && wait_for "Quit without saving" && keys y && wait_for "^\[exit=0\]"'
+stop
+
+# 20 TERM=vt100 and NO_COLOR
+start TERM=vt100 NO_COLOR=1
+DESC="works with TERM=vt100 and NO_COLOR (results, editing)"
+check eval 'ready && edit_K 2.5 && wait_for "K +2.5" && wait_for "vehicle.K = 2.5"'
+stop
+
+# 21 resize
+start; ready
+tmux -L "$S" resize-window -t "$S" -x 60 -y 20
+DESC="resizing to 60x20 and back redraws; a tiny window says it is too small"
+check eval 'wait_for "range +[0-9.]+ km" && tmux -L "$S" resize-window -t "$S" -x 40 -y 10 && wait_for "too small" && tmux -L "$S" resize-window -t "$S" -x 80 -y 24 && wait_for "range +[0-9.]+ km" && wait_for "L \[km\]"'
+stop
+
+# 22 without a terminal
+DESC="without a terminal it says so, points to 'skipjet run' and exits 2"
+check eval '"$EXE" </dev/null >"$WORK/out" 2>&1; rc=$?; [ $rc = 2 ] && grep -q "skipjet run" "$WORK/out"'
+
+[ $FAILED = 0 ]
