@@ -348,6 +348,11 @@ static void test_failures(void)
     sj_optimize(&o, eval_rosen, &k, &r, &err);
     tap_ok(r.x[1] == 0.25 && r.found, "a parameter with lower = upper stays there");
     sj_opt_result_free(&r);
+    for (int i = 0; i < N; i++) lo[i] = hi[i] = 0.5;
+    sj_optimize(&o, eval_rosen, &k, &r, &err);
+    tap_ok(r.found && r.evals == 1 && r.stop == SJ_STOP_CONVERGED && r.x[0] == 0.5,
+           "every parameter fixed: one evaluation, stop 'converged'");
+    sj_opt_result_free(&r);
 }
 
 static void expect_error(SjOptOptions *o, const char *what, const char *needle)

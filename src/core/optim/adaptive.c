@@ -11,23 +11,26 @@
  * Each batch of B points (all generated from the seed by this thread,
  * before any is evaluated) holds
  *   - a pattern point u_c + g * (last move), when the last batch moved;
- *   - Rosenbrock probes u_c + s_k d_k for the next directions in turn;
+ *   - Rosenbrock probes u_c + s_k d_k for the next directions in turn
+ *     (a quarter of the batch, at most n);
  *   - random points u_c + sigma * sum_k z_k |s_k| d_k, z ~ N(0, 1).
+ * The first batch, and the one after a kick, starts with the start point
+ * itself, which becomes the centre the others are judged against.
  * Points are clamped into the cube. After the batch is evaluated (in
  * parallel) the results are taken in index order: a probe that beats the
  * centre's value lengthens its step (s_k *= 3), one that does not
  * reverses and halves it (s_k *= -1/2), as in Rosenbrock's method; the
  * random steps follow the one-fifth success rule on sigma; the best point
  * of the batch, if better, becomes the centre. When every direction has
- * had a success and a failure (or after 3n probes with some progress),
+ * had a success and a failure (or after 3n probes),
  * the basis is rotated onto the progress made since the last rotation
  * (Rosenbrock's construction, with Gram-Schmidt). When a local run stalls
  * (all steps tiny, or no improvement for a while), it restarts: mostly
  * with a kick from the global best (basin hopping: a Gaussian jump of 5,
  * 10 or 20 % of the box, taken as the new centre even when worse), every
  * fourth time from the best of a batch of uniform random points. Penalty
- * coefficients are raised between batches while the best point violates
- * a constraint.
+ * coefficients are raised (every 25 n evaluations, and at restarts) while
+ * the best point violates a constraint.
  *
  * Nothing here depends on the number of threads: the batch contents come
  * from the seeded generator and the results are consumed in order. */
@@ -95,6 +98,7 @@ typedef struct Adaptive {
     long raise_every;
 
     Slot *slot;
+    int nslot; /* allocated slots (B may shrink to 1) */
 } Adaptive;
 
 /* {==== helpers ====} */
@@ -443,7 +447,7 @@ static void restart(Adaptive *a)
 static void adaptive_free(Adaptive *a)
 {
     if (a->slot)
-        for (int i = 0; i < a->B; i++) {
+        for (int i = 0; i < a->nslot; i++) {
             free(a->slot[i].u);
             free(a->slot[i].x);
             free(a->slot[i].c);
@@ -493,7 +497,8 @@ int sj_opt_adaptive(SjOptRun *r, const double *x0, SjErr *err)
     a.uc = calloc((size_t)n, sizeof *a.uc);
     a.kick = calloc((size_t)n, sizeof *a.kick);
     a.cc = calloc(nc, sizeof *a.cc);
-    a.slot = calloc((size_t)a.B, sizeof *a.slot);
+    a.nslot = a.B;
+    a.slot = calloc((size_t)a.nslot, sizeof *a.slot);
     if (!a.D || !a.s || !a.succ || !a.fail || !a.acc || !a.move ||
         !a.lam || !a.ord || !a.uc || !a.cc || !a.slot || !a.kick)
         goto nomem;
