@@ -34,3 +34,7 @@ foreach ex : ['glide_k', 'cruise_table', 'skip_schedule']
 endforeach
 test('cli', find_program('bash'), args : [src_root / 'tests/lua/test_cli.sh', skipjet_exe.full_path()],
   depends : skipjet_exe, suite : ['skipjet', 'lua'], protocol : 'tap', timeout : 120, workdir : src_root)
+
+# the paper's figures in quick mode: every PNG and CSV, plausible key numbers
+test('paper_quick', skipjet_exe, args : ['run', src_root / 'tests/paper/test_paper.lua', src_root],
+  suite : ['skipjet', 'paper'], protocol : 'tap', timeout : 900, workdir : src_root)

@@ -1,7 +1,9 @@
 -- The paper's Fig. 9: optimised skip-flight range against the initial
 -- velocity for K = 1.5, 2.5, 3.5 from H0 = 20 km, theta0 = 0, 600 kg with
 -- 360 kg (a) or 480 kg (b) of fuel: each point is an engine schedule
--- optimised for range (sj.optimize, 15 burns, the default method).
+-- optimised for range (sj.optimize, the default method). The paper gives no
+-- number of burns for Fig. 9; 8 burns (16 parameters) reach longer ranges
+-- within the budget than 15 do (share/doc/paper.md).
 package.path = (arg and arg[0] and arg[0]:match("^(.*)/") or "scripts/paper") .. "/?.lua;" .. package.path
 local P = require "paper"
 local sj = P.sj
@@ -9,7 +11,7 @@ local out, quick = P.args(...)
 
 local speeds = quick and { 1000, 2000 } or { 500, 1000, 1500, 2000, 2500 }
 local Ks = quick and { 1.5, 3.5 } or P.K
-local opts = { burns = quick and 8 or 15, evals = quick and 150 or 4000, seed = 1 }
+local opts = { burns = quick and 6 or 8, evals = quick and 150 or 4000, seed = 1 }
 local data = { case = {}, K = {}, V = {}, range = {}, range_descent = {}, duration = {}, burns = {},
                burn_time = {}, Q = {}, mean_speed = {}, evals = {} }
 local key, rows = {}, { a = {}, b = {} }
