@@ -9,3 +9,5 @@ tui_sources = files(
   'tui_work.c',
 )
 tui_inc = include_directories('.')
+# the key table alone, for tests/tui (the help and tui.md come from it)
+tui_keys_sources = files('tui_keys.c')

@@ -1,0 +1,13 @@
+# TUI tests: the real program driven through tmux (skipped without tmux),
+# and the key documentation checked against the key table.
+if tui_sources.length() > 0
+  test('tui', find_program('bash'),
+    args : [files('tui_test.sh'), skipjet_exe.full_path()],
+    depends : skipjet_exe, suite : ['skipjet', 'tui'], timeout : 300, protocol : 'tap')
+  tui_keys_doc = executable('tui_keys_doc', 'keys_doc.c', tui_keys_sources,
+    include_directories : tui_inc, dependencies : [curses])
+  test('tui-keys-doc', find_program('bash'),
+    args : [files('keys_doc_test.sh'), tui_keys_doc.full_path(),
+            src_root / 'share' / 'doc' / 'tui.md'],
+    depends : tui_keys_doc, suite : ['skipjet', 'tui'], protocol : 'tap')
+endif
