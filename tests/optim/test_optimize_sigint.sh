@@ -1,0 +1,31 @@
+#!/usr/bin/env bash
+# SIGINT during sj.optimize (no Lua callbacks in the run) stops the run
+# long before its 10^7-evaluation budget (otherwise the test times out),
+# and the script ends as any interrupted script does: status 130 and
+# "interrupted" on stderr, nothing printed after.
+# usage: test_optimize_sigint.sh SKIPJET
+set -u
+exe=$1
+n=0
+fail=0
+ok() { n=$((n + 1)); if [ "$1" = 0 ]; then echo "ok $n - $2"; else echo "not ok $n - $2"; fail=1; fi; }
+dir=$(mktemp -d)
+trap 'rm -rf "$dir"' EXIT
+cat > "$dir/opt.lua" <<'LUA'
+local sj = require "skipjet"
+io.stderr:write("ready\n")
+local r = sj.optimize(sj.preset("fig7"), { evals = 10000000, threads = 2 })
+print("finished", r.evals)
+LUA
+"$exe" run "$dir/opt.lua" 2>"$dir/err" >"$dir/out" &
+pid=$!
+for _ in $(seq 100); do grep -q ready "$dir/err" 2>/dev/null && break; sleep 0.05; done
+sleep 0.5
+kill -INT "$pid"
+wait "$pid"
+rc=$?
+ok $([ "$rc" = 130 ] && echo 0 || echo 1) "SIGINT during sj.optimize exits with status 130 (got $rc)"
+ok $(grep -q "interrupted" "$dir/err" && echo 0 || echo 1) "stderr says interrupted"
+ok $([ ! -s "$dir/out" ] && echo 0 || echo 1) "nothing printed after the stop"
+echo "1..$n"
+exit $fail
