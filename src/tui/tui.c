@@ -549,15 +549,31 @@ static const char *const help_extra[] = {
     "  Documentation: share/doc/tui.md.",
 };
 
-static int help_lines(char lines[][160], int max)
+static int help_lines(char lines[][160], int max, int width)
 {
     int n = 0;
+    int tw = width - 20; /* room for the text after the keys column */
+    if (tw < 20) tw = 20;
+    if (tw > 130) tw = 130;
     for (int c = 0; c < TUI_NCTX && n < max; c++) {
         if (c) lines[n++][0] = 0;
         if (n < max) snprintf(lines[n++], 160, "%s", tui_ctx_title[c]);
         for (int i = 0; i < tui_nkeys && n < max; i++) {
             if (tui_keys[i].ctx != (TuiCtx)c) continue;
-            snprintf(lines[n++], 160, "  %-16s %s", tui_keys[i].label, tui_keys[i].help);
+            const char *h = tui_keys[i].help;
+            int first = 1;
+            while (*h && n < max) {
+                int len = (int)strlen(h);
+                if (len > tw) {
+                    len = tw;
+                    while (len > 0 && h[len] != ' ') len--;
+                    if (len == 0) len = tw;
+                }
+                snprintf(lines[n++], 160, "  %-16s %.*s", first ? tui_keys[i].label : "", len, h);
+                h += len;
+                while (*h == ' ') h++;
+                first = 0;
+            }
         }
     }
     for (size_t i = 0; i < sizeof help_extra / sizeof help_extra[0] && n < max; i++)
@@ -567,8 +583,8 @@ static int help_lines(char lines[][160], int max)
 
 static void draw_help(void)
 {
-    static char lines[200][160];
-    int n = help_lines(lines, 200);
+    static char lines[300][160];
+    int n = help_lines(lines, 300, COLS - 2);
     erase();
     attr_t a = A(C_HEAD, A_REVERSE);
     attron(a);
@@ -824,6 +840,16 @@ static void main_action(TuiAction a)
     case ACT_PGDN: move_sel(lay.edit.h / 2 > 1 ? lay.edit.h / 2 : 1); break;
     case ACT_PGUP: move_sel(-(lay.edit.h / 2 > 1 ? lay.edit.h / 2 : 1)); break;
     case ACT_TOP: T.sel = 0; break;
+    case ACT_GROUP_NEXT:
+    case ACT_GROUP_PREV: {
+        int d = a == ACT_GROUP_NEXT ? 1 : -1;
+        for (int i = T.sel + d; i >= 0 && i < T.nrows; i += d)
+            if (T.rows[i].kind == ROW_GROUP || T.rows[i].top) {
+                T.sel = i;
+                break;
+            }
+        break;
+    }
     case ACT_BOTTOM: T.sel = T.nrows - 1; break;
     case ACT_EDIT: act_edit(); break;
     case ACT_INC: act_nudge(1); break;
@@ -1020,7 +1046,7 @@ static void key(int fn, wint_t wc)
                 tui_optim_accept(&T);
                 return;
             }
-            if (a == ACT_OPT_DISCARD || k == 27) {
+            if (a == ACT_OPT_DISCARD) {
                 tui_optim_discard(&T);
                 return;
             }

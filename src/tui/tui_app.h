@@ -109,6 +109,8 @@ int tui_model_init(Tui *t, const char *file, char *err, size_t n);
 void tui_model_free(Tui *t);
 /* Rebuilds t->rows from the current scenario. */
 void tui_model_rows(Tui *t);
+/* Lua source of the current scenario (malloc'd), NULL on failure. */
+char *tui_model_source(Tui *t);
 /* Pushes the current scenario. */
 void tui_model_push(Tui *t);
 /* Runs helper op(args...) on the current scenario; when it returns a new

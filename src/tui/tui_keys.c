@@ -18,6 +18,8 @@ const TuiKey tui_keys[] = {
     {TUI_CTX_MAIN, {KEY_PPAGE, CTRL('b')}, ACT_PGUP, "PgUp, Ctrl-B", "half a page up"},
     {TUI_CTX_MAIN, {'g', KEY_HOME}, ACT_TOP, "g, Home", "first field"},
     {TUI_CTX_MAIN, {'G', KEY_END}, ACT_BOTTOM, "G, End", "last field"},
+    {TUI_CTX_MAIN, {'}', 'J'}, ACT_GROUP_NEXT, "}, J", "next group (vehicle, engine, ..., schedule, ...)"},
+    {TUI_CTX_MAIN, {'{', 'K'}, ACT_GROUP_PREV, "{, K", "previous group"},
     {TUI_CTX_MAIN, {ENTER_KEYS}, ACT_EDIT, "Enter",
      "edit the field (numbers accept Lua expressions such as 2*3.5); enums and booleans cycle"},
     {TUI_CTX_MAIN, {'+', '='}, ACT_INC, "+, =",

@@ -118,14 +118,34 @@ static int l_write(lua_State *L)
 static void push_T(Tui *t) { lua_rawgeti(t->L, LUA_REGISTRYINDEX, t->helpers_ref); }
 void tui_model_push(Tui *t) { lua_rawgeti(t->L, LUA_REGISTRYINDEX, t->scenario_ref); }
 
+/* Lua source of the scenario at idx (T.source: the same text as
+ * tostring(sc)), malloc'd; NULL on failure */
+static Tui *src_tui;
 static char *src_of(lua_State *L, int idx)
 {
+    idx = lua_absindex(L, idx);
+    lua_rawgeti(L, LUA_REGISTRYINDEX, src_tui->helpers_ref);
+    lua_getfield(L, -1, "source");
+    lua_remove(L, -2);
+    lua_pushvalue(L, idx);
+    if (lua_pcall(L, 1, 1, 0) != LUA_OK || !lua_isstring(L, -1)) {
+        lua_pop(L, 1);
+        return NULL;
+    }
     size_t n;
-    const char *s = luaL_tolstring(L, idx, &n);
+    const char *s = lua_tolstring(L, -1, &n);
     char *d = malloc(n + 1);
     if (d) memcpy(d, s, n + 1);
     lua_pop(L, 1);
     return d;
+}
+
+char *tui_model_source(Tui *t)
+{
+    tui_model_push(t);
+    char *s = src_of(t->L, -1);
+    lua_pop(t->L, 1);
+    return s;
 }
 
 static void set_saved_current(Tui *t)
@@ -644,6 +664,7 @@ int tui_model_init(Tui *t, const char *file, char *err, size_t n)
         return -1;
     }
     t->helpers_ref = luaL_ref(L, LUA_REGISTRYINDEX);
+    src_tui = t;
     lua_getglobal(L, "skipjet");
     lua_getfield(L, -1, file ? "load" : "preset");
     lua_remove(L, -2);

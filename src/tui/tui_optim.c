@@ -14,6 +14,8 @@
 #include <unistd.h>
 
 #include "lskipjet.h"
+#include "param.h"
+#include "schedule_opt.h"
 #include "script.h"
 
 static struct {
@@ -32,10 +34,16 @@ static struct {
     double start_range;
     double t0;
     double elapsed;
-    char *best_src;     /* the best scenario so far (Lua source) */
+    int have_best;      /* best_sched holds the best schedule */
+    SjSchedule best_sched;
     TuiRun *best_run;   /* newest best run, not yet taken */
     char err[512];
     int finished;
+    /* the parameterisation sj.optimize uses, to fly the best x of a progress call */
+    int live;
+    int auto_pin;
+    SjParam param;
+    SjScenario base;
 } O = {.mu = PTHREAD_MUTEX_INITIALIZER, .wake_fd = -1};
 
 static double now_s(void)
@@ -78,7 +86,7 @@ void tui_optim_default_opts(Tui *t, char *buf, size_t n)
     snprintf(buf, n, "burns=%d method=adaptive evals=20000 seed=1", burns);
 }
 
-/* the best scenario so far in the thread's state (index idx) -> run + source */
+/* the best scenario (index idx of the thread's state): its schedule and its run */
 static void publish_best(lua_State *L, int idx, double range)
 {
     idx = lua_absindex(L, idx);
@@ -89,21 +97,73 @@ static void publish_best(lua_State *L, int idx, double range)
         free(sc);
         return;
     }
-    size_t len;
-    const char *s = luaL_tolstring(L, idx, &len);
-    char *src = malloc(len + 1);
-    if (src) memcpy(src, s, len + 1);
-    lua_pop(L, 1);
     TuiRun *r = tui_run_simulate(sc, NULL);
-    free(sc);
     if (r) snprintf(r->label, sizeof r->label, "optimised");
     pthread_mutex_lock(&O.mu);
-    if (src) free(O.best_src), O.best_src = src;
+    O.best_sched = sc->schedule;
+    O.have_best = 1;
     if (r) {
         if (O.best_run) tui_run_unref(O.best_run);
         O.best_run = r;
         if (!isfinite(range) && r->rc >= 0) range = r->tr.sum.range;
     }
+    if (isfinite(range)) O.best_range = range;
+    pthread_mutex_unlock(&O.mu);
+    free(sc);
+    wake();
+}
+
+/* prepare(sc, opts): the parameterisation of the run (only for the default
+ * box: with bounds, horizon or burn limits given, progress shows numbers only) */
+static int l_prepare(lua_State *L)
+{
+    O.live = 0;
+    if (sjl_toscenario_msg(L, 1, &O.base) != 0) return 0;
+    static const char *const custom[] = {"bounds", "horizon", "burn_max", "burn_min", NULL};
+    for (int i = 0; custom[i]; i++) {
+        lua_getfield(L, 2, custom[i]);
+        int given = !lua_isnil(L, -1);
+        lua_pop(L, 1);
+        if (given) return 0;
+    }
+    SjSchedOptions so;
+    sj_sched_options_init(&so);
+    lua_getfield(L, 2, "burns");
+    if (lua_isnumber(L, -1)) so.burns = (int)lua_tointeger(L, -1);
+    lua_getfield(L, 2, "param");
+    SjErr err = {0};
+    if (lua_isstring(L, -1) && sj_param_kind_parse(lua_tostring(L, -1), &so.param, "opts.param", &err) < 0) return 0;
+    lua_pop(L, 2);
+    if (sj_sched_param(&O.base, &so, &O.param, &err) < 0) return 0;
+    O.live = 1;
+    return 0;
+}
+
+/* flies the best point x of a progress call */
+static void fly_x(lua_State *L, int xidx, double range)
+{
+    if (!O.live || !lua_istable(L, xidx) || (int)luaL_len(L, xidx) != O.param.dim) return;
+    double x[SJ_PARAM_MAX_DIM];
+    for (int i = 0; i < O.param.dim; i++) {
+        lua_rawgeti(L, xidx, i + 1);
+        x[i] = lua_tonumber(L, -1);
+        lua_pop(L, 1);
+    }
+    SjScenario *sc = malloc(sizeof *sc);
+    if (!sc) return;
+    *sc = O.base;
+    SjErr err = {0};
+    if (sj_param_to_schedule(&O.param, x, &sc->schedule, &err) < 0) {
+        free(sc);
+        return;
+    }
+    TuiRun *r = tui_run_simulate(sc, NULL);
+    free(sc);
+    if (!r) return;
+    snprintf(r->label, sizeof r->label, "optimised");
+    pthread_mutex_lock(&O.mu);
+    if (O.best_run) tui_run_unref(O.best_run);
+    O.best_run = r;
     if (isfinite(range)) O.best_range = range;
     pthread_mutex_unlock(&O.mu);
     wake();
@@ -145,6 +205,9 @@ static int l_progress(lua_State *L)
         }
         if (pushed && (better || !isfinite(range))) publish_best(L, -1, range);
         else if (better) {
+            lua_getfield(L, 1, "x");
+            fly_x(L, lua_gettop(L), range);
+            lua_pop(L, 1);
             pthread_mutex_lock(&O.mu);
             O.best_range = range;
             pthread_mutex_unlock(&O.mu);
@@ -167,13 +230,14 @@ static int msgh(lua_State *L)
 }
 
 static const char runner[] =
-    "local src, opts, progress = ...\n"
+    "local src, opts, progress, prepare = ...\n"
     "local sj = require 'skipjet'\n"
     "local sc = sj.scenario(assert(load(src, '=scenario', 't', {}))())\n"
     "local o = { progress = progress }\n"
     "for k, v in opts:gmatch('([%w_]+)%s*=%s*([^%s]+)') do\n"
     "  o[k] = tonumber(v) or (v == 'true' and true) or (v ~= 'false' and v) or false\n"
     "end\n"
+    "prepare(sc, o)\n"
     "local r = sj.optimize(sc, o)\n"
     "local best = r.best_scenario or r.scenario\n"
     "local range = r.trajectory and r.trajectory.summary and r.trajectory.summary.range\n"
@@ -198,7 +262,8 @@ static void *opt_main(void *arg)
         lua_pushstring(L, O.src);
         lua_pushstring(L, O.opts);
         lua_pushcfunction(L, l_progress);
-        rc = lua_pcall(L, 3, 3, 1);
+        lua_pushcfunction(L, l_prepare);
+        rc = lua_pcall(L, 4, 3, 1);
     }
     if (rc != LUA_OK) {
         const char *m = lua_tostring(L, -1);
@@ -236,14 +301,8 @@ int tui_optim_start(Tui *t, const char *opts)
 {
     if (tui_optim_state() != 0) return -1;
     if (O.thread_live && !O.joined) pthread_join(O.th, NULL), O.joined = 1;
-    lua_State *L = t->L;
-    tui_model_push(t);
-    size_t len;
-    const char *s = luaL_tolstring(L, -1, &len);
     free(O.src);
-    O.src = malloc(len + 1);
-    if (O.src) memcpy(O.src, s, len + 1);
-    lua_pop(L, 2);
+    O.src = tui_model_source(t);
     if (!O.src) return -1;
     snprintf(O.opts, sizeof O.opts, "%s", opts);
     O.cancel = O.stop = 0;
@@ -254,8 +313,7 @@ int tui_optim_start(Tui *t, const char *opts)
     O.elapsed = 0;
     O.err[0] = 0;
     O.finished = 0;
-    free(O.best_src);
-    O.best_src = NULL;
+    O.have_best = 0;
     O.state = 1;
     if (pthread_create(&O.th, NULL, opt_main, NULL) != 0) {
         O.state = 0;
@@ -265,11 +323,13 @@ int tui_optim_start(Tui *t, const char *opts)
     O.thread_live = 1;
     O.joined = 0;
     /* the editor's trajectory stays visible under the best one */
+    O.auto_pin = 0;
     if (!t->pin && t->run) {
+        O.auto_pin = 1;
         t->pin = tui_run_ref(t->run);
         snprintf(t->pin->label, sizeof t->pin->label, "%s", t->name);
     }
-    tui_msg(t, 0, "optimising: %s", opts);
+    t->msg[0] = 0;
     return 0;
 }
 
@@ -286,7 +346,7 @@ void tui_optim_poll(Tui *t)
     if (fin) O.state = 2;
     char err[512];
     snprintf(err, sizeof err, "%s", O.err);
-    int have = O.best_src != NULL;
+    int have = O.have_best;
     double r = O.best_range;
     pthread_mutex_unlock(&O.mu);
     if (!fin) return;
@@ -326,29 +386,59 @@ TuiRun *tui_optim_take_run(void)
     return r;
 }
 
+static void unpin(Tui *t)
+{
+    if (O.auto_pin && t->pin) {
+        tui_run_unref(t->pin);
+        t->pin = NULL;
+    }
+    O.auto_pin = 0;
+}
+
 void tui_optim_accept(Tui *t)
 {
+    unpin(t);
     pthread_mutex_lock(&O.mu);
-    char *src = O.best_src;
-    O.best_src = NULL;
+    int have = O.have_best;
+    SjSchedule *s = malloc(sizeof *s);
+    if (s) *s = O.best_sched;
+    O.have_best = 0;
     O.state = 0;
     pthread_mutex_unlock(&O.mu);
-    if (!src) return;
+    if (!have || !s) {
+        free(s);
+        return;
+    }
+    /* scenario:with{schedule = {...}} */
     lua_State *L = t->L;
-    if (luaL_loadbuffer(L, src, strlen(src), "=optimised") == LUA_OK && lua_pcall(L, 0, 1, 0) == LUA_OK) {
+    tui_model_push(t);
+    lua_getfield(L, -1, "with");
+    lua_insert(L, -2);
+    lua_createtable(L, 0, 1);
+    lua_createtable(L, s->n, 0);
+    for (int i = 0; i < s->n; i++) {
+        lua_createtable(L, 2, 0);
+        lua_pushnumber(L, s->burn[i].on_s);
+        lua_rawseti(L, -2, 1);
+        lua_pushnumber(L, s->burn[i].off_s);
+        lua_rawseti(L, -2, 2);
+        lua_rawseti(L, -2, i + 1);
+    }
+    lua_setfield(L, -2, "schedule");
+    free(s);
+    if (lua_pcall(L, 2, 1, 0) == LUA_OK) {
         if (tui_model_accept(t, 1) == 0) tui_msg(t, 0, "optimised schedule accepted (u undoes it)");
     } else {
         tui_msg(t, 1, "optimise: %s", lua_tostring(L, -1));
         lua_pop(L, 1);
     }
-    free(src);
 }
 
 void tui_optim_discard(Tui *t)
 {
+    unpin(t);
     pthread_mutex_lock(&O.mu);
-    free(O.best_src);
-    O.best_src = NULL;
+    O.have_best = 0;
     O.state = 0;
     pthread_mutex_unlock(&O.mu);
     tui_msg(t, 0, "optimiser result discarded");
@@ -363,8 +453,7 @@ void tui_optim_shutdown(void)
         O.joined = 1;
     }
     free(O.src);
-    free(O.best_src);
-    O.src = O.best_src = NULL;
+    O.src = NULL;
     if (O.best_run) tui_run_unref(O.best_run);
     O.best_run = NULL;
 }

@@ -71,7 +71,7 @@ ready() { wait_for 'range +[0-9.]+ km' 10 && wait_for 'L \[km\]' 10; }
 goto_K() { keys g j j j j j j; }
 edit_K() { goto_K; keys Enter; wait_for 'vehicle.K = ' && keys C-u && lit "$1" && keys Enter; }
 
-echo "1..22"
+echo "1..26"
 
 # 1
 DESC="opens on the fig7 preset with its results and a plot"
@@ -125,7 +125,7 @@ stop
 start; ready
 keys '?'
 DESC="? opens the help with every key"
-check eval 'wait_for "skipjet help" && wait_for "Ctrl-S"'
+check eval 'wait_for "skipjet help" && wait_for "next field" && keys Space && wait_for "Ctrl-S +save the scenario"'
 keys Escape
 DESC="Esc closes the help"
 check eval 'wait_gone "skipjet help" && wait_for "range +[0-9.]+ km"'
@@ -178,7 +178,36 @@ DESC="resizing to 60x20 and back redraws; a tiny window says it is too small"
 check eval 'wait_for "range +[0-9.]+ km" && tmux -L "$S" resize-window -t "$S" -x 40 -y 10 && wait_for "too small" && tmux -L "$S" resize-window -t "$S" -x 80 -y 24 && wait_for "range +[0-9.]+ km" && wait_for "L \[km\]"'
 stop
 
-# 22 without a terminal
+# 22 a scenario file on the command line; the schedule editor
+start -- "$WORK/saved.lua"
+DESC="skipjet FILE.lua opens the file"
+check eval 'ready && wait_for "saved.lua" && screen | grep -Eq "^ *K +2.5"'
+keys g '}' '}' '}' '}' '}' '}' j
+wait_for 'h/l on/off'
+keys l +
+DESC="schedule rows: l selects the off time, + moves it by 1 s"
+check wait_for 'schedule\[1\] = 0 - 86 s'
+keys a
+DESC="a adds a burn after the selected one, d deletes it, u undoes"
+check eval 'wait_for "burn added" && wait_for "schedule +16 burns" && keys d && wait_for "burn 2 deleted" && wait_for "schedule +15 burns" && keys u && wait_for "schedule +16 burns"'
+stop
+
+# 25 the optimiser
+start; ready
+if "$EXE" run -e 'os.exit(require("skipjet").optimize and 0 or 1)' >/dev/null 2>&1; then
+    keys o
+    wait_for 'optimise \(Enter starts\)'
+    keys C-u; lit 'burns=15 evals=100000 seed=1'; keys Enter
+    DESC="o runs the optimiser in the background with progress; Esc stops, a accepts the best"
+    check eval 'wait_for "optimising: [0-9]+ evaluations, best [0-9.]+ km" 20 && sleep 1 && keys Escape && wait_for "optimised: " 20 && keys a && wait_for "optimised schedule accepted" && wait_for "modified"'
+else
+    keys o
+    DESC="o says the optimiser is not available"
+    check wait_for 'optimiser not available'
+fi
+stop
+
+# 26 without a terminal
 DESC="without a terminal it says so, points to 'skipjet run' and exits 2"
 check eval '"$EXE" </dev/null >"$WORK/out" 2>&1; rc=$?; [ $rc = 2 ] && grep -q "skipjet run" "$WORK/out"'
 
