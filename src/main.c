@@ -78,6 +78,7 @@ static int cmd_run(int argc, char **argv)
     return status;
 }
 
+#ifndef SJ_HAVE_TUI
 /* without the TUI: run the scenario and print its summary */
 static int cmd_summary(const char *file)
 {
@@ -100,6 +101,7 @@ static int cmd_summary(const char *file)
     lua_close(L);
     return status;
 }
+#endif
 
 int main(int argc, char **argv)
 {

@@ -40,38 +40,14 @@ local function reached(res)
 end
 local at6000 = reached(r)
 
--- the optimised scenario as a Lua file (numbers written to read back exactly)
-local function num(x)
-  if math.type(x) == "integer" then return tostring(x) end
-  for p = 15, 17 do
-    local f = ("%." .. p .. "g"):format(x)
-    if tonumber(f) == x then return f end
-  end
-  return ("%.17g"):format(x)
-end
-local function ser(v, ind)
-  local t = type(v)
-  if t == "number" then return num(v) end
-  if t == "string" then return ("%q"):format(v) end
-  if t ~= "table" then return tostring(v) end
-  local n, keys = #v, {}
-  for k in pairs(v) do
-    if type(k) == "string" then keys[#keys + 1] = k end
-  end
-  table.sort(keys)
-  local parts = {}
-  for i = 1, n do parts[#parts + 1] = ser(v[i], ind .. "  ") end
-  for _, k in ipairs(keys) do parts[#parts + 1] = k .. " = " .. ser(v[k], ind .. "  ") end
-  if #keys == 0 and type(v[1]) ~= "table" then return "{ " .. table.concat(parts, ", ") .. " }" end
-  return "{\n" .. ind .. "  " .. table.concat(parts, ",\n" .. ind .. "  ") .. ",\n" .. ind .. "}"
-end
+-- the optimised scenario as a Lua file (tostring writes numbers that read back exactly)
 local function write_scenario(res, name, what)
   local path = out .. "/" .. name
   local f = assert(io.open(path .. ".tmp", "w"))
   f:write(("-- The Fig. 7 case with an engine schedule optimised by sj.optimize\n" ..
            "-- (%s; %s, %s, seed %d, %d evaluations): %.1f km.\nreturn "):format(
            what, res.method, res.param, res.seed, res.evals, res.summary.range / 1e3))
-  f:write(ser(res.best_scenario, ""), "\n")
+  f:write((tostring(res.best_scenario):gsub("^return ", "")))
   assert(f:close())
   assert(os.rename(path .. ".tmp", path))
   local reflown = sj.simulate(sj.load(path)).summary.range
@@ -91,7 +67,8 @@ local ok, err = pcall(sj.plot, { r.trajectory, r10.trajectory }, { panels = "L:H
   title = title, labels = { "range only", "theta within +-10 deg" } })
 if ok then
   local early = P.columns(r10.trajectory, { "t", "H", "V", "theta", "engine" }, 0, 1500)
-  ok, err = pcall(sj.plot, early, { panels = { "t:H", "t:V", "t:theta" }, style = "lines", png = out .. "/fig8.png",
+  ok, err = pcall(sj.plot, { early }, { panels = { "t:H", "t:V", "t:theta" }, labels = { "fig7" }, key = false,
+    png = out .. "/fig8.png",
     title = "Fig. 8: H, V and theta over the first 1500 s (theta within +-10 deg)" })
 end
 if not ok then io.stderr:write("fig7: no plots: ", tostring(err), "\n") end

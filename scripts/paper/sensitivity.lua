@@ -53,16 +53,7 @@ report.table(rows, { "variant", { "fixed", "Fig. 7 fixed [km]", 1e-3, "%.1f" },
                      { "cruise", "Fig. 6b best cruise [km]", 1e-3, "%.0f" }, { "cruise_V", "at V [m/s]" } })
 P.csv(out .. "/sensitivity.csv", { "variant", "fixed", "optimised", "cruise", "cruise_V" }, data)
 
--- the paper's Fig. 8 shows theta within +-10 deg: ask the optimiser for it
-local band = sj.optimize(fixed, { burns = 15, seed = 1, evals = quick and 200 or 20000,
-                                  constraints = { theta_max_basic = 10, theta_min_basic = -10 } })
-local bs = band.summary
-print(("theta band +-10 deg as constraints: %.1f km, theta %.2f..%.2f deg, feasible %s"):format(
-  bs.range / 1e3, bs.theta_min_basic, bs.theta_max_basic, tostring(band.feasible)))
-key[#key + 1] = { what = "Fig. 7 with theta in +-10 deg as constraints: range", skipjet = bs.range / 1e3, unit = "km",
-                  note = band.feasible and "feasible" or "not feasible" }
-key[#key + 1] = { what = "Fig. 7 with theta in +-10 deg as constraints: theta max", paper = 10,
-                  skipjet = bs.theta_max_basic, unit = "deg" }
+-- (theta held within the paper's +-10 deg by constraints: fig7.lua, run 7b)
 -- the first burn alone: theta reached in the first skip with the engine on from t = 0
 local first = sj.simulate(fixed:with { schedule = { { 0, 30 } }, stop = { t_max = 400 } }).summary
 key[#key + 1] = { what = "one 30 s burn from t = 0: theta max in the first skip", skipjet = first.theta_max_basic, unit = "deg" }

@@ -619,16 +619,32 @@ void sjl_pushscenario_from(lua_State *L, int idx)
 
 /* {==== tostring, with ====} */
 
-static void put_value(lua_State *L, luaL_Buffer *b, int idx, int indent);
+/* The source is built as a list of pieces in a Lua table and joined at
+ * the end: a luaL_Buffer may not be used while other values come and go
+ * on the stack, and reading the scenario needs the stack. */
+typedef struct Out {
+    lua_State *L;
+    int t; /* the pieces table */
+    int n;
+} Out;
 
-static void put_key(luaL_Buffer *b, const char *k)
+static void out_add(Out *o, const char *s, size_t len)
 {
-    luaL_addstring(b, k);
-    luaL_addstring(b, " = ");
+    lua_pushlstring(o->L, s, len);
+    lua_rawseti(o->L, o->t, ++o->n);
 }
 
-static void put_value(lua_State *L, luaL_Buffer *b, int idx, int indent)
+static void out_str(Out *o, const char *s) { out_add(o, s, strlen(s)); }
+
+static void put_key(Out *o, const char *k)
 {
+    out_str(o, k);
+    out_str(o, " = ");
+}
+
+static void put_value(Out *o, int idx)
+{
+    lua_State *L = o->L;
     idx = lua_absindex(L, idx);
     char num[40];
     switch (lua_type(L, idx)) {
@@ -637,56 +653,58 @@ static void put_value(lua_State *L, luaL_Buffer *b, int idx, int indent)
             snprintf(num, sizeof num, "%lld", (long long)lua_tointeger(L, idx));
         else
             sjl_fmt_number(num, sizeof num, lua_tonumber(L, idx));
-        luaL_addstring(b, num);
+        out_str(o, num);
         break;
-    case LUA_TBOOLEAN: luaL_addstring(b, lua_toboolean(L, idx) ? "true" : "false"); break;
+    case LUA_TBOOLEAN: out_str(o, lua_toboolean(L, idx) ? "true" : "false"); break;
     case LUA_TSTRING: {
-        /* %q quotes any byte safely */
-        lua_getglobal(L, "string");
-        int ok = lua_istable(L, -1);
-        lua_pop(L, 1);
-        (void)ok;
         size_t len;
         const char *s = lua_tolstring(L, idx, &len);
-        luaL_addchar(b, '"');
-        for (size_t i = 0; i < len; i++) {
-            unsigned char c = (unsigned char)s[i];
-            if (c == '"' || c == '\\') luaL_addchar(b, '\\'), luaL_addchar(b, (char)c);
-            else if (c < 32 || c == 127) snprintf(num, sizeof num, "\\%03d", c), luaL_addstring(b, num);
-            else luaL_addchar(b, (char)c);
+        out_str(o, "\"");
+        size_t run = 0; /* bytes that need no escape, written in one piece */
+        for (size_t i = 0; i <= len; i++) {
+            unsigned char c = i < len ? (unsigned char)s[i] : 0;
+            int esc = i < len && (c == '"' || c == '\\' || c < 32 || c == 127);
+            if (i == len || esc) {
+                if (i > run) out_add(o, s + run, i - run);
+                if (esc) {
+                    if (c == '"' || c == '\\') snprintf(num, sizeof num, "\\%c", c);
+                    else snprintf(num, sizeof num, "\\%03d", c);
+                    out_str(o, num);
+                }
+                run = i + 1;
+            }
         }
-        luaL_addchar(b, '"');
+        out_str(o, "\"");
         break;
     }
     case LUA_TTABLE: {
         lua_Integer n = luaL_len(L, idx);
-        luaL_addstring(b, "{");
+        out_str(o, "{");
         if (n > 0) {
             for (lua_Integer i = 1; i <= n; i++) {
                 lua_rawgeti(L, idx, i);
-                luaL_addstring(b, i > 1 ? ", " : "");
-                put_value(L, b, -1, indent + 1);
+                if (i > 1) out_str(o, ", ");
+                put_value(o, -1);
                 lua_pop(L, 1);
             }
         } else {
-            /* keys in schema order where known, so the output is stable */
             int first = 1;
             lua_pushnil(L);
             while (lua_next(L, idx)) {
                 if (lua_type(L, -2) == LUA_TSTRING) {
-                    luaL_addstring(b, first ? " " : ", ");
-                    put_key(b, lua_tostring(L, -2));
-                    put_value(L, b, -1, indent + 1);
+                    out_str(o, first ? " " : ", ");
+                    put_key(o, lua_tostring(L, -2));
+                    put_value(o, -1);
                     first = 0;
                 }
                 lua_pop(L, 1);
             }
-            if (!first) luaL_addstring(b, " ");
+            if (!first) out_str(o, " ");
         }
-        luaL_addstring(b, "}");
+        out_str(o, "}");
         break;
     }
-    default: luaL_addstring(b, "nil");
+    default: out_str(o, "nil");
     }
 }
 
@@ -694,40 +712,46 @@ static void put_value(lua_State *L, luaL_Buffer *b, int idx, int indent)
 static int sc_tostring(lua_State *L)
 {
     luaL_checktype(L, 1, LUA_TTABLE);
-    luaL_Buffer b;
-    luaL_buffinit(L, &b);
-    luaL_addstring(&b, "return {\n");
+    lua_newtable(L);
+    Out o = {L, lua_gettop(L), 0};
+    out_str(&o, "return {\n");
     for (int g = 0; groups[g]; g++) {
         lua_getfield(L, 1, groups[g]);
         if (lua_isnil(L, -1)) {
             lua_pop(L, 1);
             continue;
         }
-        luaL_addstring(&b, "  ");
-        put_key(&b, groups[g]);
+        out_str(&o, "  ");
+        put_key(&o, groups[g]);
         if (lua_istable(L, -1) && strcmp(groups[g], "schedule")) {
             /* a group: its fields in schema order */
             int t = lua_gettop(L), first = 1;
-            luaL_addstring(&b, "{");
+            out_str(&o, "{");
             for (size_t i = 0; i < NFIELDS; i++) {
                 if (!fields[i].group || strcmp(fields[i].group, groups[g])) continue;
                 lua_getfield(L, t, fields[i].key);
                 if (!lua_isnil(L, -1)) {
-                    luaL_addstring(&b, first ? " " : ", ");
-                    put_key(&b, fields[i].key);
-                    put_value(L, &b, -1, 2);
+                    out_str(&o, first ? " " : ", ");
+                    put_key(&o, fields[i].key);
+                    put_value(&o, -1);
                     first = 0;
                 }
                 lua_pop(L, 1);
             }
-            luaL_addstring(&b, first ? "}" : " }");
+            out_str(&o, first ? "}" : " }");
         } else {
-            put_value(L, &b, -1, 1);
+            put_value(&o, -1);
         }
-        luaL_addstring(&b, ",\n");
+        out_str(&o, ",\n");
         lua_pop(L, 1);
     }
-    luaL_addstring(&b, "}\n");
+    out_str(&o, "}\n");
+    luaL_Buffer b;
+    luaL_buffinit(L, &b);
+    for (int i = 1; i <= o.n; i++) {
+        lua_rawgeti(L, o.t, i);
+        luaL_addvalue(&b);
+    }
     luaL_pushresult(&b);
     return 1;
 }

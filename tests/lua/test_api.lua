@@ -34,6 +34,12 @@ T.ok(tostring(back) == src, "tostring(sc) loads back to an equal scenario")
 T.ok(#back.schedule == 15 and back.schedule[15][2] == 280 * 14 + 85, "schedule survives the round trip")
 local weird = sj.scenario { name = 'a "quoted"\nname\\', start = { theta = 1 / 3 } }
 T.ok(tostring(sj.scenario(load(tostring(weird))())) == tostring(weird), "round trip with odd strings and numbers")
+local long = {}
+for i = 0, 14 do long[#long + 1] = { 280 * i + 0.123456789012345, 280 * i + 85.98765432109876 } end
+local lsc = sj.scenario { schedule = long }
+local lsrc = tostring(lsc)
+local lback = sj.scenario(load(lsrc)())
+T.ok(tostring(lback) == lsrc and lback.schedule[15][2] == long[15][2], "round trip of a long full-precision schedule")
 
 -- :with leaves the original untouched
 local k2 = p:with { vehicle = { K = 2.5 } }
