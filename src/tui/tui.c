@@ -341,8 +341,8 @@ static void draw_plot(void)
         return;
     }
     TuiPlotOut *o = T.plot;
-    if (b.h < 6) {
-        putc_clip(b.y + b.h / 2, b.x + 2, b.w - 4, A(C_DIM, A_DIM), "(plot hidden: too few rows)");
+    if (b.h < 8) {
+        putc_clip(b.y + b.h / 2, b.x + 2, b.w - 4, A(C_DIM, A_DIM), "(plot hidden: too few rows; Esc closes the console)");
         return;
     }
     if (!o) {
@@ -643,7 +643,7 @@ static void request_plot(void)
     layout();
     if (lay.small || !T.run) return;
     if (T.view == TUI_VIEW_FIG8 && lay.plot.h < 21) return;
-    if (lay.plot.w < 20 || lay.plot.h < 6) return;
+    if (lay.plot.w < 20 || lay.plot.h < 8) return;
     TuiPlotReq rq = {T.run, T.pin, T.view, lay.plot.w, lay.plot.h, T.bars, NULL};
     tui_plot_request(&rq);
     T.plot_w = lay.plot.w;

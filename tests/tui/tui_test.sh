@@ -71,7 +71,7 @@ ready() { wait_for 'range +[0-9.]+ km' 10 && wait_for 'L \[km\]' 10; }
 goto_K() { keys g j j j j j j; }
 edit_K() { goto_K; keys Enter; wait_for 'vehicle.K = ' && keys C-u && lit "$1" && keys Enter; }
 
-echo "1..26"
+echo "1..27"
 
 # 1
 DESC="opens on the fig7 preset with its results and a plot"
@@ -116,6 +116,10 @@ check eval 'wait_for "accepted into the editor" && wait_for "mass +650 kg"'
 lit 'scenario = 5'; keys Enter
 DESC="a bad scenario from the console is refused and the editor keeps its own"
 check eval 'wait_for "scenario not accepted" && screen | grep -Eq "mass +650 kg"'
+printf '%s\n' 'io.write("from ", "script\n")' 'scenario = scenario:with{["vehicle.fuel"] = 300}' >"$WORK/script.lua"
+lit ":run $WORK/script.lua"; keys Enter
+DESC=":run FILE runs a script in the console (io.write shows, its scenario reaches the editor)"
+check eval 'wait_for "^from script$" && wait_for "fuel +300 kg"'
 keys Escape
 DESC="the console history is kept in \$XDG_STATE_HOME/skipjet/history"
 check grep -qx 'print(2+3)' "$XDG_STATE_HOME/skipjet/history"
