@@ -23,6 +23,7 @@
 #include <string.h>
 #include <sys/stat.h>
 #include <termios.h>
+#include <time.h>
 #include <unistd.h>
 #include <wchar.h>
 
@@ -261,6 +262,8 @@ static void draw_header(void)
     mvhline(b.y, 0, ' ', b.w);
     char buf[1400], run[64] = "";
     if (tui_sim_busy()) snprintf(run, sizeof run, "running...");
+    else if (T.run && T.latency_ms > 0)
+        snprintf(run, sizeof run, "run %.0f ms, on screen %.0f ms", T.run->ms, T.latency_ms);
     else if (T.run) snprintf(run, sizeof run, "run %.0f ms", T.run->ms);
     const char *file = T.file[0] ? T.file : "(preset)";
     snprintf(buf, sizeof buf, " skipjet | %s%s | %s | view %s%s%s | %s", T.name, T.dirty ? " [modified]" : "", file,
@@ -1093,6 +1096,12 @@ static void take_results(void)
             else tui_msg(&T, 0, "wrote %s", p->path);
             tui_plot_out_free(p);
         } else {
+            if (p->run_gen == T.gen && T.req_ms > 0) {
+                struct timespec ts;
+                clock_gettime(CLOCK_MONOTONIC, &ts);
+                T.latency_ms = ts.tv_sec * 1e3 + ts.tv_nsec / 1e6 - T.req_ms;
+                T.req_ms = 0;
+            }
             tui_plot_out_free(T.plot);
             T.plot = p;
         }

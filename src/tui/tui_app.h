@@ -65,6 +65,8 @@ typedef struct Tui {
     TuiRun *run;           /* the run on screen */
     TuiRun *pin;           /* pinned for overlay */
     int sim_error;         /* the newest scenario could not be converted */
+    double req_ms;         /* when the newest run was requested */
+    double latency_ms;     /* request -> results and plot on screen, last edit */
 
     /* plot */
     int view, bars, zoom;

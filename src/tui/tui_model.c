@@ -10,6 +10,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
+#include <time.h>
 #include <unistd.h>
 
 #include "lskipjet.h"
@@ -232,6 +233,9 @@ void tui_model_simulate(Tui *t)
         t->sim_error = 1;
     } else {
         t->sim_error = 0;
+        struct timespec ts;
+        clock_gettime(CLOCK_MONOTONIC, &ts);
+        t->req_ms = ts.tv_sec * 1e3 + ts.tv_nsec / 1e6;
         tui_sim_request(sc, ++t->gen);
     }
     lua_pop(L, 1);

@@ -187,6 +187,7 @@ static TuiPlotOut *do_plot(SjPlotter *pl, const TuiPlotReq *rq)
     TuiPlotOut *o = calloc(1, sizeof *o);
     if (!o) return NULL;
     o->is_png = rq->png != NULL;
+    o->run_gen = rq->run ? rq->run->gen : 0;
     o->w = rq->w;
     o->h = rq->h;
     static const char *const pan[TUI_NVIEWS][3] = {

@@ -59,6 +59,7 @@ typedef struct TuiPlotOut {
     int w, h, nlines;
     char **lines;
     unsigned long gen;
+    unsigned long run_gen; /* gen of the run drawn */
 } TuiPlotOut;
 /* A finished plot (caller frees with tui_plot_out_free), or NULL. */
 TuiPlotOut *tui_plot_take(void);

@@ -90,6 +90,7 @@ check eval 'wait_for "vehicle.K: must be >= 0" && screen | grep -Eq "^ *K +3.5"'
 edit_K 2.5
 DESC="a good edit (vehicle.K = 2.5) changes the range shown"
 check eval 'wait_for "K +2.5" && wait_for "modified" && for i in $(seq 50); do R1=$(range_km); [ -n "$R1" ] && [ "$R1" != "$R0" ] && break; sleep 0.1; done; [ -n "$R1" ] && [ "$R1" != "$R0" ]'
+echo "# edit to results and plot on screen: $(screen | sed -n 's/.*on screen \([0-9]*\) ms.*/\1/p' | head -1) ms (header)"
 keys u
 DESC="undo restores the old value and range ($R0 km)"
 check eval 'wait_for "K +3.5" && wait_for "range +$R0 km" && wait_gone "modified"'
