@@ -352,8 +352,22 @@ static void draw_plot(void)
         putc_clip(b.y + b.h / 2, b.x + 2, b.w - 4, A(C_DIM, A_DIM), T.run ? "plotting..." : "simulating...");
         return;
     }
-    if (o->rc < 0) {
-        putc_clip(b.y + 1, b.x + 1, b.w - 2, A(C_ERR, A_BOLD), o->msg);
+    if (o->rc < 0) { /* the message, wrapped */
+        const char *m = o->msg;
+        int w = b.w - 2;
+        for (int y = b.y + 1; *m && y < b.y + b.h && w > 0; y++) {
+            int len = (int)strlen(m);
+            if (len > w) {
+                len = w;
+                while (len > 0 && m[len] != ' ') len--;
+                if (len == 0) len = w;
+            }
+            char line[512];
+            snprintf(line, sizeof line, "%.*s", len < 511 ? len : 511, m);
+            putc_clip(y, b.x + 1, w, A(C_ERR, A_BOLD), line);
+            m += len;
+            while (*m == ' ') m++;
+        }
         return;
     }
     for (int i = 0; i < o->nlines && i < b.h; i++) {
