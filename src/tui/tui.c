@@ -212,7 +212,7 @@ static void layout(void)
         lay.plot = (Box){1, 0, mh, W};
         return;
     }
-    int lw = W >= 110 ? 36 : W >= 80 ? 30 : 26;
+    int lw = W >= 110 ? 36 : W >= 80 ? 31 : 26;
     lay.edit = (Box){1, 0, mh, lw};
     int rx = lw + 1, rw = W - rx;
     int ncols = rw / 24 < 1 ? 1 : rw / 24;
@@ -408,7 +408,7 @@ static void draw_results(void)
     ITEM("burns", "%d, %.0f s on", s->burns, s->burn_time);
     ITEM("fuel", "%.1f kg used", s->fuel_used);
     ITEM("mean V", "%.1f m/s", s->mean_speed);
-    ITEM("Q", "%.3g J/m^2", s->Q);
+    ITEM("Q", "%.3e J/m^2", s->Q);
     ITEM("q max", "%.1f kPa", s->q_max / 1e3);
     ITEM("H", "%.1f / %.1f km", s->H_min / 1e3, s->H_max / 1e3);
     ITEM("theta", "%+.1f/%+.1f deg", s->theta_min / SJ_DEG, s->theta_max / SJ_DEG);

@@ -71,7 +71,7 @@ ready() { wait_for 'range +[0-9.]+ km' 10 && wait_for 'L \[km\]' 10; }
 goto_K() { keys g j j j j j j; }
 edit_K() { goto_K; keys Enter; wait_for 'vehicle.K = ' && keys C-u && lit "$1" && keys Enter; }
 
-echo "1..27"
+echo "1..28"
 
 # 1
 DESC="opens on the fig7 preset with its results and a plot"
@@ -195,6 +195,9 @@ check wait_for 'schedule\[1\] = 0 - 86 s'
 keys a
 DESC="a adds a burn after the selected one, d deletes it, u undoes"
 check eval 'wait_for "burn added" && wait_for "schedule +16 burns" && keys d && wait_for "burn 2 deleted" && wait_for "schedule +15 burns" && keys u && wait_for "schedule +16 burns"'
+keys C-o
+DESC="Ctrl-O with unsaved changes asks, then opens the file"
+check eval 'wait_for "Open another file anyway" && keys y && wait_for "open scenario: " && keys C-u && lit "$WORK/saved.lua" && keys Enter && wait_for "opened .*saved.lua" && wait_for "schedule +15 burns" && wait_gone "modified"'
 stop
 
 # 25 the optimiser
