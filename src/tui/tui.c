@@ -376,8 +376,10 @@ static void draw_plot(void)
         for (int k = 0; s[k] && k < b.w; k++) {
             char c = s[k];
             attr_t a = 0;
-            if (c == '*') a = A(C_CURVE1, A_BOLD);
-            else if (c == '#') a = A(C_CURVE2, 0);
+            /* the current curve bright, a pinned one dim */
+            int cur = o->nseries == 2 ? '#' : '*', pin = o->nseries == 2 ? '*' : 0;
+            if (c == cur) a = A(C_CURVE1, A_BOLD);
+            else if (c == pin) a = A(C_CURVE2, 0);
             if (a) attron(a);
             addch((chtype)(unsigned char)c);
             if (a) attroff(a);
@@ -505,14 +507,14 @@ static void draw_console(void)
 static const char *hints(void)
 {
     switch (T.mode) {
-    case MODE_CONSOLE: return "Enter run  Up/Down history  Tab editor  Esc close  F2 bigger  PgUp scroll  Ctrl-C stop";
+    case MODE_CONSOLE: return "Enter run  Up/Down history  Tab editor  Esc close  F2 bigger  Ctrl-C stops";
     case MODE_HELP: return "j/k scroll  Esc close";
     default:
         if (tui_optim_state() == 1) return "optimising...  Esc stop (keeps the best)";
         if (tui_optim_state() == 2) return "optimiser done:  a accept into the editor  d discard";
         if (T.sel < T.nrows && (T.rows[T.sel].kind == ROW_BURN || T.rows[T.sel].kind == ROW_ADD))
             return "Enter edit  +/- 1 s  h/l on/off  a add  d delete  u undo  v view  ? help  q quit";
-        return "Enter edit  +/- nudge  u undo  v view  p pin  o optimise  : console  ^S save  ? help  q quit";
+        return "Enter edit  +/- nudge  u undo  v view  p pin  o optimise  : Lua  ? help  q quit";
     }
 }
 

@@ -197,21 +197,24 @@ static TuiPlotOut *do_plot(SjPlotter *pl, const TuiPlotReq *rq)
     SjPlotSeries s[2];
     char pinlabel[96];
     int ns = 0;
-    const TuiRun *runs[2] = {rq->run, rq->pin};
+    /* the pinned run first, so the current one is drawn over it */
+    const TuiRun *runs[2] = {rq->pin, rq->run};
     for (int i = 0; i < 2; i++) {
         const TuiRun *r = runs[i];
         if (!r || r->tr.n < 2) continue;
-        fill_cols(c[ns], r, rq->bars && i == 0);
+        int bars = rq->bars && i == 1;
+        fill_cols(c[ns], r, bars);
         s[ns].label = r->label;
-        if (i == 1) {
+        if (i == 0) {
             snprintf(pinlabel, sizeof pinlabel, "pinned %s", r->label);
             s[ns].label = pinlabel;
         }
         s[ns].n = r->tr.n;
-        s[ns].ncols = SJ_NCOLS - (rq->bars && i == 0 ? 0 : 1);
+        s[ns].ncols = SJ_NCOLS - (bars ? 0 : 1);
         s[ns].cols = c[ns];
         ns++;
     }
+    o->nseries = ns;
     if (!ns) {
         o->rc = SJ_EINVAL;
         snprintf(o->msg, sizeof o->msg, "no trajectory to plot");

@@ -60,6 +60,7 @@ typedef struct TuiPlotOut {
     char **lines;
     unsigned long gen;
     unsigned long run_gen; /* gen of the run drawn */
+    int nseries;           /* 2: pinned ('*') and current ('#') */
 } TuiPlotOut;
 /* A finished plot (caller frees with tui_plot_out_free), or NULL. */
 TuiPlotOut *tui_plot_take(void);
