@@ -669,16 +669,6 @@ int tui_model_init(Tui *t, const char *file, char *err, size_t n)
     }
     t->helpers_ref = luaL_ref(L, LUA_REGISTRYINDEX);
     src_tui = t;
-    /* tostring(sc) in this state through T.source (same text; the binding's
-     * __tostring can overrun its buffer on long schedules) */
-    luaL_getmetatable(L, SJL_SCENARIO);
-    if (lua_istable(L, -1)) {
-        lua_rawgeti(L, LUA_REGISTRYINDEX, t->helpers_ref);
-        lua_getfield(L, -1, "source");
-        lua_setfield(L, -3, "__tostring");
-        lua_pop(L, 1);
-    }
-    lua_pop(L, 1);
     lua_getglobal(L, "skipjet");
     lua_getfield(L, -1, file ? "load" : "preset");
     lua_remove(L, -2);
