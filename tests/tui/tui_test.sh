@@ -71,7 +71,7 @@ ready() { wait_for 'range +[0-9.]+ km' 10 && wait_for 'L \[km\]' 10; }
 goto_K() { keys g j j j j j j; }
 edit_K() { goto_K; keys Enter; wait_for 'vehicle.K = ' && keys C-u && lit "$1" && keys Enter; }
 
-echo "1..28"
+echo "1..29"
 
 # 1
 DESC="opens on the fig7 preset with its results and a plot"
@@ -149,6 +149,11 @@ wait_for 'export plot to PNG: '
 keys C-u; lit "$WORK/plot.png"; keys Enter
 DESC="e exports the plot to a PNG file"
 check eval 'wait_for "wrote .*plot.png" 15 && [ "$(head -c 4 "$WORK/plot.png" | od -An -c | tr -d " ")" = "211PNG" ]'
+keys c
+wait_for 'export trajectory to CSV: '
+keys C-u; lit "$WORK/traj.csv"; keys Enter
+DESC="c exports the trajectory to CSV"
+check eval 'wait_for "wrote .*traj.csv \([0-9]+ rows\)" && head -1 "$WORK/traj.csv" | grep -q "^t" && [ "$(wc -l <"$WORK/traj.csv")" -gt 1000 ]'
 # 17 save round trip
 edit_K 2.5; wait_for 'K +2.5'
 keys C-s
