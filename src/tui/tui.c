@@ -923,6 +923,8 @@ static void main_action(TuiAction a)
     case ACT_OPTIMIZE:
         if (tui_optim_state() == 1) {
             tui_msg(&T, 0, "the optimiser is running (Esc stops it)");
+        } else if (tui_optim_state() == 2) {
+            tui_msg(&T, 0, "accept (a) or discard (d) the last optimiser result first");
         } else if (!tui_optimize_available(&T)) {
             tui_msg(&T, 1, "optimiser not available (this build has no sj.optimize)");
         } else {
