@@ -337,7 +337,9 @@ static int parse_axis(Axis *a, const char *name, const SjPlotSeries *s, int ns, 
 {
     snprintf(a->name, sizeof a->name, "%s", name);
     const char *lu, *la;
-    sj_plot_column_info(name, &a->scale, &lu, &la);
+    if (!sj_plot_column_info(name, &a->scale, &lu, &la)) lu = la = a->name;
+    /* an unknown column is labelled by its name: the axis's own copy, since
+     * `name` may be a caller's temporary */
     a->label = ascii ? la : lu;
     int found = 0;
     for (int i = 0; i < ns; i++) {
