@@ -135,7 +135,6 @@ static int term_start(void)
     if (tcgetattr(0, &tio) == 0) {
         tio.c_iflag &= ~(tcflag_t)(IXON | IXOFF);
         tio.c_lflag &= ~(tcflag_t)IEXTEN;
-        tio.c_cc[VSUSP] = _POSIX_VDISABLE == 0 ? tio.c_cc[VSUSP] : tio.c_cc[VSUSP];
         tcsetattr(0, TCSANOW, &tio);
         def_prog_mode();
     }
@@ -854,7 +853,7 @@ static void main_action(TuiAction a)
     const TuiRow *r = T.sel < T.nrows ? &T.rows[T.sel] : NULL;
     char buf[1200];
     switch (a) {
-    case ACT_DOWN: move_sel(1); T.col = T.col; break;
+    case ACT_DOWN: move_sel(1); break;
     case ACT_UP: move_sel(-1); break;
     case ACT_PGDN: move_sel(lay.edit.h / 2 > 1 ? lay.edit.h / 2 : 1); break;
     case ACT_PGUP: move_sel(-(lay.edit.h / 2 > 1 ? lay.edit.h / 2 : 1)); break;
