@@ -38,3 +38,4 @@ test('cli', find_program('bash'), args : [src_root / 'tests/lua/test_cli.sh', sk
 # the paper's figures in quick mode: every PNG and CSV, plausible key numbers
 test('paper_quick', skipjet_exe, args : ['run', src_root / 'tests/paper/test_paper.lua', src_root],
   suite : ['skipjet', 'paper'], protocol : 'tap', timeout : 900, workdir : src_root)
+subdir('tui')
