@@ -331,19 +331,6 @@ static void parse_bounds(lua_State *L, int idx, SjParam *p)
 
 /* {==== callbacks ====} */
 
-static void push_schedule(lua_State *L, const SjSchedule *s)
-{
-    lua_createtable(L, s->n, 0);
-    for (int i = 0; i < s->n; i++) {
-        lua_createtable(L, 2, 0);
-        lua_pushnumber(L, s->burn[i].on_s);
-        lua_rawseti(L, -2, 1);
-        lua_pushnumber(L, s->burn[i].off_s);
-        lua_rawseti(L, -2, 2);
-        lua_rawseti(L, -2, i + 1);
-    }
-}
-
 static void set_error(LOpt *lo, const char *what, const char *msg)
 {
     if (!lo->errored) {
@@ -361,7 +348,7 @@ static int call_number(LOpt *lo, lua_State *co, int ref, const SjSchedule *s,
 {
     lua_rawgeti(co, LUA_REGISTRYINDEX, ref);
     sjl_pushsummary(co, tr);
-    push_schedule(co, s);
+    sjl_pushschedule(co, s);
     if (lua_pcall(co, 2, 1, 0) != LUA_OK) {
         set_error(lo, what, lua_tostring(co, -1));
         lua_pop(co, 1);
@@ -463,7 +450,7 @@ static void push_result(lua_State *L, int sc_idx, SjSchedResult *r, const SjSche
 
     /* best_scenario: the given scenario, normalised, with the schedule written out */
     sjl_pushscenario_from(L, sc_idx);
-    push_schedule(L, &r->schedule);
+    sjl_pushschedule(L, &r->schedule);
     lua_setfield(L, -2, "schedule");
     lua_pushvalue(L, -1);
     lua_setfield(L, R, "best_scenario");

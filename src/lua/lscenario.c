@@ -501,6 +501,19 @@ static void push_isp_table(lua_State *L, const SjIspTable *t)
     lua_setfield(L, -2, "isp");
 }
 
+void sjl_pushschedule(lua_State *L, const SjSchedule *s)
+{
+    lua_createtable(L, s->n, 0);
+    for (int i = 0; i < s->n; i++) {
+        lua_createtable(L, 2, 0);
+        lua_pushnumber(L, s->burn[i].on_s);
+        lua_rawseti(L, -2, 1);
+        lua_pushnumber(L, s->burn[i].off_s);
+        lua_rawseti(L, -2, 2);
+        lua_rawseti(L, -2, i + 1);
+    }
+}
+
 void sjl_pushscenario(lua_State *L, const SjScenario *sc)
 {
     lua_createtable(L, 0, 10);
@@ -526,15 +539,7 @@ void sjl_pushscenario(lua_State *L, const SjScenario *sc)
         lua_setfield(L, -2, f->key);
     }
     if (*group) lua_setfield(L, -2, group);
-    lua_createtable(L, sc->schedule.n, 0);
-    for (int i = 0; i < sc->schedule.n; i++) {
-        lua_createtable(L, 2, 0);
-        lua_pushnumber(L, sc->schedule.burn[i].on_s);
-        lua_rawseti(L, -2, 1);
-        lua_pushnumber(L, sc->schedule.burn[i].off_s);
-        lua_rawseti(L, -2, 2);
-        lua_rawseti(L, -2, i + 1);
-    }
+    sjl_pushschedule(L, &sc->schedule);
     lua_setfield(L, -2, "schedule");
     luaL_setmetatable(L, SJL_SCENARIO);
 }

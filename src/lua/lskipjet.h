@@ -39,6 +39,9 @@ int sjl_toscenario_msg(lua_State *L, int idx, SjScenario *out);
  * (every field present, the given values kept exactly). Raises on errors. */
 void sjl_pushscenario_from(lua_State *L, int idx);
 
+/* Pushes a schedule as a list of {on, off} pairs (s). */
+void sjl_pushschedule(lua_State *L, const SjSchedule *s);
+
 /* Pushes a scenario object for a C scenario (angles converted to degrees). */
 void sjl_pushscenario(lua_State *L, const SjScenario *sc);
 

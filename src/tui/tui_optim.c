@@ -415,15 +415,7 @@ void tui_optim_accept(Tui *t)
     lua_getfield(L, -1, "with");
     lua_insert(L, -2);
     lua_createtable(L, 0, 1);
-    lua_createtable(L, s->n, 0);
-    for (int i = 0; i < s->n; i++) {
-        lua_createtable(L, 2, 0);
-        lua_pushnumber(L, s->burn[i].on_s);
-        lua_rawseti(L, -2, 1);
-        lua_pushnumber(L, s->burn[i].off_s);
-        lua_rawseti(L, -2, 2);
-        lua_rawseti(L, -2, i + 1);
-    }
+    sjl_pushschedule(L, s);
     lua_setfield(L, -2, "schedule");
     free(s);
     if (lua_pcall(L, 2, 1, 0) == LUA_OK) {

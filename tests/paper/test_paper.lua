@@ -4,6 +4,22 @@
 -- share/doc/paper.md, not here.
 package.path = (arg[0]:match("^(.*)/") or ".") .. "/../lua/?.lua;" .. package.path
 local T = require "tap"
+-- the scripts' own reports become TAP comments
+local raw_print = print
+print = function(...)
+  local parts = {}
+  for i = 1, select("#", ...) do parts[i] = tostring((select(i, ...))) end
+  for line in (table.concat(parts, "\t") .. "\n"):gmatch("([^\n]*)\n") do raw_print("# " .. line) end
+end
+local pending = ""
+io.stdout = setmetatable({
+  write = function(self, ...)
+    pending = pending .. table.concat({ ... })
+    for line in pending:gmatch("([^\n]*)\n") do raw_print("# " .. line) end
+    pending = pending:match("[^\n]*$")
+    return self
+  end,
+}, { __index = function() return function() end end })
 local root = arg[1] or "."
 local dir = os.tmpname()
 os.remove(dir)

@@ -43,8 +43,8 @@ static void test_gnuplot_errors(TestTraj *tr)
     SjErr e = {0};
     SjPlotResult r;
     int rc = sj_plotter_raw(p, "print 6*7", &r, &e);
-    tap_ok(rc == SJ_OK && strcmp(r.output, "42\n") == 0, "raw: output comes back ('%s')",
-           r.output ? r.output : "(null)");
+    tap_ok(rc == SJ_OK && strcmp(r.output, "42\n") == 0, "raw: output comes back ('%.*s' and a newline)",
+           r.output ? (int)strcspn(r.output, "\n") : 6, r.output ? r.output : "(null)");
     long pid = sj_plotter_pid(p);
 
     rc = sj_plotter_raw(p, "plot foo(x)", &r, &e);
