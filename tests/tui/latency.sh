@@ -28,4 +28,4 @@ for i in 1 2 3 4 5; do
 done
 [ ${#vals[@]} -gt 0 ] || { echo "tui latency: no measurement" >&2; exit 1; }
 med=$(printf '%s\n' "${vals[@]}" | sort -n | sed -n "$(( (${#vals[@]} + 1) / 2 ))p")
-echo "tui: edit to results and plot on screen (fig7, median of ${#vals[@]}): $med ms"
+echo "case=tui_edit_to_screen scenario=fig7 runs=${#vals[@]} median_ms=$med target_ms=100"
