@@ -70,8 +70,10 @@ ready() { wait_for 'range +[0-9.]+ km' 10 && wait_for 'L \[km\]' 10; }
 # the K row of the editor is the 7th row: name, vehicle, mass, fuel, diameter, cx, K
 goto_K() { keys g j j j j j j; }
 edit_K() { goto_K; keys Enter; wait_for 'vehicle.K = ' && keys C-u && lit "$1" && keys Enter; }
+# mass is the 3rd row
+edit_mass() { keys g j j; keys Enter; wait_for 'vehicle.mass \[kg\] = ' && keys C-u && lit "$1" && keys Enter; }
 
-echo "1..29"
+echo "1..30"
 
 # 1
 DESC="opens on the fig7 preset with its results and a plot"
@@ -87,6 +89,9 @@ R0=$(range_km); R1=
 edit_K -1
 DESC="a bad value (vehicle.K = -1) shows the binding's message and keeps the old value"
 check eval 'wait_for "vehicle.K: must be >= 0" && screen | grep -Eq "^ *K +3.5"'
+edit_mass -1
+DESC="a bad mass (-1) shows the binding's message and keeps 600 kg"
+check eval 'wait_for "vehicle.mass: must be > 0 \(got -1\)" && screen | grep -Eq "^ *mass +600 kg"'
 edit_K 2.5
 DESC="a good edit (vehicle.K = 2.5) changes the range shown"
 check eval 'wait_for "K +2.5" && wait_for "modified" && for i in $(seq 50); do R1=$(range_km); [ -n "$R1" ] && [ "$R1" != "$R0" ] && break; sleep 0.1; done; [ -n "$R1" ] && [ "$R1" != "$R0" ]'
