@@ -34,6 +34,8 @@ foreach ex : ['glide_k', 'cruise_table', 'skip_schedule']
 endforeach
 test('cli', find_program('bash'), args : [src_root / 'tests/lua/test_cli.sh', skipjet_exe.full_path()],
   depends : skipjet_exe, suite : ['skipjet', 'lua'], protocol : 'tap', timeout : 120, workdir : src_root)
+test('docs', find_program('bash'), args : [src_root / 'tests/lua/test_docs.sh', skipjet_exe.full_path(), src_root],
+  depends : skipjet_exe, suite : ['skipjet', 'lua'], protocol : 'tap', timeout : 600)
 
 # the paper's figures in quick mode: every PNG and CSV, plausible key numbers
 test('paper_quick', skipjet_exe, args : ['run', src_root / 'tests/paper/test_paper.lua', src_root],
