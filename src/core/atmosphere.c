@@ -1,6 +1,7 @@
 #include "atmosphere.h"
 
 #include <math.h>
+#include <pthread.h>
 
 /* The 1976 standard's constants (NOAA-S/T 76-1562, Tables 2-4). */
 #define R0 6356766.0      /* m, effective Earth radius for geopotential */
@@ -13,9 +14,10 @@
 static const double Hb[8] = {0, 11000, 20000, 32000, 47000, 51000, 71000, 84852.0};
 static const double Lb[7] = {-0.0065, 0.0, 0.001, 0.0028, 0.0, -0.0028, -0.002};
 /* Base temperatures and pressures, computed once from the layer gradients
- * (hard-coding the rounded published pb would put layers off by ~1e-5). */
+ * (hard-coding the rounded published pb would put layers off by ~1e-5);
+ * pthread_once because the optimiser's threads fly concurrently. */
 static double Tb[8], Pb[8];
-static int init_done;
+static pthread_once_t layers_once = PTHREAD_ONCE_INIT;
 
 static double layer_p(int i, double H)
 {
@@ -32,7 +34,6 @@ static void init_layers(void)
         Tb[i + 1] = Tb[i] + Lb[i] * (Hb[i + 1] - Hb[i]);
         Pb[i + 1] = layer_p(i, Hb[i + 1]);
     }
-    init_done = 1; /* idempotent: racing threads write the same values */
 }
 
 double sj_geopotential(double z_m)
@@ -78,7 +79,7 @@ static double upper_T(double z)
 
 void sj_atmosphere(double z_m, SjAtmos *out)
 {
-    if (!init_done) init_layers();
+    pthread_once(&layers_once, init_layers);
     double T, p, rho, a;
     if (z_m <= 86000.0) {
         double H = sj_geopotential(z_m);
