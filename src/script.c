@@ -9,6 +9,7 @@
 #include "lskipjet.h"
 
 static volatile int cancel_flag;
+static int sigint_armed;
 static lua_State *volatile active_L;
 
 static void stop_hook(lua_State *L, lua_Debug *ar)
@@ -41,9 +42,26 @@ static void on_sigint(int sig)
     sj_script_interrupt();
 }
 
+/* sj.optimize stopped on Ctrl-C and keeps its result: take the interrupt
+ * back so the script goes on, and let a later Ctrl-C work again */
+static void consume(lua_State *L)
+{
+    (void)L;
+    cancel_flag = 0;
+    if (active_L) lua_sethook(active_L, NULL, 0, 0);
+    if (sigint_armed) {
+        struct sigaction sa;
+        memset(&sa, 0, sizeof sa);
+        sa.sa_handler = on_sigint;
+        sigemptyset(&sa.sa_mask);
+        sigaction(SIGINT, &sa, NULL);
+    }
+}
+
 void sj_script_catch_sigint(lua_State *L)
 {
     active_L = L;
+    sigint_armed = 1;
     struct sigaction sa;
     memset(&sa, 0, sizeof sa);
     sa.sa_handler = on_sigint;
@@ -85,6 +103,7 @@ lua_State *sj_script_new(void)
     lua_setfield(L, -2, "skipjet");
     lua_pop(L, 1);
     sjl_set_cancel(L, &cancel_flag);
+    sjl_set_consume(L, consume);
     /* preloaded and also global, so a script may start with or without require */
     luaL_requiref(L, "skipjet", luaopen_skipjet, 0);
     lua_setglobal(L, "skipjet");

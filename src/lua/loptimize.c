@@ -49,7 +49,8 @@
  * it must be a pure function of its arguments for a seeded run to be
  * reproducible. Errors inside it or inside progress stop the run and are
  * raised after it. Ctrl-C (the host's cancel flag) stops the run and keeps
- * the best so far (r.stop == "cancel").
+ * the best so far (r.stop == "cancel"): under `skipjet run` the script goes
+ * on with that result, and a later Ctrl-C interrupts it as usual.
  */
 #include <math.h>
 #include <pthread.h>
@@ -775,6 +776,10 @@ static int l_optimize(lua_State *L)
         return luaL_error(L, "optimize: %s", lo->errmsg);
     }
     release(L, lo);
+    /* a Ctrl-C stopped the search: the best so far is the result, and the
+     * script goes on with it (where the host can take the interrupt back) */
+    if (lo->host_cancel && *lo->host_cancel && !sjl_consume_interrupt(L))
+        return luaL_error(L, "interrupted!");
     push_result(L, 1, h->res, &o, lo);
     return 1;
 }

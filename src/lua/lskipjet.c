@@ -136,6 +136,25 @@ volatile int *sjl_get_cancel(lua_State *L)
     return p;
 }
 
+static const char CONSUME_KEY = 'k';
+
+void sjl_set_consume(lua_State *L, SjlConsumeFn fn)
+{
+    lua_pushlightuserdata(L, (void *)&CONSUME_KEY);
+    if (fn) lua_pushcfunction(L, (lua_CFunction)(void (*)(void))fn); else lua_pushnil(L);
+    lua_rawset(L, LUA_REGISTRYINDEX);
+}
+
+int sjl_consume_interrupt(lua_State *L)
+{
+    lua_rawgetp(L, LUA_REGISTRYINDEX, &CONSUME_KEY);
+    lua_CFunction f = lua_tocfunction(L, -1);
+    lua_pop(L, 1);
+    if (!f) return 0;
+    ((SjlConsumeFn)(void (*)(void))f)(L);
+    return 1;
+}
+
 /* {==== model functions ====} */
 
 static double checkfinite(lua_State *L, int arg, const char *what)

@@ -62,6 +62,15 @@ void sjl_pushsummary(lua_State *L, const SjTrajectory *tr);
 void sjl_set_cancel(lua_State *L, volatile int *flag);
 volatile int *sjl_get_cancel(lua_State *L);
 
+/* A run that stops on Ctrl-C and returns its best so far (sj.optimize)
+ * consumes the interrupt: the host's function clears the flag and any
+ * pending interrupt of the Lua code, and re-arms the handler, so the script
+ * goes on with the result. sjl_consume_interrupt returns 1 when the host
+ * took the interrupt back (0: no such host; the interrupt stands). */
+typedef void (*SjlConsumeFn)(lua_State *L);
+void sjl_set_consume(lua_State *L, SjlConsumeFn fn);
+int sjl_consume_interrupt(lua_State *L);
+
 /* Directories of shipped data and Lua files (NULL-terminated search list:
  * $SKIPJET_DATA, the source tree the program was built from, the install
  * prefix). Returns the first that holds `rel`, written into buf. */

@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
-# SIGINT during sj.optimize (no Lua callbacks in the run) stops the run
-# long before its 10^7-evaluation budget (otherwise the test times out),
-# and the script ends as any interrupted script does: status 130 and
-# "interrupted" on stderr, nothing printed after.
+# SIGINT during sj.optimize stops the run long before its 10^7-evaluation
+# budget (otherwise the test times out) and keeps the best so far: the
+# script goes on with the result (r.stop == "cancel"). A second SIGINT then
+# interrupts the script as usual: status 130 and "interrupted" on stderr.
 # usage: test_optimize_sigint.sh SKIPJET
 set -u
 exe=$1
@@ -15,17 +15,24 @@ cat > "$dir/opt.lua" <<'LUA'
 local sj = require "skipjet"
 io.stderr:write("ready\n")
 local r = sj.optimize(sj.preset("fig7"), { evals = 10000000, threads = 2 })
-print("finished", r.evals)
+print("finished", r.stop, r.evals < 10000000, r.summary.range > 5e6, r.best_scenario ~= nil)
+io.stdout:flush()
+io.stderr:write("looping\n")
+while true do end
 LUA
 "$exe" run "$dir/opt.lua" 2>"$dir/err" >"$dir/out" &
 pid=$!
 for _ in $(seq 100); do grep -q ready "$dir/err" 2>/dev/null && break; sleep 0.05; done
 sleep 0.5
 kill -INT "$pid"
+for _ in $(seq 200); do grep -q looping "$dir/err" 2>/dev/null && break; sleep 0.05; done
+ok $(grep -q "^finished	cancel	true	true	true$" "$dir/out" && echo 0 || echo 1) \
+    "SIGINT stops sj.optimize, which returns its best so far (stop = cancel): $(head -1 "$dir/out")"
+sleep 0.2
+kill -INT "$pid"
 wait "$pid"
 rc=$?
-ok $([ "$rc" = 130 ] && echo 0 || echo 1) "SIGINT during sj.optimize exits with status 130 (got $rc)"
+ok $([ "$rc" = 130 ] && echo 0 || echo 1) "a second SIGINT interrupts the script: status 130 (got $rc)"
 ok $(grep -q "interrupted" "$dir/err" && echo 0 || echo 1) "stderr says interrupted"
-ok $([ ! -s "$dir/out" ] && echo 0 || echo 1) "nothing printed after the stop"
 echo "1..$n"
 exit $fail
