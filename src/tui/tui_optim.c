@@ -243,6 +243,10 @@ static const char runner[] =
     "local range = r.trajectory and r.trajectory.summary and r.trajectory.summary.range\n"
     "return best, range, r.evals\n";
 
+/* Esc stops the run through O.cancel; the best so far comes back as the
+ * result, and there is nothing of the console's to take back */
+static void keep_best(lua_State *L) { (void)L; }
+
 static void *opt_main(void *arg)
 {
     (void)arg;
@@ -256,6 +260,7 @@ static void *opt_main(void *arg)
         return NULL;
     }
     sjl_set_cancel(L, &O.cancel);
+    sjl_set_consume(L, keep_best);
     lua_pushcfunction(L, msgh);
     int rc = luaL_loadbuffer(L, runner, sizeof runner - 1, "=optimise");
     if (rc == LUA_OK) {
