@@ -1,6 +1,7 @@
 #include "dynamics.h"
 
 #include <math.h>
+#include <string.h>
 
 #include "atmosphere.h"
 #include "earth.h"
@@ -39,12 +40,31 @@ void sj_dyn_forces(const SjDynamics *d, const double *y, SjForces *f)
     }
 }
 
+static void remember(SjDynamics *d, const double *y, const SjForces *f)
+{
+    if (!d->last) return;
+    *d->last = *f;
+    memcpy(d->last_y, y, sizeof d->last_y);
+    d->last_valid = 1;
+}
+
+void sj_dyn_forces_at(const SjDynamics *d, int cruise, const double *y, SjForces *f)
+{
+    if (d->last && d->last_valid && memcmp(y, d->last_y, sizeof d->last_y) == 0) {
+        *f = *d->last;
+        return;
+    }
+    if (cruise) sj_cruise_forces(d, y, f);
+    else sj_dyn_forces(d, y, f);
+}
+
 int sj_dyn_rhs(double t, const double *y, double *dy, void *ud)
 {
     (void)t;
-    const SjDynamics *d = ud;
+    SjDynamics *d = ud;
     SjForces f;
     sj_dyn_forces(d, y, &f);
+    remember(d, y, &f);
     double H = y[SJ_Y_H], V = y[SJ_Y_V], th = y[SJ_Y_TH], m = y[SJ_Y_M];
     double r = SJ_R_EARTH + H;
     double s = sin(th), c = cos(th);
@@ -74,9 +94,10 @@ void sj_cruise_forces(const SjDynamics *d, const double *y, SjForces *f)
 int sj_cruise_rhs(double t, const double *y, double *dy, void *ud)
 {
     (void)t;
-    const SjDynamics *d = ud;
+    SjDynamics *d = ud;
     SjForces f;
     sj_cruise_forces(d, y, &f);
+    remember(d, y, &f);
     dy[SJ_Y_L] = d->cruise_V * SJ_R_EARTH / (SJ_R_EARTH + d->cruise_H);
     dy[SJ_Y_H] = 0;
     dy[SJ_Y_V] = 0;

@@ -18,6 +18,8 @@ enum { SJ_Y_L, SJ_Y_H, SJ_Y_V, SJ_Y_TH, SJ_Y_M, SJ_Y_Q, SJ_NY };
 
 typedef enum { SJ_ENG_OFF, SJ_ENG_RAMJET, SJ_ENG_BOOSTER } SjEngineMode;
 
+typedef struct SjForces SjForces;
+
 typedef struct SjDynamics {
     SjAero aero;
     SjRamjet ramjet;      /* ramjet.isp points at the caller's model */
@@ -27,16 +29,27 @@ typedef struct SjDynamics {
     int lift_on;
     int hold_theta;       /* launch guide: dtheta/dt = 0 */
     double cruise_H, cruise_V; /* cruise RHS */
+    /* The right-hand side keeps the forces of its last call, which every
+     * stepper makes at the step's end: the flight driver reads them there
+     * instead of computing them again. last_valid = 0 after a change of
+     * the model (engine, lift, cruise). */
+    int last_valid;
+    double last_y[SJ_NY];
+    struct SjForces *last;
 } SjDynamics;
 
 /* Everything the views show at one state: derived quantities. */
-typedef struct SjForces {
+struct SjForces {
     double rho, a, M, q, g;
     double P, X, Y, G;
     double heat_rate; /* rho V^3 / 2, W/m^2 */
     double tau;       /* throttle in use (cruise: the required one, may exceed 1) */
     int outside;      /* the ramjet runs outside its Isp table */
-} SjForces;
+};
+
+/* The forces at y for the model d describes (cruise or free flight), from
+ * the right-hand side's last call when that was at y. */
+void sj_dyn_forces_at(const SjDynamics *d, int cruise, const double *y, SjForces *f);
 
 void sj_dyn_forces(const SjDynamics *d, const double *y, SjForces *f);
 int sj_dyn_rhs(double t, const double *y, double *dydt, void *ud);

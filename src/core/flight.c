@@ -63,10 +63,14 @@ typedef struct Flight {
 
 static void forces(const Flight *F, const double *y, SjForces *f)
 {
-    if (F->cruise)
-        sj_cruise_forces(&F->dyn, y, f);
-    else
-        sj_dyn_forces(&F->dyn, y, f);
+    sj_dyn_forces_at(&F->dyn, F->cruise, y, f);
+}
+
+/* the model changed (engine, lift, cruise): cached derivatives and forces go */
+static void model_changed(Flight *F)
+{
+    sj_ode_reset(&F->ode);
+    F->dyn.last_valid = 0;
 }
 
 static double engine_code(const Flight *F)
@@ -256,7 +260,7 @@ static void set_engine(Flight *F, SjEngineMode mode, double t, const double *y)
     int env = is && F->isp->source != SJ_ISP_CONST;
     for (int k = E_ENV_MLO; k <= E_ENV_HHI; k++) F->ev.active[k] = env;
     if (was != is && F->isp->source != SJ_ISP_CONST) envelope_update(F, t, y, is);
-    sj_ode_reset(&F->ode);
+    model_changed(F);
 }
 
 /* {==== segments ====} */
@@ -304,7 +308,7 @@ static void start_basic(Flight *F, double t, double *y)
     F->ev.active[E_VMIN] = 1;
     F->ev.active[E_THMAX] = F->ev.active[E_THMIN] = 1;
     F->ev.active[E_GUIDE] = 0;
-    sj_ode_reset(&F->ode);
+    model_changed(F);
     if (fabs(y[SJ_Y_TH]) > sc->stop.theta_max) {
         end_flight(F, SJ_END_THETA_MAX, t, y);
         return;
@@ -471,7 +475,7 @@ static void state_event(Flight *F, int k, double t, double *y)
         F->dyn.hold_theta = 0;
         F->ev.active[E_GUIDE] = 0;
         add_event(F, SJ_EV_GUIDE_CLEAR, t, y);
-        sj_ode_reset(&F->ode);
+        model_changed(F);
         return;
     case E_FUEL:
         y[SJ_Y_M] = F->m_fuel_out; /* within gtol; removes the last rounding */
@@ -492,7 +496,7 @@ static void state_event(Flight *F, int k, double t, double *y)
             push_row(F, t, y);
             F->cruise = 0;
             F->ode.f = sj_dyn_rhs;
-            sj_ode_reset(&F->ode);
+            model_changed(F);
             start_descent(F, t, y);
             return;
         }
@@ -503,7 +507,7 @@ static void state_event(Flight *F, int k, double t, double *y)
     default:
         /* an envelope edge with the cutoff policy: thrust switches */
         envelope_update(F, t, y, 1);
-        sj_ode_reset(&F->ode);
+        model_changed(F);
         push_row(F, t, y);
         return;
     }
@@ -542,6 +546,8 @@ int sj_simulate(const SjScenario *sc, volatile int *cancel, SjTrajectory *tr, Sj
     F.dyn.ramjet = (SjRamjet){&w->isp, sc->engine.capture > 0 ? sc->engine.capture : S,
                               sc->engine.alpha, sc->engine.L0};
     F.dyn.throttle = 1;
+    SjForces last_forces;
+    F.dyn.last = &last_forces;
 
     /* tolerances: component i is controlled to atol*scale[i] + rtol*|y_i| */
     static const double scale[SJ_NY] = {1e4, 1e3, 1e2, 1.0, 1e2, 1e8};
