@@ -267,9 +267,7 @@ static int l_simulate(lua_State *L)
         sj_traj_free(&tr);
         return luaL_error(L, "simulate: %s", err.msg);
     }
-    int sc_idx = luaL_getmetafield(L, 1, "__name") != LUA_TNIL ? 1 : 0;
-    if (sc_idx) lua_pop(L, 1);
-    sjl_pushtrajectory(L, &tr, &sc, sc_idx);
+    sjl_pushtrajectory(L, &tr, &sc, 1);
     return 1;
 }
 

@@ -14,7 +14,7 @@
 
 typedef struct LTraj {
     SjTrajectory tr;
-    SjScenario sc;
+    char name[64]; /* the scenario's, for tostring */
 } LTraj;
 
 typedef struct LColumn {
@@ -42,13 +42,13 @@ void sjl_pushtrajectory(lua_State *L, SjTrajectory *tr, const SjScenario *sc, in
     if (scenario_idx) scenario_idx = lua_absindex(L, scenario_idx);
     LTraj *t = lua_newuserdatauv(L, sizeof *t, UV_COUNT);
     t->tr = *tr;
-    t->sc = *sc;
+    snprintf(t->name, sizeof t->name, "%s", sc->name);
     sj_traj_init(tr);
     luaL_setmetatable(L, SJL_TRAJECTORY);
-    if (scenario_idx) {
-        lua_pushvalue(L, scenario_idx);
-        lua_setiuservalue(L, -2, UV_SCENARIO);
-    }
+    /* the scenario as given (a plain table is normalised on first access) */
+    if (scenario_idx) lua_pushvalue(L, scenario_idx);
+    else sjl_pushscenario(L, sc);
+    lua_setiuservalue(L, -2, UV_SCENARIO);
 }
 
 static int setnum(lua_State *L, const char *k, double v)
@@ -267,11 +267,13 @@ static int tr_index(lua_State *L)
         return 1;
     }
     if (!strcmp(k, "scenario")) {
-        if (lua_getiuservalue(L, 1, UV_SCENARIO) != LUA_TTABLE) {
-            lua_pop(L, 1);
-            sjl_pushscenario(L, &t->sc);
+        lua_getiuservalue(L, 1, UV_SCENARIO);
+        if (luaL_getmetafield(L, -1, "__name") == LUA_TNIL) {
+            sjl_pushscenario_from(L, -1); /* a plain table: validated when it was flown */
             lua_pushvalue(L, -1);
             lua_setiuservalue(L, 1, UV_SCENARIO);
+        } else {
+            lua_pop(L, 1);
         }
         return 1;
     }
@@ -301,7 +303,7 @@ static int tr_gc(lua_State *L)
 static int tr_tostring(lua_State *L)
 {
     LTraj *t = luaL_checkudata(L, 1, SJL_TRAJECTORY);
-    lua_pushfstring(L, "skipjet.Trajectory(%s: %d rows, range %f km, end %s)", t->sc.name, (int)t->tr.n,
+    lua_pushfstring(L, "skipjet.Trajectory(%s: %d rows, range %f km, end %s)", t->name, (int)t->tr.n,
                     t->tr.sum.range / 1e3, sj_end_names[t->tr.sum.end_reason]);
     return 1;
 }
