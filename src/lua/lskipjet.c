@@ -349,6 +349,31 @@ static void push_sandbox(lua_State *L)
     lua_setfield(L, -2, "math");
 }
 
+/* A scenario file may allocate at most LOAD_MEMORY bytes more than the
+ * state held when it started: the state's allocator is wrapped for the
+ * time of the load (frees of older blocks only lower the count). */
+#define LOAD_MEMORY (64 << 20)
+
+typedef struct Budget {
+    lua_Alloc f;
+    void *ud;
+    long long used, limit;
+    int hit;
+} Budget;
+
+static void *budget_alloc(void *ud, void *ptr, size_t osize, size_t nsize)
+{
+    Budget *b = ud;
+    long long delta = (long long)nsize - (ptr ? (long long)osize : 0);
+    if (nsize > 0 && delta > 0 && b->used + delta > b->limit) {
+        b->hit = 1;
+        return NULL; /* Lua raises a memory error */
+    }
+    void *p = b->f(b->ud, ptr, osize, nsize);
+    if (p || nsize == 0) b->used += delta;
+    return p;
+}
+
 /* runs the chunk on top of the stack in the sandbox; leaves its result */
 static int run_sandboxed(lua_State *L)
 {
@@ -360,8 +385,17 @@ static int run_sandboxed(lua_State *L)
     lua_pushinteger(L, LOAD_BUDGET);
     lua_rawsetp(L, LUA_REGISTRYINDEX, &BUDGET_KEY);
     lua_sethook(L, budget_hook, LUA_MASKCOUNT, 1000);
+    Budget b = {0};
+    b.f = lua_getallocf(L, &b.ud);
+    b.limit = LOAD_MEMORY;
+    lua_setallocf(L, budget_alloc, &b);
     int rc = lua_pcall(L, 0, 1, 0);
+    lua_setallocf(L, b.f, b.ud);
     lua_sethook(L, old, omask, ocount);
+    if (rc != LUA_OK && b.hit) {
+        lua_pop(L, 1);
+        lua_pushfstring(L, "scenario file exceeded its memory budget of %d MiB", LOAD_MEMORY >> 20);
+    }
     return rc;
 }
 
@@ -376,7 +410,14 @@ static const char *basename_noext(lua_State *L, const char *path)
 static int load_scenario_file(lua_State *L, const char *path, const char *label)
 {
     if (luaL_loadfilex(L, path, "t") != LUA_OK) return lua_error(L);
-    if (run_sandboxed(L) != LUA_OK) return luaL_error(L, "%s", lua_tostring(L, -1));
+    if (run_sandboxed(L) != LUA_OK) {
+        /* runtime errors carry "path:line:" already; the budgets' do not */
+        const char *m = lua_tostring(L, -1);
+        if (!m) m = "(error object is not a string)";
+        if (strncmp(m, path, strlen(path)) != 0) m = lua_pushfstring(L, "%s: %s", label, m);
+        lua_pushstring(L, m);
+        return lua_error(L);
+    }
     if (!lua_istable(L, -1))
         return luaL_error(L, "%s: a scenario file must return a table (got %s)", label, luaL_typename(L, -1));
     lua_getfield(L, -1, "name");
