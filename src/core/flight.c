@@ -40,7 +40,6 @@ typedef struct Flight {
     const SjIspModel *isp;
     Phase phase;
     int cruise;
-    double t0;            /* flight start */
     double t_limit;       /* absolute t_max */
     double t_burnout;     /* booster burn-out (absolute) */
     double m_fuel_out;    /* mass at which the running ramjet's fuel is spent */
@@ -444,14 +443,12 @@ static void time_event(Flight *F, double t, double *y)
         add_event(F, SJ_EV_INTAKE_OPEN, t, y);
         push_row(F, t, y);
         return;
-    case PH_BASIC: {
-        const SjBurn *b = &sc->schedule.burn[F->bi];
+    case PH_BASIC:
         if (F->engine_on) {
             skip_engine_off(F, t, y);
             F->bi++;
             if (F->bi >= sc->schedule.n) start_descent(F, t, y);
         } else {
-            (void)b;
             F->engine_on = 1;
             F->s->burns++;
             set_engine(F, SJ_ENG_RAMJET, t, y);
@@ -459,7 +456,6 @@ static void time_event(Flight *F, double t, double *y)
             push_row(F, t, y);
         }
         return;
-    }
     default: return;
     }
 }
@@ -608,7 +604,6 @@ int sj_simulate(const SjScenario *sc, volatile int *cancel, SjTrajectory *tr, Sj
         y[SJ_Y_M] = sc->vehicle.mass;
         y[SJ_Y_Q] = 0;
     }
-    F.t0 = t;
     F.t_limit = t + sc->stop.t_max;
     F.out_t0 = t;
     F.out_k = 1;
