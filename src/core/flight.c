@@ -170,6 +170,19 @@ static void on_step(void *ud, double t0, const double *y0, const double *f0, dou
 
 /* {==== events ====} */
 
+/* Mach number and altitude at y (fixed in a cruise); at a step's end from
+ * the right-hand side's last call, elsewhere (dense output) from the air */
+static double mach_at(const Flight *F, const double *y, double *H)
+{
+    const SjDynamics *d = &F->dyn;
+    *H = F->cruise ? d->cruise_H : y[SJ_Y_H];
+    if (d->last_valid && memcmp(y, d->last_y, sizeof d->last_y) == 0) return d->last->M;
+    double V = F->cruise ? d->cruise_V : y[SJ_Y_V];
+    SjAtmos at;
+    sj_atmosphere(*H, &at);
+    return V / at.a_mps;
+}
+
 static void ev_eval(double t, const double *y, double *g, void *ud)
 {
     (void)t;
@@ -184,11 +197,7 @@ static void ev_eval(double t, const double *y, double *g, void *ud)
     g[E_GUIDE] = y[SJ_Y_V] - sc->boost.guide_speed;
     if (F->ev.active[E_ENV_MLO]) {
         const SjIspTable *tb = &F->isp->tab;
-        double H = F->cruise ? F->dyn.cruise_H : y[SJ_Y_H];
-        double V = F->cruise ? F->dyn.cruise_V : y[SJ_Y_V];
-        SjAtmos at;
-        sj_atmosphere(H, &at);
-        double M = V / at.a_mps;
+        double H, M = mach_at(F, y, &H);
         g[E_ENV_MLO] = M - tb->M[0];
         g[E_ENV_MHI] = M - tb->M[tb->nM - 1];
         g[E_ENV_HLO] = H - tb->H_m[0];
@@ -200,11 +209,8 @@ static void ev_eval(double t, const double *y, double *g, void *ud)
 
 static int inside_at(const Flight *F, const double *y)
 {
-    double H = F->cruise ? F->dyn.cruise_H : y[SJ_Y_H];
-    double V = F->cruise ? F->dyn.cruise_V : y[SJ_Y_V];
-    SjAtmos at;
-    sj_atmosphere(H, &at);
-    return sj_isp_inside(F->isp, V / at.a_mps, H);
+    double H, M = mach_at(F, y, &H);
+    return sj_isp_inside(F->isp, M, H);
 }
 
 /* The ramjet's envelope state changed (or may have) at t. With the cutoff
