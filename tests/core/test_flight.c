@@ -5,17 +5,9 @@
 
 #include "earth.h"
 #include "flight.h"
+#include "run_flight.h"
 #include "tap.h"
 
-static SjTrajectory tr;
-
-static int run(const SjScenario *sc)
-{
-    SjErr err = {0};
-    int rc = sj_simulate(sc, NULL, &tr, &err);
-    if (rc) tap_diag("simulate: %s", err.msg);
-    return rc;
-}
 
 static void switches(SjMethod method)
 {

@@ -2,13 +2,8 @@
 # SIGINT stops a running script (in Lua code, and inside a long core run)
 # with exit status 130 and a message, as the lua interpreter does.
 # usage: test_sigint.sh SKIPJET
-set -u
+. "$(dirname "$0")/../lib/tap.sh"
 exe=$1
-n=0
-fail=0
-ok() { n=$((n + 1)); if [ "$1" = 0 ]; then echo "ok $n - $2"; else echo "not ok $n - $2"; fail=1; fi; }
-dir=$(mktemp -d)
-trap 'rm -rf "$dir"' EXIT
 cat > "$dir/loop.lua" <<'LUA'
 local sj = require "skipjet"
 io.stderr:write("ready\n")
@@ -33,5 +28,4 @@ for what in loop long; do
     ok $(grep -q "interrupted" "$dir/$what.err" && echo 0 || echo 1) "$what: stderr says interrupted"
     ok $([ ! -s "$dir/$what.out" ] && [ ! -e "$dir/core" ] && echo 0 || echo 1) "$what: no output after the stop, no core dump"
 done
-echo "1..$n"
-exit $fail
+tap_done

@@ -4,13 +4,8 @@
 # script goes on with the result (r.stop == "cancel"). A second SIGINT then
 # interrupts the script as usual: status 130 and "interrupted" on stderr.
 # usage: test_optimize_sigint.sh SKIPJET
-set -u
+. "$(dirname "$0")/../lib/tap.sh"
 exe=$1
-n=0
-fail=0
-ok() { n=$((n + 1)); if [ "$1" = 0 ]; then echo "ok $n - $2"; else echo "not ok $n - $2"; fail=1; fi; }
-dir=$(mktemp -d)
-trap 'rm -rf "$dir"' EXIT
 cat > "$dir/opt.lua" <<'LUA'
 local sj = require "skipjet"
 io.stderr:write("ready\n")
@@ -34,5 +29,4 @@ wait "$pid"
 rc=$?
 ok $([ "$rc" = 130 ] && echo 0 || echo 1) "a second SIGINT interrupts the script: status 130 (got $rc)"
 ok $(grep -q "interrupted" "$dir/err" && echo 0 || echo 1) "stderr says interrupted"
-echo "1..$n"
-exit $fail
+tap_done
