@@ -74,6 +74,9 @@ end })
 T.ok(p.stop == "progress" and last.evals == 60 and calls == 3 and p.evals < 70,
   "progress returning false at 60 evaluations stops the run")
 T.ok(p.summary.range == last.range and type(last.x) == "table" and #last.x == 29, "the best so far is returned")
+local flown = sj.simulate(sc:with { schedule = last.schedule })
+T.ok(type(last.schedule) == "table" and #last.schedule == #p.best_scenario.schedule
+  and flown.summary.range == last.range, "progress.schedule is the best point as on/off pairs: flown, it gives progress.range")
 
 -- target
 local t = sj.optimize(sc, { evals = 100000, target = 5800e3 })
