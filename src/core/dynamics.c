@@ -1,6 +1,7 @@
 #include "dynamics.h"
 
 #include <math.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "atmosphere.h"
@@ -40,21 +41,42 @@ void sj_dyn_forces(const SjDynamics *d, const double *y, SjForces *f)
     }
 }
 
+struct SjDynCache {
+    int valid;
+    double y[SJ_NY];
+    SjForces f;
+};
+
+SjDynCache *sj_dyn_cache_new(void) { return calloc(1, sizeof(SjDynCache)); }
+
+void sj_dyn_cache_free(SjDynCache *c) { free(c); }
+
 static void remember(SjDynamics *d, const double *y, const SjForces *f)
 {
-    if (!d->last) return;
-    *d->last = *f;
-    memcpy(d->last_y, y, sizeof d->last_y);
-    d->last_valid = 1;
+    SjDynCache *c = d->cache;
+    if (!c) return;
+    c->f = *f;
+    memcpy(c->y, y, sizeof c->y);
+    c->valid = 1;
+}
+
+const SjForces *sj_dyn_cached(const SjDynamics *d, const double *y)
+{
+    const SjDynCache *c = d->cache;
+    if (c && c->valid && memcmp(y, c->y, sizeof c->y) == 0) return &c->f;
+    return NULL;
+}
+
+void sj_dyn_forget(SjDynamics *d)
+{
+    if (d->cache) d->cache->valid = 0;
 }
 
 void sj_dyn_forces_at(const SjDynamics *d, int cruise, const double *y, SjForces *f)
 {
-    if (d->last && d->last_valid && memcmp(y, d->last_y, sizeof d->last_y) == 0) {
-        *f = *d->last;
-        return;
-    }
-    if (cruise) sj_cruise_forces(d, y, f);
+    const SjForces *c = sj_dyn_cached(d, y);
+    if (c) *f = *c;
+    else if (cruise) sj_cruise_forces(d, y, f);
     else sj_dyn_forces(d, y, f);
 }
 

@@ -29,13 +29,11 @@ typedef struct SjDynamics {
     int lift_on;
     int hold_theta;       /* launch guide: dtheta/dt = 0 */
     double cruise_H, cruise_V; /* cruise RHS */
-    /* The right-hand side keeps the forces of its last call, which every
-     * stepper makes at the step's end: the flight driver reads them there
-     * instead of computing them again. last_valid = 0 after a change of
-     * the model (engine, lift, cruise). */
-    int last_valid;
-    double last_y[SJ_NY];
-    struct SjForces *last;
+    /* The right-hand side remembers the forces of its last call, which
+     * every stepper makes at the step's end: the flight driver reads them
+     * there (sj_dyn_cached) instead of computing them again. NULL: no
+     * memory. */
+    struct SjDynCache *cache;
 } SjDynamics;
 
 /* Everything the views show at one state: derived quantities. */
@@ -46,6 +44,19 @@ struct SjForces {
     double tau;       /* throttle in use (cruise: the required one, may exceed 1) */
     int outside;      /* the ramjet runs outside its Isp table */
 };
+
+typedef struct SjDynCache SjDynCache;
+
+/* The memory of the right-hand side's last call; NULL when out of memory. */
+SjDynCache *sj_dyn_cache_new(void);
+void sj_dyn_cache_free(SjDynCache *c);
+
+/* The forces of the right-hand side's last call when that call was at y
+ * under the current model, else NULL. */
+const SjForces *sj_dyn_cached(const SjDynamics *d, const double *y);
+
+/* The model changed (engine, lift, cruise): the remembered forces go. */
+void sj_dyn_forget(SjDynamics *d);
 
 /* The forces at y for the model d describes (cruise or free flight), from
  * the right-hand side's last call when that was at y. */

@@ -35,7 +35,7 @@ typedef struct Flight {
     SjTrajectory *tr;
     SjSummary *s;
     SjDynamics dyn;
-    SjOde ode;
+    SjOde *ode;
     SjEvents ev;
     const SjIspModel *isp;
     Phase phase;
@@ -68,8 +68,8 @@ static void forces(const Flight *F, const double *y, SjForces *f)
 /* the model changed (engine, lift, cruise): cached derivatives and forces go */
 static void model_changed(Flight *F)
 {
-    sj_ode_reset(&F->ode);
-    F->dyn.last_valid = 0;
+    sj_ode_reset(F->ode);
+    sj_dyn_forget(&F->dyn);
 }
 
 static double engine_code(const Flight *F)
@@ -176,7 +176,8 @@ static double mach_at(const Flight *F, const double *y, double *H)
 {
     const SjDynamics *d = &F->dyn;
     *H = F->cruise ? d->cruise_H : y[SJ_Y_H];
-    if (d->last_valid && memcmp(y, d->last_y, sizeof d->last_y) == 0) return d->last->M;
+    const SjForces *last = sj_dyn_cached(d, y);
+    if (last) return last->M;
     double V = F->cruise ? d->cruise_V : y[SJ_Y_V];
     SjAtmos at;
     sj_atmosphere(*H, &at);
@@ -242,12 +243,11 @@ static void envelope_update(Flight *F, double t, const double *y, int running)
     F->env_out = out;
 }
 
-static void ev_report(int k, double t, const double *y, void *ud)
+static void ev_report(int k, double t, const double *y, int dir, void *ud)
 {
     Flight *F = ud;
     if (k == E_THETA0) {
-        /* signs are updated after the reports: this is the sign before the root */
-        SjEventKind kind = F->ode.sign[E_THETA0] > 0 ? SJ_EV_APOGEE : SJ_EV_PERIGEE;
+        SjEventKind kind = dir < 0 ? SJ_EV_APOGEE : SJ_EV_PERIGEE;
         add_event(F, kind, t, y);
         if (kind == SJ_EV_PERIGEE && y[SJ_Y_H] < F->s->H_min) F->s->H_min = y[SJ_Y_H];
         if (kind == SJ_EV_APOGEE && y[SJ_Y_H] > F->s->H_max) F->s->H_max = y[SJ_Y_H];
@@ -289,6 +289,68 @@ static void skip_engine_off(Flight *F, double t, const double *y)
     push_row(F, t, y);
 }
 
+/* The after-boost extremes of the summary start from the basic
+ * segment's first state. */
+static void start_extremes(SjSummary *s, const double *y)
+{
+    s->H_min = INFINITY;
+    s->H_max = y[SJ_Y_H];
+    s->V_max = y[SJ_Y_V];
+    s->theta_min = s->theta_max = y[SJ_Y_TH];
+    s->theta_min_basic = s->theta_max_basic = y[SJ_Y_TH];
+    s->envelope_M_min = s->envelope_H_min = INFINITY;
+    s->envelope_M_max = s->envelope_H_max = -INFINITY;
+}
+
+/* A cruise at the basic segment's start (H, V): level flight, thrust =
+ * drag, where the Isp table gives thrust at all. */
+static void start_cruise(Flight *F, double t, double *y)
+{
+    SjSummary *s = F->s;
+    F->cruise = 1;
+    F->dyn.cruise_H = y[SJ_Y_H];
+    F->dyn.cruise_V = y[SJ_Y_V];
+    y[SJ_Y_TH] = 0;
+    sj_ode_set_rhs(F->ode, sj_cruise_rhs, &F->dyn);
+    F->engine_on = 1;
+    s->burns = 1;
+    set_engine(F, SJ_ENG_RAMJET, t, y);
+    add_event(F, SJ_EV_ENGINE_ON, t, y);
+    SjForces f;
+    sj_cruise_forces(&F->dyn, y, &f);
+    s->tau_max = f.tau;
+    if (f.tau > 1) add_event(F, SJ_EV_THRUST_SHORT, t, y);
+    if (!isfinite(f.G)) {
+        /* no Isp here (cutoff outside the table): no cruise at all */
+        F->cruise = 0;
+        sj_ode_set_rhs(F->ode, sj_dyn_rhs, &F->dyn);
+        F->engine_on = 0;
+        s->burns = 0;
+        set_engine(F, SJ_ENG_OFF, t, y);
+        add_event(F, SJ_EV_ENGINE_OFF, t, y);
+        start_descent(F, t, y);
+    }
+}
+
+/* Skip flight: the engine state from the schedule at the segment's start. */
+static void start_skip(Flight *F, double t, const double *y)
+{
+    const SjSchedule *sch = &F->sc->schedule;
+    F->bi = 0;
+    F->engine_on = 0;
+    while (F->bi < sch->n && sch->burn[F->bi].off_s <= 0) F->bi++;
+    if (F->bi >= sch->n) {
+        start_descent(F, t, y);
+        return;
+    }
+    if (sch->burn[F->bi].on_s <= 0) {
+        F->engine_on = 1;
+        F->s->burns++;
+        set_engine(F, SJ_ENG_RAMJET, t, y);
+        add_event(F, SJ_EV_ENGINE_ON, t, y);
+    }
+}
+
 static void start_basic(Flight *F, double t, double *y)
 {
     const SjScenario *sc = F->sc;
@@ -297,13 +359,7 @@ static void start_basic(Flight *F, double t, double *y)
     F->phase = PH_BASIC;
     s->t_basic = t;
     s->L_basic = y[SJ_Y_L];
-    s->H_min = INFINITY;
-    s->H_max = y[SJ_Y_H];
-    s->V_max = y[SJ_Y_V];
-    s->theta_min = s->theta_max = y[SJ_Y_TH];
-    s->theta_min_basic = s->theta_max_basic = y[SJ_Y_TH];
-    s->envelope_M_min = s->envelope_H_min = INFINITY;
-    s->envelope_M_max = s->envelope_H_max = -INFINITY;
+    start_extremes(s, y);
     F->Q_basic = y[SJ_Y_Q];
     F->m_basic = y[SJ_Y_M];
     F->m_fuel_out = y[SJ_Y_M] - sc->vehicle.fuel;
@@ -314,62 +370,16 @@ static void start_basic(Flight *F, double t, double *y)
     F->ev.active[E_THMAX] = F->ev.active[E_THMIN] = 1;
     F->ev.active[E_GUIDE] = 0;
     model_changed(F);
-    if (fabs(y[SJ_Y_TH]) > sc->stop.theta_max) {
+    if (fabs(y[SJ_Y_TH]) > sc->stop.theta_max)
         end_flight(F, SJ_END_THETA_MAX, t, y);
-        return;
-    }
-    if (y[SJ_Y_V] < sc->stop.V_min) {
+    else if (y[SJ_Y_V] < sc->stop.V_min)
         end_flight(F, SJ_END_V_MIN, t, y);
-        return;
-    }
-
-    if (sc->mode == SJ_MODE_GLIDE || (sc->mode == SJ_MODE_SKIP && sc->vehicle.fuel <= 0)) {
-        s->t_descent = t;
-        s->L_descent = y[SJ_Y_L];
-        F->phase = PH_DESCENT;
-        add_event(F, SJ_EV_DESCENT, t, y);
-        return;
-    }
-    if (sc->mode == SJ_MODE_CRUISE) {
-        F->cruise = 1;
-        F->dyn.cruise_H = y[SJ_Y_H];
-        F->dyn.cruise_V = y[SJ_Y_V];
-        y[SJ_Y_TH] = 0;
-        F->ode.f = sj_cruise_rhs;
-        F->engine_on = 1;
-        s->burns = 1;
-        set_engine(F, SJ_ENG_RAMJET, t, y);
-        add_event(F, SJ_EV_ENGINE_ON, t, y);
-        SjForces f;
-        sj_cruise_forces(&F->dyn, y, &f);
-        s->tau_max = f.tau;
-        if (f.tau > 1) add_event(F, SJ_EV_THRUST_SHORT, t, y);
-        if (!isfinite(f.G)) {
-            /* no Isp here (cutoff outside the table): no cruise at all */
-            F->cruise = 0;
-            F->ode.f = sj_dyn_rhs;
-            F->engine_on = 0;
-            s->burns = 0;
-            set_engine(F, SJ_ENG_OFF, t, y);
-            add_event(F, SJ_EV_ENGINE_OFF, t, y);
-            start_descent(F, t, y);
-        }
-        return;
-    }
-    /* skip: engine state from the schedule at the segment's start */
-    F->bi = 0;
-    F->engine_on = 0;
-    while (F->bi < sc->schedule.n && sc->schedule.burn[F->bi].off_s <= 0) F->bi++;
-    if (F->bi >= sc->schedule.n) {
+    else if (sc->mode == SJ_MODE_GLIDE || (sc->mode == SJ_MODE_SKIP && sc->vehicle.fuel <= 0))
         start_descent(F, t, y);
-        return;
-    }
-    if (sc->schedule.burn[F->bi].on_s <= 0) {
-        F->engine_on = 1;
-        s->burns++;
-        set_engine(F, SJ_ENG_RAMJET, t, y);
-        add_event(F, SJ_EV_ENGINE_ON, t, y);
-    }
+    else if (sc->mode == SJ_MODE_CRUISE)
+        start_cruise(F, t, y);
+    else
+        start_skip(F, t, y);
 }
 
 /* The next instant the flight must land on exactly. */
@@ -497,7 +507,7 @@ static void state_event(Flight *F, int k, double t, double *y)
             add_event(F, SJ_EV_ENGINE_OFF, t, y);
             push_row(F, t, y);
             F->cruise = 0;
-            F->ode.f = sj_dyn_rhs;
+            sj_ode_set_rhs(F->ode, sj_dyn_rhs, &F->dyn);
             model_changed(F);
             start_descent(F, t, y);
             return;
@@ -524,131 +534,160 @@ static const SjStepType *step_type(SjMethod m)
     return m == SJ_METHOD_RK2 ? &sj_step_rk2 : m == SJ_METHOD_RK4 ? &sj_step_rk4 : &sj_step_dopri5;
 }
 
-int sj_simulate(const SjScenario *sc, volatile int *cancel, SjTrajectory *tr, SjErr *err)
+/* The event table: which events stop the flight, in which direction, to
+ * what tolerance. Only impact is active from the start. */
+static void setup_events(Flight *F)
 {
-    int rc = sj_scenario_check(sc, err);
-    if (rc) return rc;
-    if (sc->mode == SJ_MODE_CRUISE && !(sc->vehicle.K > 0))
-        return sj_err(err, SJ_EINVAL, "vehicle.K: must be > 0 for a cruise (got %g)", sc->vehicle.K);
-    sj_traj_clear(tr);
+    SjEvents *ev = &F->ev;
+    ev->n = E_COUNT;
+    ev->eval = ev_eval;
+    ev->report = ev_report;
+    ev->ud = F;
+    ev->direction[E_GROUND] = -1, ev->terminal[E_GROUND] = 1, ev->gtol[E_GROUND] = 1e-6;
+    ev->direction[E_THETA0] = 0;
+    ev->direction[E_VMIN] = -1, ev->terminal[E_VMIN] = 1, ev->gtol[E_VMIN] = 1e-6;
+    ev->direction[E_THMAX] = 1, ev->terminal[E_THMAX] = 1, ev->gtol[E_THMAX] = 1e-9;
+    ev->direction[E_THMIN] = -1, ev->terminal[E_THMIN] = 1, ev->gtol[E_THMIN] = 1e-9;
+    ev->direction[E_FUEL] = -1, ev->terminal[E_FUEL] = 1, ev->gtol[E_FUEL] = 1e-10;
+    ev->direction[E_GUIDE] = 1, ev->terminal[E_GUIDE] = 1, ev->gtol[E_GUIDE] = 1e-6;
+    int cut = F->sc->engine.envelope == SJ_ENV_CUTOFF;
+    for (int k = E_ENV_MLO; k <= E_ENV_HHI; k++) {
+        ev->terminal[k] = cut;
+        ev->gtol[k] = k <= E_ENV_MHI ? 1e-9 : 1e-6;
+    }
+    ev->active[E_GROUND] = 1;
+}
+
+/* Prepares F to fly sc into tr: the Isp model in tr's work space, the
+ * dynamics, the integrator and the events. On failure, what was made is
+ * released by flight_close. */
+static int flight_open(Flight *F, const SjScenario *sc, volatile int *cancel, SjTrajectory *tr, SjErr *err)
+{
+    memset(F, 0, sizeof *F);
+    F->sc = sc;
+    F->tr = tr;
+    F->s = &tr->sum;
     if (!tr->work && !(tr->work = malloc(sizeof(Work)))) return sj_err(err, SJ_ENOMEM, "out of memory");
     Work *w = tr->work;
-    rc = sj_isp_init(&w->isp, sc->engine.has_table ? &sc->engine.table : NULL, sc->engine.isp,
-                     sc->engine.interp, sc->engine.envelope, sc->engine.isp_const, err);
+    int rc = sj_isp_init(&w->isp, sc->engine.has_table ? &sc->engine.table : NULL, sc->engine.isp,
+                         sc->engine.interp, sc->engine.envelope, sc->engine.isp_const, err);
     if (rc) return rc;
-
-    Flight F;
-    memset(&F, 0, sizeof F);
-    F.sc = sc;
-    F.tr = tr;
-    F.s = &tr->sum;
-    F.isp = &w->isp;
+    F->isp = &w->isp;
     double S = sj_midsection_area(sc->vehicle.diameter);
-    F.dyn.aero = (SjAero){S, sc->vehicle.cx, sc->vehicle.K};
-    F.dyn.ramjet = (SjRamjet){&w->isp, sc->engine.capture > 0 ? sc->engine.capture : S,
-                              sc->engine.alpha, sc->engine.L0};
-    F.dyn.throttle = 1;
-    SjForces last_forces;
-    F.dyn.last = &last_forces;
-
+    F->dyn.aero = (SjAero){S, sc->vehicle.cx, sc->vehicle.K};
+    F->dyn.ramjet = (SjRamjet){&w->isp, sc->engine.capture > 0 ? sc->engine.capture : S,
+                               sc->engine.alpha, sc->engine.L0};
+    F->dyn.throttle = 1;
+    setup_events(F);
     /* tolerances: component i is controlled to atol*scale[i] + rtol*|y_i| */
     static const double scale[SJ_NY] = {1e4, 1e3, 1e2, 1.0, 1e2, 1e8};
-    double h = sc->integrator.dt;
-    sj_ode_init(&F.ode, step_type(sc->integrator.method), SJ_NY, sj_dyn_rhs, &F.dyn, h,
-                sc->integrator.rtol, sc->integrator.atol, scale);
-    F.ode.h_max = sc->integrator.dt_max;
-    F.ode.max_steps = sc->integrator.max_steps;
-    F.ode.cancel = cancel;
-    F.ode.hook = on_step;
-    F.ode.hook_ud = &F;
-    F.ev.n = E_COUNT;
-    F.ev.eval = ev_eval;
-    F.ev.report = ev_report;
-    F.ev.ud = &F;
-    F.ev.direction[E_GROUND] = -1, F.ev.terminal[E_GROUND] = 1, F.ev.gtol[E_GROUND] = 1e-6;
-    F.ev.direction[E_THETA0] = 0;
-    F.ev.direction[E_VMIN] = -1, F.ev.terminal[E_VMIN] = 1, F.ev.gtol[E_VMIN] = 1e-6;
-    F.ev.direction[E_THMAX] = 1, F.ev.terminal[E_THMAX] = 1, F.ev.gtol[E_THMAX] = 1e-9;
-    F.ev.direction[E_THMIN] = -1, F.ev.terminal[E_THMIN] = 1, F.ev.gtol[E_THMIN] = 1e-9;
-    F.ev.direction[E_FUEL] = -1, F.ev.terminal[E_FUEL] = 1, F.ev.gtol[E_FUEL] = 1e-10;
-    F.ev.direction[E_GUIDE] = 1, F.ev.terminal[E_GUIDE] = 1, F.ev.gtol[E_GUIDE] = 1e-6;
-    int cut = sc->engine.envelope == SJ_ENV_CUTOFF;
-    for (int k = E_ENV_MLO; k <= E_ENV_HHI; k++) {
-        F.ev.terminal[k] = cut;
-        F.ev.gtol[k] = k <= E_ENV_MHI ? 1e-9 : 1e-6;
-    }
-    F.ev.active[E_GROUND] = 1;
-    F.ode.events = &F.ev;
+    SjOdeSpec spec = {
+        .type = step_type(sc->integrator.method), .n = SJ_NY, .h = sc->integrator.dt,
+        .h_max = sc->integrator.dt_max, .rtol = sc->integrator.rtol, .atol = sc->integrator.atol,
+        .scale = scale, .max_steps = sc->integrator.max_steps, .events = &F->ev,
+        .hook = on_step, .hook_ud = F, .cancel = cancel,
+    };
+    F->dyn.cache = sj_dyn_cache_new();
+    F->ode = sj_ode_new(&spec, sj_dyn_rhs, &F->dyn);
+    if (!F->dyn.cache || !F->ode) return sj_err(err, SJ_ENOMEM, "out of memory");
+    return SJ_OK;
+}
 
-    double y[SJ_NY], t;
-    F.rows = sc->output.dt > 0;
-    F.out_dt = sc->output.dt;
+static void flight_close(Flight *F)
+{
+    sj_ode_free(F->ode);
+    sj_dyn_cache_free(F->dyn.cache);
+}
+
+/* The state at the start: on the launcher for a boost, else the
+ * scenario's start state (and the basic segment begins). */
+static void flight_start(Flight *F, double *t, double *y)
+{
+    const SjScenario *sc = F->sc;
+    *t = sc->start.t;
+    y[SJ_Y_L] = sc->start.L;
+    y[SJ_Y_M] = sc->vehicle.mass;
+    y[SJ_Y_Q] = 0;
     if (sc->boost.kind != SJ_BOOST_NONE) {
-        t = sc->start.t;
-        y[SJ_Y_L] = sc->start.L;
         y[SJ_Y_H] = 0;
         y[SJ_Y_V] = 0;
         y[SJ_Y_TH] = sc->boost.theta0;
-        y[SJ_Y_M] = sc->vehicle.mass;
-        y[SJ_Y_Q] = 0;
         SjBooster b;
         sj_booster_init(&b, sc->vehicle.mass, sc->boost.thrust_ratio, sc->boost.isp, sc->boost.fuel);
-        F.dyn.booster_thrust_N = b.thrust_N;
-        F.dyn.booster_flow_kgs = b.flow_kgs;
-        F.t_burnout = t + b.burn_s;
-        F.dyn.lift_on = sc->boost.lift;
-        F.dyn.hold_theta = 1;
-        F.ev.active[E_GUIDE] = 1;
-        F.phase = PH_BOOST;
-        F.dyn.engine = SJ_ENG_BOOSTER;
+        F->dyn.booster_thrust_N = b.thrust_N;
+        F->dyn.booster_flow_kgs = b.flow_kgs;
+        F->t_burnout = *t + b.burn_s;
+        F->dyn.lift_on = sc->boost.lift;
+        F->dyn.hold_theta = 1;
+        F->ev.active[E_GUIDE] = 1;
+        F->phase = PH_BOOST;
+        F->dyn.engine = SJ_ENG_BOOSTER;
     } else {
-        t = sc->start.t;
-        y[SJ_Y_L] = sc->start.L;
         y[SJ_Y_H] = sc->start.H;
         y[SJ_Y_V] = sc->start.V;
         y[SJ_Y_TH] = sc->start.theta;
-        y[SJ_Y_M] = sc->vehicle.mass;
-        y[SJ_Y_Q] = 0;
     }
-    F.t_limit = t + sc->stop.t_max;
-    F.out_t0 = t;
-    F.out_k = 1;
-    add_event(&F, SJ_EV_LAUNCH, t, y);
-    if (sc->boost.kind == SJ_BOOST_NONE) start_basic(&F, t, y);
-    push_row(&F, t, y);
+    F->t_limit = *t + sc->stop.t_max;
+    F->rows = sc->output.dt > 0;
+    F->out_dt = sc->output.dt;
+    F->out_t0 = *t;
+    F->out_k = 1;
+    add_event(F, SJ_EV_LAUNCH, *t, y);
+    if (sc->boost.kind == SJ_BOOST_NONE) start_basic(F, *t, y);
+    push_row(F, *t, y);
+}
 
+/* Integrates from one time or state event to the next and acts on each,
+ * until the flight ends. Returns SJ_OK or the error that ended it. */
+static int fly(Flight *F, double *t, double *y, SjErr *err)
+{
     int result = SJ_OK;
-    while (F.phase != PH_DONE) {
-        double t_stop = next_time_event(&F);
+    while (F->phase != PH_DONE) {
+        double t_stop = next_time_event(F);
         int k = -1;
-        rc = sj_ode_evolve(&F.ode, &t, y, t_stop, &k);
-        if (F.error) {
-            result = sj_err(err, F.error, "out of memory recording the trajectory");
-            end_flight(&F, SJ_END_ERROR, t, y);
-            break;
-        }
-        if (rc == SJ_ODE_EVENT) {
-            state_event(&F, k, t, y);
+        int rc = sj_ode_evolve(F->ode, t, y, t_stop, &k);
+        if (F->error) {
+            result = sj_err(err, F->error, "out of memory recording the trajectory");
+            end_flight(F, SJ_END_ERROR, *t, y);
+        } else if (rc == SJ_ODE_EVENT) {
+            state_event(F, k, *t, y);
         } else if (rc == SJ_ODE_REACHED) {
-            if (t >= F.t_limit)
-                end_flight(&F, SJ_END_T_MAX, t, y);
-            else
-                time_event(&F, t, y);
+            if (*t >= F->t_limit) end_flight(F, SJ_END_T_MAX, *t, y);
+            else time_event(F, *t, y);
         } else if (rc == SJ_EMAXSTEPS) {
-            end_flight(&F, SJ_END_MAX_STEPS, t, y);
+            end_flight(F, SJ_END_MAX_STEPS, *t, y);
         } else if (rc == SJ_EINTR) {
-            end_flight(&F, SJ_END_INTERRUPTED, t, y);
-            result = sj_err(err, SJ_EINTR, "interrupted at t = %g s", t);
+            end_flight(F, SJ_END_INTERRUPTED, *t, y);
+            result = sj_err(err, SJ_EINTR, "interrupted at t = %g s", *t);
         } else {
-            end_flight(&F, SJ_END_ERROR, t, y);
+            end_flight(F, SJ_END_ERROR, *t, y);
             result = sj_err(err, rc == SJ_EUSER ? SJ_ENONFINITE : rc,
                             "%s at t = %.6g s (H = %g m, V = %g m/s, theta = %g deg, m = %g kg)",
                             rc == SJ_ESTEP ? "step size underflow" : "non-finite state",
-                            t, y[SJ_Y_H], y[SJ_Y_V], y[SJ_Y_TH] / SJ_DEG, y[SJ_Y_M]);
+                            *t, y[SJ_Y_H], y[SJ_Y_V], y[SJ_Y_TH] / SJ_DEG, y[SJ_Y_M]);
         }
     }
+    return result;
+}
 
-    SjSummary *s = F.s;
+/* Engine-on time of the basic segment from its engine on/off events. */
+static double burn_time(const SjTrajectory *tr, const SjSummary *s)
+{
+    double on_t = NAN, bt = 0;
+    for (size_t i = 0; i < tr->nev; i++) {
+        const SjEvent *e = &tr->ev[i];
+        if (e->t < s->t_basic) continue;
+        if (e->kind == SJ_EV_ENGINE_ON) on_t = e->t;
+        if (e->kind == SJ_EV_ENGINE_OFF && isfinite(on_t)) bt += e->t - on_t, on_t = NAN;
+    }
+    if (isfinite(on_t)) bt += s->t_descent - on_t;
+    return bt;
+}
+
+/* The summary's totals from the end state (t, y). */
+static void finish_summary(Flight *F, double t, const double *y)
+{
+    SjSummary *s = F->s;
     s->t_end = t;
     s->L_end = y[SJ_Y_L];
     s->H_end = y[SJ_Y_H];
@@ -659,21 +698,31 @@ int sj_simulate(const SjScenario *sc, volatile int *cancel, SjTrajectory *tr, Sj
     s->range_descent = s->L_end - s->L_descent;
     s->duration = s->t_end - s->t_basic;
     s->mean_speed = s->duration > 0 ? s->range / s->duration : 0;
-    s->Q = y[SJ_Y_Q] - F.Q_basic;
+    s->Q = y[SJ_Y_Q] - F->Q_basic;
     if (!isfinite(s->H_min)) s->H_min = s->H_end;
     if (!isfinite(s->envelope_M_min)) s->envelope_M_min = s->envelope_M_max = NAN;
     if (!isfinite(s->envelope_H_min)) s->envelope_H_min = s->envelope_H_max = NAN;
-    /* burn time from the engine on/off events of the basic segment */
-    double on_t = NAN, bt = 0;
-    for (size_t i = 0; i < tr->nev; i++) {
-        const SjEvent *e = &tr->ev[i];
-        if (e->t < s->t_basic) continue;
-        if (e->kind == SJ_EV_ENGINE_ON) on_t = e->t;
-        if (e->kind == SJ_EV_ENGINE_OFF && isfinite(on_t)) bt += e->t - on_t, on_t = NAN;
+    s->burn_time = burn_time(F->tr, s);
+    SjOdeStats st = sj_ode_stats(F->ode);
+    s->steps = st.steps;
+    s->rhs_evals = st.rhs;
+}
+
+int sj_simulate(const SjScenario *sc, volatile int *cancel, SjTrajectory *tr, SjErr *err)
+{
+    int rc = sj_scenario_check(sc, err);
+    if (rc) return rc;
+    if (sc->mode == SJ_MODE_CRUISE && !(sc->vehicle.K > 0))
+        return sj_err(err, SJ_EINVAL, "vehicle.K: must be > 0 for a cruise (got %g)", sc->vehicle.K);
+    sj_traj_clear(tr);
+    Flight F;
+    rc = flight_open(&F, sc, cancel, tr, err);
+    if (rc == SJ_OK) {
+        double t, y[SJ_NY];
+        flight_start(&F, &t, y);
+        rc = fly(&F, &t, y, err);
+        finish_summary(&F, t, y);
     }
-    if (isfinite(on_t)) bt += s->t_descent - on_t;
-    s->burn_time = bt;
-    s->steps = F.ode.nsteps;
-    s->rhs_evals = F.ode.nrhs;
-    return result;
+    flight_close(&F);
+    return rc;
 }

@@ -1,108 +1,69 @@
+/* The integration driver of integrate.h: step control, event location and
+ * the evolve loop that composes them with a stepper type. */
 #include "integrate.h"
 
 #include <math.h>
+#include <stdlib.h>
 #include <string.h>
 
-/* {==== steppers ====} */
+struct SjOde {
+    const SjStepType *type;
+    int n;
+    SjRhs f;
+    void *ud;
+    double h; /* fixed step, or the adaptive method's next step */
+    double h_max, rtol, atol, scale[SJ_ODE_MAXDIM];
+    long max_steps;
+    SjEvents *events;
+    SjStepHook hook;
+    void *hook_ud;
+    volatile int *cancel;
+    SjOdeStats stats;
+    /* the current point: its derivative and the events' values and signs */
+    double f0[SJ_ODE_MAXDIM];
+    int have_f0;
+    double g0[SJ_ODE_MAXEV];
+    int sign[SJ_ODE_MAXEV];
+    int have_g;
+};
 
-static int rk2_step(SjRhs f, void *ud, int n, double t, const double *y, const double *f0, double h,
-                    double *y1, double *f1, double *yerr, long *nrhs)
+SjOde *sj_ode_new(const SjOdeSpec *spec, SjRhs f, void *ud)
 {
-    (void)yerr;
-    double yt[SJ_ODE_MAXDIM] = {0}, k2[SJ_ODE_MAXDIM];
-    for (int i = 0; i < n; i++) yt[i] = y[i] + h * f0[i];
-    int rc = f(t + h, yt, k2, ud);
-    if (rc) return rc;
-    for (int i = 0; i < n; i++) y1[i] = y[i] + 0.5 * h * (f0[i] + k2[i]);
-    *nrhs += 2;
-    return f(t + h, y1, f1, ud);
-}
-
-static int rk4_step(SjRhs f, void *ud, int n, double t, const double *y, const double *f0, double h,
-                    double *y1, double *f1, double *yerr, long *nrhs)
-{
-    (void)yerr;
-    double yt[SJ_ODE_MAXDIM] = {0}, k2[SJ_ODE_MAXDIM], k3[SJ_ODE_MAXDIM], k4[SJ_ODE_MAXDIM];
-    int rc;
-    for (int i = 0; i < n; i++) yt[i] = y[i] + 0.5 * h * f0[i];
-    if ((rc = f(t + 0.5 * h, yt, k2, ud))) return rc;
-    for (int i = 0; i < n; i++) yt[i] = y[i] + 0.5 * h * k2[i];
-    if ((rc = f(t + 0.5 * h, yt, k3, ud))) return rc;
-    for (int i = 0; i < n; i++) yt[i] = y[i] + h * k3[i];
-    if ((rc = f(t + h, yt, k4, ud))) return rc;
-    for (int i = 0; i < n; i++) y1[i] = y[i] + h / 6.0 * (f0[i] + 2 * k2[i] + 2 * k3[i] + k4[i]);
-    *nrhs += 4;
-    return f(t + h, y1, f1, ud);
-}
-
-/* Dormand & Prince (1980), the RK5(4)7M pair; FSAL: the 7th stage is f1. */
-static int dopri5_step(SjRhs f, void *ud, int n, double t, const double *y, const double *f0,
-                       double h, double *y1, double *f1, double *yerr, long *nrhs)
-{
-    static const double c2 = 1.0 / 5, c3 = 3.0 / 10, c4 = 4.0 / 5, c5 = 8.0 / 9;
-    static const double a21 = 1.0 / 5;
-    static const double a31 = 3.0 / 40, a32 = 9.0 / 40;
-    static const double a41 = 44.0 / 45, a42 = -56.0 / 15, a43 = 32.0 / 9;
-    static const double a51 = 19372.0 / 6561, a52 = -25360.0 / 2187, a53 = 64448.0 / 6561,
-                        a54 = -212.0 / 729;
-    static const double a61 = 9017.0 / 3168, a62 = -355.0 / 33, a63 = 46732.0 / 5247,
-                        a64 = 49.0 / 176, a65 = -5103.0 / 18656;
-    static const double b1 = 35.0 / 384, b3 = 500.0 / 1113, b4 = 125.0 / 192,
-                        b5 = -2187.0 / 6784, b6 = 11.0 / 84;
-    static const double e1 = 71.0 / 57600, e3 = -71.0 / 16695, e4 = 71.0 / 1920,
-                        e5 = -17253.0 / 339200, e6 = 22.0 / 525, e7 = -1.0 / 40;
-    double k2[SJ_ODE_MAXDIM], k3[SJ_ODE_MAXDIM], k4[SJ_ODE_MAXDIM], k5[SJ_ODE_MAXDIM],
-        k6[SJ_ODE_MAXDIM], yt[SJ_ODE_MAXDIM] = {0};
-    const double *k1 = f0;
-    int rc;
-    for (int i = 0; i < n; i++) yt[i] = y[i] + h * a21 * k1[i];
-    if ((rc = f(t + c2 * h, yt, k2, ud))) return rc;
-    for (int i = 0; i < n; i++) yt[i] = y[i] + h * (a31 * k1[i] + a32 * k2[i]);
-    if ((rc = f(t + c3 * h, yt, k3, ud))) return rc;
-    for (int i = 0; i < n; i++) yt[i] = y[i] + h * (a41 * k1[i] + a42 * k2[i] + a43 * k3[i]);
-    if ((rc = f(t + c4 * h, yt, k4, ud))) return rc;
-    for (int i = 0; i < n; i++)
-        yt[i] = y[i] + h * (a51 * k1[i] + a52 * k2[i] + a53 * k3[i] + a54 * k4[i]);
-    if ((rc = f(t + c5 * h, yt, k5, ud))) return rc;
-    for (int i = 0; i < n; i++)
-        yt[i] = y[i] + h * (a61 * k1[i] + a62 * k2[i] + a63 * k3[i] + a64 * k4[i] + a65 * k5[i]);
-    if ((rc = f(t + h, yt, k6, ud))) return rc;
-    for (int i = 0; i < n; i++)
-        y1[i] = y[i] + h * (b1 * k1[i] + b3 * k3[i] + b4 * k4[i] + b5 * k5[i] + b6 * k6[i]);
-    if ((rc = f(t + h, y1, f1, ud))) return rc;
-    *nrhs += 6;
-    if (yerr)
-        for (int i = 0; i < n; i++)
-            yerr[i] = h * (e1 * k1[i] + e3 * k3[i] + e4 * k4[i] + e5 * k5[i] + e6 * k6[i] + e7 * f1[i]);
-    return 0;
-}
-
-const SjStepType sj_step_rk2 = {"rk2", 2, 0, rk2_step};
-const SjStepType sj_step_rk4 = {"rk4", 4, 0, rk4_step};
-const SjStepType sj_step_dopri5 = {"dopri5", 5, 1, dopri5_step};
-
-/* {==== driver ====} */
-
-void sj_ode_init(SjOde *d, const SjStepType *type, int n, SjRhs f, void *ud, double h,
-                 double rtol, double atol, const double *scale)
-{
-    memset(d, 0, sizeof *d);
-    d->type = type;
-    d->n = n;
+    SjOde *d = calloc(1, sizeof *d);
+    if (!d) return NULL;
+    d->type = spec->type;
+    d->n = spec->n;
     d->f = f;
     d->ud = ud;
-    d->h = h;
-    d->rtol = rtol;
-    d->atol = atol;
-    for (int i = 0; i < n; i++) d->scale[i] = scale ? scale[i] : 1.0;
-    d->max_steps = 10000000;
+    d->h = spec->h;
+    d->h_max = spec->h_max;
+    d->rtol = spec->rtol;
+    d->atol = spec->atol;
+    for (int i = 0; i < d->n; i++) d->scale[i] = spec->scale ? spec->scale[i] : 1.0;
+    d->max_steps = spec->max_steps > 0 ? spec->max_steps : 10000000;
+    d->events = spec->events;
+    d->hook = spec->hook;
+    d->hook_ud = spec->hook_ud;
+    d->cancel = spec->cancel;
+    return d;
 }
+
+void sj_ode_free(SjOde *d) { free(d); }
 
 void sj_ode_reset(SjOde *d)
 {
     d->have_f0 = 0;
     d->have_g = 0;
 }
+
+void sj_ode_set_rhs(SjOde *d, SjRhs f, void *ud)
+{
+    d->f = f;
+    d->ud = ud;
+    sj_ode_reset(d);
+}
+
+SjOdeStats sj_ode_stats(const SjOde *d) { return d->stats; }
 
 void sj_hermite(int n, double t0, const double *y0, const double *f0, double t1, const double *y1,
                 const double *f1, double t, double *y)
@@ -119,6 +80,8 @@ void sj_hermite(int n, double t0, const double *y0, const double *f0, double t1,
 
 static int sgn(double x) { return (x > 0) - (x < 0); }
 
+/* {==== step control ====} */
+
 static double err_norm(const SjOde *d, const double *y0, const double *y1, const double *e)
 {
     double m = 0;
@@ -128,6 +91,22 @@ static double err_norm(const SjOde *d, const double *y0, const double *y1, const
         if (w > m) m = w;
     }
     return m;
+}
+
+/* The factor of the next step after a step whose scaled error is e (<= 1:
+ * accepted): h (1/e)^(1/q) with a safety factor, q the power of h the
+ * stepper's error estimate scales with (Hairer, Norsett & Wanner I,
+ * II.4). Growth is limited to 5x, and to none right after a rejection;
+ * a rejected step shrinks at most 5x, a non-finite one 10x. */
+static double control_factor(const SjStepType *T, double e, int after_reject)
+{
+    const double safety = 0.9, fac_min = 0.2, fac_max = 5.0;
+    double expo = -1.0 / T->err_order;
+    if (!(e <= 1.0)) return isfinite(e) ? fmax(fac_min, safety * pow(e, expo)) : 0.1;
+    double fac = e > 1e-10 ? safety * pow(e, expo) : fac_max;
+    if (fac > fac_max) fac = fac_max;
+    if (after_reject && fac > 1.0) fac = 1.0;
+    return fac;
 }
 
 /* Hairer, Norsett & Wanner's starting step, in the scaled norm. */
@@ -145,16 +124,19 @@ static double first_step(SjOde *d, double t, const double *y, double t_stop)
     double y1[SJ_ODE_MAXDIM], f1[SJ_ODE_MAXDIM];
     for (int i = 0; i < d->n; i++) y1[i] = y[i] + h * d->f0[i];
     if (d->f(t + h, y1, f1, d->ud)) return h;
-    d->nrhs++;
+    d->stats.rhs++;
     double d2 = 0;
     for (int i = 0; i < d->n; i++) {
         double sc = d->atol * d->scale[i] + d->rtol * fabs(y[i]);
         d2 = fmax(d2, fabs(f1[i] - d->f0[i]) / sc / h);
     }
-    double h1 = fmax(d1, d2) <= 1e-15 ? fmax(1e-6, h * 1e-3) : pow(0.01 / fmax(d1, d2), 1.0 / 5);
+    double dm = fmax(d1, d2);
+    double h1 = dm <= 1e-15 ? fmax(1e-6, h * 1e-3) : pow(0.01 / dm, 1.0 / d->type->order);
     h = fmin(100 * h, h1);
     return h > 0 ? h : 1e-6;
 }
+
+/* {==== root finding ====} */
 
 /* A bracket [ta, tb] of a root (ga, gb of opposite signs) narrowed by the
  * Illinois variant of regula falsi: the end that stays twice has its value
@@ -183,15 +165,37 @@ static void bracket_update(Bracket *b, double tm, double gm)
     }
 }
 
+/* One end of a step: time, state, derivative and event values. */
+typedef struct Point {
+    double t;
+    double y[SJ_ODE_MAXDIM], f[SJ_ODE_MAXDIM], g[SJ_ODE_MAXEV];
+} Point;
+
+/* A step from the current point (t0, y0, f0) to its end p1. */
+typedef struct Step {
+    double t0;
+    const double *y0, *f0;
+    Point p1;
+} Step;
+
+/* The roots of one step: the earliest terminal one (kt = -1: none) and
+ * the non-terminal ones, with their crossing directions. */
+typedef struct Roots {
+    int kt;
+    double tt;
+    int n, k[SJ_ODE_MAXEV], dir[SJ_ODE_MAXEV];
+    double t[SJ_ODE_MAXEV];
+} Roots;
+
 /* Root of g_k on the step's dense output. */
-static double locate(SjOde *d, int k, double t0, const double *y0, const double *f0, double t1,
-                     const double *y1, const double *f1, double ga, double gb)
+static double locate(const SjOde *d, int k, const Step *s)
 {
-    Bracket b = {t0, t1, ga, gb, 0};
+    const Point *p = &s->p1;
+    Bracket b = {s->t0, p->t, d->g0[k], p->g[k], 0};
     double y[SJ_ODE_MAXDIM], g[SJ_ODE_MAXEV];
     for (int it = 0; it < 60; it++) {
         double tm = bracket_next(&b);
-        sj_hermite(d->n, t0, y0, f0, t1, y1, f1, tm, y);
+        sj_hermite(d->n, s->t0, s->y0, s->f0, p->t, p->y, p->f, tm, y);
         d->events->eval(tm, y, g, d->events->ud);
         if (g[k] == 0) return tm;
         bracket_update(&b, tm, g[k]);
@@ -200,135 +204,179 @@ static double locate(SjOde *d, int k, double t0, const double *y0, const double 
     return b.tb;
 }
 
-int sj_ode_evolve(SjOde *d, double *t, double *y, double t_stop, int *event)
+/* The events crossed in the step (a sign change in the wanted direction;
+ * an event at exactly 0 at either end has not crossed). */
+static void find_roots(const SjOde *d, const Step *s, Roots *r)
+{
+    const SjEvents *ev = d->events;
+    r->kt = -1;
+    r->tt = INFINITY;
+    r->n = 0;
+    if (!ev) return;
+    for (int k = 0; k < ev->n; k++) {
+        int s1 = sgn(s->p1.g[k]);
+        if (!ev->active[k] || s1 == 0) continue;
+        if (d->sign[k] == 0) continue;
+        if (s1 == d->sign[k]) continue;
+        if (ev->direction[k] && s1 != ev->direction[k]) continue;
+        double tr = locate(d, k, s);
+        if (ev->terminal[k]) {
+            if (tr < r->tt) r->tt = tr, r->kt = k;
+        } else {
+            r->k[r->n] = k;
+            r->dir[r->n] = s1;
+            r->t[r->n++] = tr;
+        }
+    }
+}
+
+/* The terminal root kt stepped to with real steps from the step's start,
+ * the guess narrowed by the Illinois method until |g| <= gtol: the end
+ * of the step that is committed. */
+static int refine_root(SjOde *d, const Step *s, const Roots *r, Point *q)
+{
+    const SjEvents *ev = d->events;
+    const int kt = r->kt;
+    const double t0 = s->t0;
+    Bracket br = {t0, s->p1.t, d->g0[kt], s->p1.g[kt], 0};
+    double tr = r->tt;
+    for (int it = 0; it < 60; it++) {
+        if (tr <= t0) tr = t0 + 1e-12 * fmax(1.0, fabs(t0));
+        if (d->type->step(d->f, d->ud, d->n, t0, s->y0, s->f0, tr - t0, q->y, q->f, NULL, &d->stats.rhs))
+            return SJ_EUSER;
+        q->t = tr;
+        ev->eval(tr, q->y, q->g, ev->ud);
+        if (fabs(q->g[kt]) <= ev->gtol[kt] || br.tb - br.ta <= 1e-13 * fmax(1.0, fabs(br.tb))) break;
+        bracket_update(&br, tr, q->g[kt]);
+        tr = bracket_next(&br);
+    }
+    return 0;
+}
+
+/* {==== the evolve loop ====} */
+
+/* Reports the non-terminal roots before t_cut in time order (the dense
+ * output of the whole step s), calls the step hook, and moves the current
+ * point to q. */
+static void commit(SjOde *d, double *t, double *y, const Step *s, Roots *r, const Point *q, double t_cut)
+{
+    const int n = d->n;
+    SjEvents *ev = d->events;
+    for (int a = 1; a < r->n; a++) /* few: insertion sort */
+        for (int b = a; b > 0 && r->t[b] < r->t[b - 1]; b--) {
+            double tx = r->t[b]; r->t[b] = r->t[b - 1]; r->t[b - 1] = tx;
+            int kx = r->k[b]; r->k[b] = r->k[b - 1]; r->k[b - 1] = kx;
+            int dx = r->dir[b]; r->dir[b] = r->dir[b - 1]; r->dir[b - 1] = dx;
+        }
+    for (int j = 0; j < r->n; j++)
+        if (r->t[j] < t_cut && ev->report) {
+            double yr[SJ_ODE_MAXDIM];
+            sj_hermite(n, s->t0, s->y0, s->f0, s->p1.t, s->p1.y, s->p1.f, r->t[j], yr);
+            ev->report(r->k[j], r->t[j], yr, r->dir[j], ev->ud);
+        }
+    if (d->hook) d->hook(d->hook_ud, *t, y, d->f0, q->t, q->y, q->f);
+    *t = q->t;
+    memcpy(y, q->y, (size_t)n * sizeof *y);
+    memcpy(d->f0, q->f, (size_t)n * sizeof *d->f0);
+    if (ev)
+        for (int k = 0; k < ev->n; k++) {
+            d->g0[k] = q->g[k];
+            if (q->g[k] != 0) d->sign[k] = sgn(q->g[k]);
+        }
+    d->stats.steps++;
+}
+
+/* The derivative and event values at the current point, when the model
+ * changed since they were known, and the first step of an adaptive method. */
+static int prepare(SjOde *d, double t, const double *y, double t_stop)
+{
+    if (d->cancel && *d->cancel) return SJ_EINTR;
+    if (d->stats.steps >= d->max_steps) return SJ_EMAXSTEPS;
+    if (!d->have_f0) {
+        if (d->f(t, y, d->f0, d->ud)) return SJ_EUSER;
+        d->stats.rhs++;
+        d->have_f0 = 1;
+    }
+    SjEvents *ev = d->events;
+    if (ev && !d->have_g) {
+        ev->eval(t, y, d->g0, ev->ud);
+        for (int k = 0; k < ev->n; k++) d->sign[k] = sgn(d->g0[k]);
+        d->have_g = 1;
+    }
+    if (d->type->adaptive && !(d->h > 0)) d->h = first_step(d, t, y, t_stop);
+    return 0;
+}
+
+enum { STEP_ACCEPTED = 0, STEP_REJECTED = 1 };
+
+/* One step from (t, y) towards t_stop, landing on t_stop exactly when it
+ * is within reach; sets the next step size. Returns STEP_ACCEPTED with
+ * s->p1 filled (without the event values), STEP_REJECTED or an SJ_E*
+ * code. */
+static int attempt(SjOde *d, double t, const double *y, double t_stop, int *after_reject, Step *s)
 {
     const int n = d->n;
     const int adaptive = d->type->adaptive;
+    double h = d->h;
+    if (d->h_max > 0 && h > d->h_max) h = d->h_max;
+    int last = 0;
+    if (t + h * 1.000001 >= t_stop) {
+        h = t_stop - t;
+        last = 1;
+    }
+    double yerr[SJ_ODE_MAXDIM];
+    Point *p = &s->p1;
+    if (d->type->step(d->f, d->ud, n, t, y, d->f0, h, p->y, p->f, adaptive ? yerr : NULL, &d->stats.rhs))
+        return SJ_EUSER;
+    int finite = 1;
+    for (int i = 0; i < n; i++) finite &= isfinite(p->y[i]) && isfinite(p->f[i]);
+    if (adaptive) {
+        double e = finite ? err_norm(d, y, p->y, yerr) : INFINITY;
+        double fac = control_factor(d->type, e, *after_reject);
+        if (!(e <= 1.0)) {
+            d->h = h * fac;
+            d->stats.rejected++;
+            *after_reject = 1;
+            if (d->h < 1e-12 * fmax(1.0, fabs(t))) return SJ_ESTEP;
+            return STEP_REJECTED;
+        }
+        *after_reject = 0;
+        if (!last || fac < 1.0) d->h = h * fac;
+    } else if (!finite) {
+        return SJ_ENONFINITE;
+    }
+    s->t0 = t;
+    s->y0 = y;
+    s->f0 = d->f0;
+    p->t = last ? t_stop : t + h;
+    return STEP_ACCEPTED;
+}
+
+int sj_ode_evolve(SjOde *d, double *t, double *y, double t_stop, int *event)
+{
     SjEvents *ev = d->events;
-    double y1[SJ_ODE_MAXDIM], f1[SJ_ODE_MAXDIM], yerr[SJ_ODE_MAXDIM], g1[SJ_ODE_MAXEV];
-    int rejected = 0;
-
+    int after_reject = 0;
     while (*t < t_stop) {
-        if (d->cancel && *d->cancel) return SJ_EINTR;
-        if (d->nsteps >= d->max_steps) return SJ_EMAXSTEPS;
-        if (!d->have_f0) {
-            if (d->f(*t, y, d->f0, d->ud)) return SJ_EUSER;
-            d->nrhs++;
-            d->have_f0 = 1;
+        int rc = prepare(d, *t, y, t_stop);
+        if (rc) return rc;
+        Step s;
+        rc = attempt(d, *t, y, t_stop, &after_reject, &s);
+        if (rc == STEP_REJECTED) continue;
+        if (rc) return rc;
+        if (ev) ev->eval(s.p1.t, s.p1.y, s.p1.g, ev->ud);
+        Roots r;
+        find_roots(d, &s, &r);
+        if (r.kt < 0) {
+            commit(d, t, y, &s, &r, &s.p1, INFINITY);
+            continue;
         }
-        if (ev && !d->have_g) {
-            ev->eval(*t, y, d->gprev, ev->ud);
-            for (int k = 0; k < ev->n; k++) d->sign[k] = sgn(d->gprev[k]);
-            d->have_g = 1;
-        }
-        if (adaptive && !(d->h > 0)) d->h = first_step(d, *t, y, t_stop);
-        double h = d->h;
-        if (d->h_max > 0 && h > d->h_max) h = d->h_max;
-        int last = 0;
-        if (*t + h * 1.000001 >= t_stop) {
-            h = t_stop - *t;
-            last = 1;
-        }
-        int rc = d->type->step(d->f, d->ud, n, *t, y, d->f0, h, y1, f1, adaptive ? yerr : NULL, &d->nrhs);
-        if (rc) return SJ_EUSER;
-        int finite = 1;
-        for (int i = 0; i < n; i++) finite &= isfinite(y1[i]) && isfinite(f1[i]);
-        if (adaptive) {
-            double e = finite ? err_norm(d, y, y1, yerr) : INFINITY;
-            if (!(e <= 1.0)) {
-                double fac = isfinite(e) ? fmax(0.2, 0.9 * pow(e, -0.2)) : 0.1;
-                d->h = h * fac;
-                d->nrej++;
-                rejected = 1;
-                if (d->h < 1e-12 * fmax(1.0, fabs(*t))) return SJ_ESTEP;
-                continue;
-            }
-            double fac = e > 1e-10 ? 0.9 * pow(e, -0.2) : 5.0;
-            if (fac > 5.0) fac = 5.0;
-            if (rejected && fac > 1.0) fac = 1.0;
-            rejected = 0;
-            if (!last || fac < 1.0) d->h = h * fac;
-        } else if (!finite) {
-            return SJ_ENONFINITE;
-        }
-        double t1 = last ? t_stop : *t + h;
-
-        /* events in this step: earliest terminal root, non-terminal roots before it */
-        int kt = -1;
-        double tt = INFINITY;
-        int nrep = 0, krep[SJ_ODE_MAXEV];
-        double trep[SJ_ODE_MAXEV];
-        if (ev) {
-            ev->eval(t1, y1, g1, ev->ud);
-            for (int k = 0; k < ev->n; k++) {
-                int s1 = sgn(g1[k]);
-                if (!ev->active[k] || s1 == 0) continue;
-                if (d->sign[k] == 0) continue;
-                if (s1 == d->sign[k]) continue;
-                if (ev->direction[k] && s1 != ev->direction[k]) continue;
-                double tr = locate(d, k, *t, y, d->f0, t1, y1, f1, d->gprev[k], g1[k]);
-                if (ev->terminal[k]) {
-                    if (tr < tt) tt = tr, kt = k;
-                } else {
-                    krep[nrep] = k;
-                    trep[nrep++] = tr;
-                }
-            }
-        }
-        if (kt >= 0) {
-            /* step exactly to the terminal root, refining with real steps */
-            Bracket br = {*t, t1, d->gprev[kt], g1[kt], 0};
-            double tr = tt, ys[SJ_ODE_MAXDIM], fs[SJ_ODE_MAXDIM], gs[SJ_ODE_MAXEV];
-            for (int it = 0; it < 60; it++) {
-                if (tr <= *t) tr = *t + 1e-12 * fmax(1.0, fabs(*t));
-                if (d->type->step(d->f, d->ud, n, *t, y, d->f0, tr - *t, ys, fs, NULL, &d->nrhs))
-                    return SJ_EUSER;
-                ev->eval(tr, ys, gs, ev->ud);
-                if (fabs(gs[kt]) <= ev->gtol[kt] || br.tb - br.ta <= 1e-13 * fmax(1.0, fabs(br.tb))) break;
-                bracket_update(&br, tr, gs[kt]);
-                tr = bracket_next(&br);
-            }
-            for (int j = 0; j < nrep; j++)
-                if (trep[j] < tr && ev->report) {
-                    double yr[SJ_ODE_MAXDIM];
-                    sj_hermite(n, *t, y, d->f0, t1, y1, f1, trep[j], yr);
-                    ev->report(krep[j], trep[j], yr, ev->ud);
-                }
-            if (d->hook) d->hook(d->hook_ud, *t, y, d->f0, tr, ys, fs);
-            *t = tr;
-            memcpy(y, ys, (size_t)n * sizeof *y);
-            memcpy(d->f0, fs, (size_t)n * sizeof *fs);
-            for (int k = 0; k < ev->n; k++) {
-                d->gprev[k] = gs[k];
-                d->sign[k] = sgn(gs[k]) ? sgn(gs[k]) : d->sign[k];
-            }
-            d->sign[kt] = sgn(g1[kt]); /* the crossing is done */
-            d->nsteps++;
-            *event = kt;
-            return SJ_ODE_EVENT;
-        }
-        /* sort the reports by time (few, insertion sort) */
-        for (int a = 1; a < nrep; a++)
-            for (int b = a; b > 0 && trep[b] < trep[b - 1]; b--) {
-                double tx = trep[b]; trep[b] = trep[b - 1]; trep[b - 1] = tx;
-                int kx = krep[b]; krep[b] = krep[b - 1]; krep[b - 1] = kx;
-            }
-        for (int j = 0; j < nrep; j++)
-            if (ev->report) {
-                double yr[SJ_ODE_MAXDIM];
-                sj_hermite(n, *t, y, d->f0, t1, y1, f1, trep[j], yr);
-                ev->report(krep[j], trep[j], yr, ev->ud);
-            }
-        if (d->hook) d->hook(d->hook_ud, *t, y, d->f0, t1, y1, f1);
-        *t = t1;
-        memcpy(y, y1, (size_t)n * sizeof *y);
-        memcpy(d->f0, f1, (size_t)n * sizeof *f1);
-        if (ev)
-            for (int k = 0; k < ev->n; k++) {
-                d->gprev[k] = g1[k];
-                if (g1[k] != 0) d->sign[k] = sgn(g1[k]);
-            }
-        d->nsteps++;
+        Point q;
+        if (refine_root(d, &s, &r, &q)) return SJ_EUSER;
+        int crossed = sgn(s.p1.g[r.kt]);
+        commit(d, t, y, &s, &r, &q, q.t);
+        d->sign[r.kt] = crossed; /* the crossing is done, whatever side |g| <= gtol left it on */
+        *event = r.kt;
+        return SJ_ODE_EVENT;
     }
     return SJ_ODE_REACHED;
 }

@@ -27,6 +27,7 @@ typedef struct SjStepType {
     const char *name;
     int order;    /* order of the solution */
     int adaptive; /* has an embedded error estimate */
+    int err_order; /* adaptive: the error estimate scales as h^err_order */
     /* One step from (t, y) with f0 = f(t, y); writes y1, f1 = f(t+h, y1)
      * and, for adaptive types, the error estimate yerr. Returns 0 or the
      * first non-zero return of f. */
@@ -38,7 +39,8 @@ extern const SjStepType sj_step_rk2;
 extern const SjStepType sj_step_rk4;
 extern const SjStepType sj_step_dopri5;
 
-/* Event functions, evaluated together: g[k] = g_k(t, y). */
+/* Event functions, evaluated together: g[k] = g_k(t, y). The caller owns
+ * the table and may switch events on and off between calls of evolve(). */
 typedef struct SjEvents {
     int n;
     void (*eval)(double t, const double *y, double *g, void *ud);
@@ -46,8 +48,10 @@ typedef struct SjEvents {
     int terminal[SJ_ODE_MAXEV];  /* 1: evolve() stops at the root and returns it */
     int active[SJ_ODE_MAXEV];    /* 0: ignored */
     double gtol[SJ_ODE_MAXEV];   /* terminal roots are refined until |g| <= gtol */
-    /* Non-terminal roots: reported with the dense-output state, integration goes on. */
-    void (*report)(int k, double t, const double *y, void *ud);
+    /* Non-terminal roots, in time order: reported with the dense-output
+     * state and the crossing's direction (+1 rising, -1 falling);
+     * integration goes on. */
+    void (*report)(int k, double t, const double *y, int dir, void *ud);
     void *ud; /* passed to eval and report */
 } SjEvents;
 
@@ -56,46 +60,51 @@ typedef struct SjEvents {
 typedef void (*SjStepHook)(void *ud, double t0, const double *y0, const double *f0, double t1,
                            const double *y1, const double *f1);
 
-typedef struct SjOde {
+/* What an integration needs besides its right-hand side. */
+typedef struct SjOdeSpec {
     const SjStepType *type;
-    int n;
-    SjRhs f;
-    void *ud;
-    double h;          /* fixed step, or the adaptive method's next step */
-    double h_max;      /* 0: no limit */
-    double rtol, atol; /* adaptive error control */
-    double scale[SJ_ODE_MAXDIM]; /* component i tolerance: atol*scale[i] + rtol*|y_i| */
-    long max_steps;
-    SjEvents *events;  /* may be NULL */
-    SjStepHook hook;   /* may be NULL */
+    int n;                /* dimension, <= SJ_ODE_MAXDIM */
+    double h;             /* fixed step, or the adaptive method's first step (0: automatic) */
+    double h_max;         /* 0: no limit */
+    double rtol, atol;    /* adaptive error control */
+    const double *scale;  /* component i tolerance: atol*scale[i] + rtol*|y_i|; NULL: all 1 */
+    long max_steps;       /* 0: 10 000 000 */
+    SjEvents *events;     /* may be NULL */
+    SjStepHook hook;      /* may be NULL */
     void *hook_ud;
     volatile int *cancel; /* may be NULL; non-zero stops with SJ_EINTR */
-    /* statistics */
-    long nsteps, nrej, nrhs;
-    /* internal */
-    double f0[SJ_ODE_MAXDIM];
-    int have_f0;
-    double gprev[SJ_ODE_MAXEV];
-    int sign[SJ_ODE_MAXEV];
-    int have_g;
-} SjOde;
+} SjOdeSpec;
+
+typedef struct SjOdeStats {
+    long steps;    /* accepted */
+    long rejected; /* by error control */
+    long rhs;      /* right-hand side calls */
+} SjOdeStats;
+
+/* An integration in progress: its state between calls of evolve() (the
+ * step size, the derivative at the current point, the events' signs). */
+typedef struct SjOde SjOde;
 
 enum { SJ_ODE_REACHED = 1, SJ_ODE_EVENT = 2 };
 
-/* Initialises d; scale may be NULL (all 1). h: fixed step, or the first
- * step of an adaptive method (0: chosen automatically). */
-void sj_ode_init(SjOde *d, const SjStepType *type, int n, SjRhs f, void *ud, double h,
-                 double rtol, double atol, const double *scale);
+/* A new integration of dy/dt = f(t, y; ud); NULL when out of memory. */
+SjOde *sj_ode_new(const SjOdeSpec *spec, SjRhs f, void *ud);
+void sj_ode_free(SjOde *d);
 
 /* Forget cached derivatives and event signs: call after the right-hand
  * side changes discontinuously (engine switched) or y was modified. */
 void sj_ode_reset(SjOde *d);
+
+/* Another right-hand side from now on (and sj_ode_reset). */
+void sj_ode_set_rhs(SjOde *d, SjRhs f, void *ud);
 
 /* Advances (*t, y) towards t_stop. Returns SJ_ODE_REACHED with *t == t_stop
  * exactly, SJ_ODE_EVENT with *event set and (*t, y) at the root of a
  * terminal event, or a negative SJ_E* code (y and *t then hold the last
  * good step): SJ_EMAXSTEPS, SJ_ENONFINITE, SJ_ESTEP, SJ_EUSER, SJ_EINTR. */
 int sj_ode_evolve(SjOde *d, double *t, double *y, double t_stop, int *event);
+
+SjOdeStats sj_ode_stats(const SjOde *d);
 
 /* Cubic Hermite interpolation of one step, at t in [t0, t1]. */
 void sj_hermite(int n, double t0, const double *y0, const double *f0, double t1, const double *y1,

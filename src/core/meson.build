@@ -10,6 +10,7 @@ core_sources = files(
   'booster.c',
   'dynamics.c',
   'integrate.c',
+  'steppers.c',
   'schedule.c',
   'scenario.c',
   'trajectory.c',

@@ -51,18 +51,55 @@ static double order(const SjStepType *T, SjRhs f, int n, const double *y0, doubl
 }
 
 /* events: y = (sin t, cos t) crosses y0 = 0 rising at 2 pi k, falling at pi (2k+1) */
-typedef struct { int n; double t[16]; int k[16]; } Log;
+typedef struct { int n; double t[16]; int k[16], dir[16]; } Log;
 static void ev_sin(double t, const double *y, double *g, void *ud)
 {
     (void)t, (void)ud;
     g[0] = y[0];
     g[1] = y[1] - 0.5; /* cos t = 0.5: t = pi/3 (falling) */
 }
-static void ev_report(int k, double t, const double *y, void *ud)
+static void ev_report(int k, double t, const double *y, int dir, void *ud)
 {
-    (void)y;
+    (void)y, (void)dir;
     Log *L = ud;
-    if (L->n < 16) L->t[L->n] = t, L->k[L->n++] = k;
+    if (L->n < 16) L->t[L->n] = t, L->k[L->n] = k, L->dir[L->n++] = dir;
+}
+
+/* y' = 1: y = t */
+static int unit(double t, const double *y, double *dy, void *ud)
+{
+    (void)t, (void)y, (void)ud;
+    dy[0] = 1;
+    return 0;
+}
+
+/* y = 0.7, 0.3 (non-terminal, listed late first), 0.9 (terminal) */
+static void ev_three(double t, const double *y, double *g, void *ud)
+{
+    (void)t, (void)ud;
+    g[0] = y[0] - 0.7;
+    g[1] = y[0] - 0.3;
+    g[2] = y[0] - 0.9;
+}
+
+/* Roots found in one step are reported in time order, also in the step
+ * that ends at a terminal root. */
+static void reports_in_time_order(void)
+{
+    Log L = {0};
+    SjEvents ev = {.n = 3, .eval = ev_three, .report = ev_report, .ud = &L};
+    ev.active[0] = ev.active[1] = ev.active[2] = 1;
+    ev.terminal[2] = 1;
+    ev.gtol[2] = 1e-12;
+    SjOde *d = sj_ode_new(&(SjOdeSpec){.type = &sj_step_rk4, .n = 1, .h = 1.0, .events = &ev}, unit, NULL);
+    double y[1] = {0}, t = 0;
+    int k = -1;
+    int rc = sj_ode_evolve(d, &t, y, 2.0, &k);
+    tap_ok(rc == SJ_ODE_EVENT && k == 2 && fabs(t - 0.9) < 1e-12, "one step: terminal root at 0.9 (%.3g)", t);
+    tap_ok(L.n == 2 && L.k[0] == 1 && L.k[1] == 0 && L.t[0] < L.t[1],
+           "its two earlier roots reported in time order (%d: k %d, %d)", L.n, L.k[0], L.k[1]);
+    tap_ok(sj_ode_stats(d).steps == 1, "in one committed step");
+    sj_ode_free(d);
 }
 
 int main(void)
@@ -88,31 +125,31 @@ int main(void)
     double prev = INFINITY;
     for (int k = 0; k < 3; k++) {
         double rtol = pow(10, -6 - 2 * k);
-        SjOde d;
-        sj_ode_init(&d, &sj_step_dopri5, 2, osc, NULL, 0, rtol, rtol, NULL);
+        SjOde *d = sj_ode_new(&(SjOdeSpec){.type = &sj_step_dopri5, .n = 2, .rtol = rtol, .atol = rtol},
+                              osc, NULL);
         double y[2] = {0, 1}, t = 0;
         int ev;
-        int rc = sj_ode_evolve(&d, &t, y, tend, &ev);
+        int rc = sj_ode_evolve(d, &t, y, tend, &ev);
         double err = fmax(fabs(y[0] - ex[0]), fabs(y[1] - ex[1]));
         tap_ok(rc == SJ_ODE_REACHED && t == tend, "dopri5 rtol %.0e lands exactly on t_stop", rtol);
         tap_ok(err < 100 * rtol && err < prev, "dopri5 rtol %.0e: error %.2e (%ld steps)", rtol, err,
-               d.nsteps);
+               sj_ode_stats(d).steps);
         prev = err;
+        sj_ode_free(d);
     }
     /* fixed step shortened to land on t_stop */
     {
-        SjOde d;
-        sj_ode_init(&d, &sj_step_rk4, 2, osc, NULL, 0.3, 0, 0, NULL);
+        SjOde *d = sj_ode_new(&(SjOdeSpec){.type = &sj_step_rk4, .n = 2, .h = 0.3}, osc, NULL);
         double y[2] = {0, 1}, t = 0;
         int ev;
-        sj_ode_evolve(&d, &t, y, 1.0, &ev);
-        tap_ok(t == 1.0 && d.nsteps == 4, "rk4 h = 0.3 to t = 1: 4 steps, t exact (%ld)", d.nsteps);
+        sj_ode_evolve(d, &t, y, 1.0, &ev);
+        long steps = sj_ode_stats(d).steps;
+        tap_ok(t == 1.0 && steps == 4, "rk4 h = 0.3 to t = 1: 4 steps, t exact (%ld)", steps);
+        sj_ode_free(d);
     }
     /* events: located roots against the analytic times */
     for (int m = 0; m < 3; m++) {
         const SjStepType *T = m == 0 ? &sj_step_rk2 : m == 1 ? &sj_step_rk4 : &sj_step_dopri5;
-        SjOde d;
-        sj_ode_init(&d, T, 2, osc, NULL, m == 2 ? 0 : 0.01, 1e-10, 1e-10, NULL);
         Log L = {0};
         SjEvents ev = {.n = 2, .eval = ev_sin, .report = ev_report, .ud = &L};
         ev.active[0] = ev.active[1] = 1;
@@ -120,10 +157,12 @@ int main(void)
         ev.direction[1] = -1;
         ev.terminal[1] = 1;
         ev.gtol[1] = 1e-12;
-        d.events = &ev;
+        SjOde *d = sj_ode_new(&(SjOdeSpec){.type = T, .n = 2, .h = m == 2 ? 0 : 0.01, .rtol = 1e-10,
+                                           .atol = 1e-10, .events = &ev},
+                              osc, NULL);
         double y[2] = {0, 1}, t = 0;
         int k = -1;
-        int rc = sj_ode_evolve(&d, &t, y, tend, &k);
+        int rc = sj_ode_evolve(d, &t, y, tend, &k);
         tap_ok(rc == SJ_ODE_EVENT && k == 1, "%s: terminal event fires", T->name);
         /* rk2 at h = 0.01: its own global error (~1e-5) dominates the root's */
         double tol = m == 0 ? 1e-4 : 1e-9;
@@ -131,12 +170,16 @@ int main(void)
         tap_ok(fabs(y[1] - 0.5) <= 1e-12 + (m < 2 ? 1e-9 : 0), "%s: state at the root satisfies g = 0 (%.2e)",
                T->name, fabs(y[1] - 0.5));
         ev.active[1] = 0;
-        rc = sj_ode_evolve(&d, &t, y, tend, &k);
+        rc = sj_ode_evolve(d, &t, y, tend, &k);
         int ok = rc == SJ_ODE_REACHED && L.n == 3;
         double worst = 0;
         for (int i = 0; i < L.n && i < 3; i++) worst = fmax(worst, fabs(L.t[i] - M_PI * (i + 1)));
         tap_ok(ok && worst < (m == 0 ? 1e-3 : 1e-8), "%s: zero crossings of sin at pi, 2pi, 3pi (%d found, err %.2e)",
                T->name, L.n, worst);
+        tap_ok(L.n == 3 && L.dir[0] == -1 && L.dir[1] == 1 && L.dir[2] == -1,
+               "%s: their directions falling, rising, falling", T->name);
+        sj_ode_free(d);
     }
+    reports_in_time_order();
     return tap_done();
 }
