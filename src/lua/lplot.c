@@ -10,6 +10,7 @@
 
 #include "earth.h"
 #include "lskipjet.h"
+#include "lplot_spec.h"
 #include "sj_plot.h"
 
 #define PLOTTER_KEY "skipjet.plotter"
@@ -289,214 +290,6 @@ static void read_data(Data *d, int idx, const char *group)
     }
 }
 
-/* {==== Reading the spec ====} */
-
-static const char *const spec_fields[] = {
-    "panels", "title", "png", "svg", "pdf", "path", "size", "text", "window", "labels",
-    "refs", "style", "layout", "font", "font_size", "max_points", "engine", "key", "group",
-    NULL};
-
-static void check_fields(lua_State *L, int idx)
-{
-    lua_pushnil(L);
-    while (lua_next(L, idx)) {
-        lua_pop(L, 1);
-        int ok = 0;
-        if (lua_type(L, -1) == LUA_TSTRING)
-            for (int i = 0; spec_fields[i] && !ok; i++) ok = !strcmp(lua_tostring(L, -1), spec_fields[i]);
-        if (!ok) {
-            luaL_Buffer b;
-            lua_pushvalue(L, -1);
-            const char *k = luaL_tolstring(L, -1, NULL);
-            luaL_buffinit(L, &b);
-            for (int i = 0; spec_fields[i]; i++) {
-                luaL_addstring(&b, spec_fields[i]);
-                if (spec_fields[i + 1]) luaL_addstring(&b, ", ");
-            }
-            luaL_pushresult(&b);
-            luaL_error(L, "plot.%s: unknown field (fields: %s)", k, lua_tostring(L, -1));
-        }
-    }
-}
-
-static const char *opt_string(lua_State *L, int spec, const char *k)
-{
-    int t = lua_getfield(L, spec, k);
-    const char *s = NULL;
-    if (t == LUA_TSTRING) s = lua_tostring(L, -1); /* stays alive: referenced by spec */
-    else if (t != LUA_TNIL)
-        luaL_error(L, "plot.%s: expected a string (got %s)", k, luaL_typename(L, -1));
-    lua_pop(L, 1);
-    return s;
-}
-
-static double opt_number(lua_State *L, int spec, const char *k, double def)
-{
-    int t = lua_getfield(L, spec, k);
-    double v = def;
-    if (t == LUA_TNUMBER) v = lua_tonumber(L, -1);
-    else if (t != LUA_TNIL)
-        luaL_error(L, "plot.%s: expected a number (got %s)", k, luaL_typename(L, -1));
-    lua_pop(L, 1);
-    return v;
-}
-
-/* {w, h}, {width =, height =} or {w =, h =} at the top of the stack */
-static void read_size(lua_State *L, const char *field, int *w, int *h)
-{
-    static const char *const kw[] = {"width", "w", NULL}, *const kh[] = {"height", "h", NULL};
-    int t = lua_geti(L, -1, 1);
-    if (t == LUA_TNUMBER) *w = (int)lua_tointeger(L, -1);
-    lua_pop(L, 1);
-    t = lua_geti(L, -1, 2);
-    if (t == LUA_TNUMBER) *h = (int)lua_tointeger(L, -1);
-    lua_pop(L, 1);
-    for (int i = 0; kw[i]; i++) {
-        if (lua_getfield(L, -1, kw[i]) == LUA_TNUMBER) *w = (int)lua_tointeger(L, -1);
-        lua_pop(L, 1);
-        if (lua_getfield(L, -1, kh[i]) == LUA_TNUMBER) *h = (int)lua_tointeger(L, -1);
-        lua_pop(L, 1);
-    }
-    if (*w <= 0 || *h <= 0)
-        luaL_error(L, "plot.%s: expected {width, height} with positive numbers", field);
-}
-
-typedef struct Spec {
-    SjPlotSpec s;
-    const char *panels[16];
-    SjPlotRef refs[32];
-    int text;
-    int window;
-    const char *group;
-} Spec;
-
-static void read_spec(lua_State *L, int idx, Spec *sp, int is_table)
-{
-    memset(sp, 0, sizeof *sp);
-    if (lua_isnoneornil(L, idx)) return;
-    luaL_checktype(L, idx, LUA_TTABLE);
-    check_fields(L, idx);
-    SjPlotSpec *s = &sp->s;
-    /* panels: "L:H" or {"t:H", "t:V", ...} */
-    int t = lua_getfield(L, idx, "panels");
-    if (t == LUA_TSTRING) {
-        sp->panels[0] = lua_tostring(L, -1);
-        s->npanels = 1;
-    } else if (t == LUA_TTABLE) {
-        int n = (int)lua_rawlen(L, -1);
-        if (n > 16) luaL_error(L, "plot.panels: at most 16 panels (got %d)", n);
-        for (int i = 0; i < n; i++) {
-            if (lua_geti(L, -1, i + 1) != LUA_TSTRING)
-                luaL_error(L, "plot.panels[%d]: expected \"x:y\" (got %s)", i + 1, luaL_typename(L, -1));
-            sp->panels[i] = lua_tostring(L, -1); /* referenced by the spec table */
-            lua_pop(L, 1);
-        }
-        s->npanels = n;
-    } else if (t != LUA_TNIL) {
-        luaL_error(L, "plot.panels: expected a list of \"x:y\" strings (got %s)", luaL_typename(L, -1));
-    }
-    lua_pop(L, 1);
-    s->panels = sp->panels;
-    s->title = opt_string(L, idx, "title");
-    const char *png = opt_string(L, idx, "png"), *svg = opt_string(L, idx, "svg"),
-               *pdf = opt_string(L, idx, "pdf"), *path = opt_string(L, idx, "path");
-    int nfiles = !!png + !!svg + !!pdf + !!path;
-    if (nfiles > 1) luaL_error(L, "plot: give one of png, svg, pdf or path");
-    if (png) s->term = SJ_PLOT_PNG, s->path = png;
-    if (svg) s->term = SJ_PLOT_SVG, s->path = svg;
-    if (pdf) s->term = SJ_PLOT_PDF, s->path = pdf;
-    if (path) s->path = path; /* format from the extension */
-    t = lua_getfield(L, idx, "size");
-    if (t == LUA_TTABLE) read_size(L, "size", &s->width, &s->height);
-    else if (t != LUA_TNIL) luaL_error(L, "plot.size: expected {width, height} (got %s)", luaL_typename(L, -1));
-    lua_pop(L, 1);
-    t = lua_getfield(L, idx, "text");
-    if (t == LUA_TTABLE || (t == LUA_TBOOLEAN && lua_toboolean(L, -1))) {
-        if (nfiles) luaL_error(L, "plot.text: a text plot writes no file (drop png/svg/pdf/path)");
-        sp->text = 1;
-        s->term = SJ_PLOT_TEXT;
-        s->width = 80;
-        s->height = 24;
-        if (t == LUA_TTABLE) {
-            int w = 0, h = 0;
-            lua_geti(L, -1, 1), lua_geti(L, -2, 2);
-            int pos = lua_isnumber(L, -1) && lua_isnumber(L, -2);
-            lua_pop(L, 2);
-            lua_getfield(L, -1, "w"), lua_getfield(L, -2, "h");
-            int named = lua_isnumber(L, -1) || lua_isnumber(L, -2);
-            lua_pop(L, 2);
-            if (pos || named) read_size(L, "text", &w, &h), s->width = w, s->height = h;
-            int ct = lua_getfield(L, -1, "color");
-            if (ct == LUA_TBOOLEAN) s->color = lua_toboolean(L, -1) ? SJ_PLOT_ANSI : SJ_PLOT_MONO;
-            else if (ct == LUA_TSTRING) {
-                const char *c = lua_tostring(L, -1);
-                if (!strcmp(c, "ansi")) s->color = SJ_PLOT_ANSI;
-                else if (!strcmp(c, "ansi256")) s->color = SJ_PLOT_ANSI256;
-                else if (!strcmp(c, "ansirgb")) s->color = SJ_PLOT_ANSIRGB;
-                else if (!strcmp(c, "mono")) s->color = SJ_PLOT_MONO;
-                else luaL_error(L, "plot.text.color: unknown value \"%s\" (expected mono, ansi, ansi256 or ansirgb)", c);
-            } else if (ct != LUA_TNIL) {
-                luaL_error(L, "plot.text.color: expected a string or a boolean");
-            }
-            lua_pop(L, 1);
-        }
-    } else if (t != LUA_TNIL && t != LUA_TBOOLEAN) {
-        luaL_error(L, "plot.text: expected true or {w = columns, h = lines} (got %s)", luaL_typename(L, -1));
-    }
-    lua_pop(L, 1);
-    if (lua_getfield(L, idx, "window"), lua_toboolean(L, -1)) {
-        if (nfiles || sp->text) luaL_error(L, "plot.window: cannot be combined with a file or text");
-        sp->window = 1;
-        s->term = SJ_PLOT_WINDOW;
-    }
-    lua_pop(L, 1);
-    /* reference lines: {{"H", 20000, "H min"}, {column = "t", value = 600, label = "..."}} */
-    t = lua_getfield(L, idx, "refs");
-    if (t == LUA_TTABLE) {
-        int n = (int)lua_rawlen(L, -1);
-        if (n > 32) luaL_error(L, "plot.refs: at most 32 lines (got %d)", n);
-        for (int i = 0; i < n; i++) {
-            if (lua_geti(L, -1, i + 1) != LUA_TTABLE)
-                luaL_error(L, "plot.refs[%d]: expected {column, value, label}", i + 1);
-            SjPlotRef *r = &sp->refs[i];
-            if (lua_geti(L, -1, 1) == LUA_TNIL) lua_pop(L, 1), lua_getfield(L, -1, "column");
-            if (lua_type(L, -1) != LUA_TSTRING) luaL_error(L, "plot.refs[%d].column: expected a column name", i + 1);
-            r->column = lua_tostring(L, -1);
-            lua_pop(L, 1);
-            if (lua_geti(L, -1, 2) == LUA_TNIL) lua_pop(L, 1), lua_getfield(L, -1, "value");
-            if (lua_type(L, -1) != LUA_TNUMBER) luaL_error(L, "plot.refs[%d].value: expected a number", i + 1);
-            r->value = lua_tonumber(L, -1);
-            lua_pop(L, 1);
-            if (lua_geti(L, -1, 3) == LUA_TNIL) lua_pop(L, 1), lua_getfield(L, -1, "label");
-            if (lua_type(L, -1) == LUA_TSTRING) r->label = lua_tostring(L, -1);
-            else if (!lua_isnil(L, -1)) luaL_error(L, "plot.refs[%d].label: expected a string", i + 1);
-            lua_pop(L, 2); /* label, ref */
-        }
-        s->nrefs = n;
-        s->refs = sp->refs;
-    } else if (t != LUA_TNIL) {
-        luaL_error(L, "plot.refs: expected a list of {column, value, label}");
-    }
-    lua_pop(L, 1);
-    const char *style = opt_string(L, idx, "style");
-    if (style) {
-        if (!strcmp(style, "lines")) s->style = SJ_PLOT_LINES;
-        else if (!strcmp(style, "points")) s->style = SJ_PLOT_POINTS;
-        else if (!strcmp(style, "linespoints")) s->style = SJ_PLOT_LINESPOINTS;
-        else luaL_error(L, "plot.style: unknown value \"%s\" (expected lines, points or linespoints)", style);
-    }
-    s->layout_cols = (int)opt_number(L, idx, "layout", 0);
-    s->font = opt_string(L, idx, "font");
-    s->font_size = opt_number(L, idx, "font_size", 0);
-    s->max_points = (int)opt_number(L, idx, "max_points", 0);
-    if (lua_getfield(L, idx, "engine") == LUA_TBOOLEAN && !lua_toboolean(L, -1)) s->no_engine = 1;
-    lua_pop(L, 1);
-    if (lua_getfield(L, idx, "key") == LUA_TBOOLEAN && !lua_toboolean(L, -1)) s->no_key = 1;
-    lua_pop(L, 1);
-    sp->group = opt_string(L, idx, "group");
-    if (sp->group && !is_table) luaL_error(L, "plot.group: only for tables and rows, not trajectories");
-}
-
 /* {==== sj.plot / sj.gnuplot ====} */
 
 static int push_result(lua_State *L, const SjPlotResult *r)
@@ -514,6 +307,71 @@ static int push_result(lua_State *L, const SjPlotResult *r)
     }
     lua_pushstring(L, r->log ? r->log : "");
     return 2;
+}
+
+/* A table without panels: name its columns in the error. */
+static int table_needs_panels(lua_State *L, const Data *d)
+{
+    luaL_Buffer b;
+    luaL_buffinit(L, &b);
+    for (int i = 0; i < d->ser[0].ncols; i++) {
+        luaL_addstring(&b, d->ser[0].cols[i].name);
+        if (i + 1 < d->ser[0].ncols) luaL_addstring(&b, ", ");
+    }
+    luaL_pushresult(&b);
+    return luaL_error(L, "plot.panels: a table needs its panels, e.g. panels = {\"%s:%s\"} (columns: %s)",
+                      d->ser[0].cols[0].name, d->ser[0].ncols > 1 ? d->ser[0].cols[1].name : "y",
+                      lua_tostring(L, -1));
+}
+
+/* Legend labels from spec.labels; one flight alone gets no legend line
+ * unless asked. Leaves the labels table on the stack. */
+static void read_labels(lua_State *L, int spec, Data *d)
+{
+    int labels = lua_type(L, spec) == LUA_TTABLE ? lua_getfield(L, spec, "labels") : LUA_TNIL;
+    if (labels == LUA_TTABLE) {
+        for (int i = 0; i < d->ns; i++) {
+            if (lua_geti(L, -1, i + 1) == LUA_TSTRING) d->ser[i].label = keep_string(d, -1);
+            else if (!lua_isnil(L, -1)) luaL_error(L, "plot.labels[%d]: expected a string", i + 1);
+            lua_pop(L, 1);
+        }
+    } else if (labels != LUA_TNIL) {
+        luaL_error(L, "plot.labels: expected a list of strings");
+    } else if (d->ns == 1 && d->traj[0]) {
+        d->ser[0].label = NULL;
+    }
+}
+
+/* Reference lines on angle columns: degrees in Lua, radians in a
+ * trajectory's data. */
+static void refs_to_data_units(const Data *d, SjlPlotSpec *sp)
+{
+    for (int r = 0; r < sp->s.nrefs; r++) {
+        SjPlotRef *rf = &sp->refs[r];
+        if (lua_scale(rf->column) != 1.0) continue;
+        for (int i = 0; i < d->ns; i++) {
+            int has = 0;
+            for (int c = 0; c < d->ser[i].ncols && !has; c++) has = !strcmp(d->ser[i].cols[c].name, rf->column);
+            if (!has) continue;
+            if (d->traj[i]) rf->value *= SJ_DEG;
+            break;
+        }
+    }
+}
+
+static int draw(SjPlotter *p, const Data *d, const SjlPlotSpec *sp, SjPlotResult *res,
+                SjErr *err)
+{
+    if (!(d->is_table && d->ns == 1)) return sj_plot(p, d->ser, d->ns, &sp->s, res, err);
+    SjPlotTable t = {d->ser[0].n, d->ser[0].ncols, d->ser[0].cols, NULL, NULL, d->ser[0].label};
+    if (sp->group) {
+        int found = 0;
+        for (int c = 0; c < t.ncols && !found; c++) found = !strcmp(t.cols[c].name, sp->group);
+        if (found) t.group = sp->group;
+        else if (d->group_labels) t.group_labels = d->group_labels;
+        else t.group = sp->group; /* the plot names the missing column */
+    }
+    return sj_plot_table(p, &t, &sp->s, res, err);
 }
 
 /***
@@ -562,66 +420,15 @@ static int l_plot(lua_State *L)
         lua_pop(L, 1);
     }
     read_data(d, 1, group);
-    Spec *sp = lua_newuserdatauv(L, sizeof *sp, 0); /* 5 */
-    read_spec(L, 2, sp, d->is_table);
-    if (d->is_table && sp->s.npanels == 0) {
-        luaL_Buffer b;
-        luaL_buffinit(L, &b);
-        for (int i = 0; i < d->ser[0].ncols; i++) {
-            luaL_addstring(&b, d->ser[0].cols[i].name);
-            if (i + 1 < d->ser[0].ncols) luaL_addstring(&b, ", ");
-        }
-        luaL_pushresult(&b);
-        return luaL_error(L, "plot.panels: a table needs its panels, e.g. panels = {\"%s:%s\"} (columns: %s)",
-                          d->ser[0].cols[0].name, d->ser[0].ncols > 1 ? d->ser[0].cols[1].name : "y",
-                          lua_tostring(L, -1));
-    }
-    /* legend labels; one flight alone gets no legend line unless asked */
-    int labels = lua_type(L, 2) == LUA_TTABLE ? lua_getfield(L, 2, "labels") : LUA_TNIL;
-    if (labels == LUA_TTABLE) {
-        for (int i = 0; i < d->ns; i++) {
-            if (lua_geti(L, -1, i + 1) == LUA_TSTRING) d->ser[i].label = keep_string(d, -1);
-            else if (!lua_isnil(L, -1)) return luaL_error(L, "plot.labels[%d]: expected a string", i + 1);
-            lua_pop(L, 1);
-        }
-    } else if (labels != LUA_TNIL) {
-        return luaL_error(L, "plot.labels: expected a list of strings");
-    } else if (d->ns == 1 && d->traj[0]) {
-        d->ser[0].label = NULL;
-    }
+    SjlPlotSpec *sp = lua_newuserdatauv(L, sizeof *sp, 0); /* 5 */
+    sjl_plot_read_spec(L, 2, sp, d->is_table);
+    if (d->is_table && sp->s.npanels == 0) return table_needs_panels(L, d);
+    read_labels(L, 2, d);
     lua_settop(L, 5);
-    /* reference lines on angle columns: degrees in Lua, radians in a
-     * trajectory's data */
-    for (int r = 0; r < sp->s.nrefs; r++) {
-        SjPlotRef *rf = &sp->refs[r];
-        if (lua_scale(rf->column) != 1.0) continue;
-        for (int i = 0; i < d->ns; i++) {
-            int has = 0;
-            for (int c = 0; c < d->ser[i].ncols && !has; c++) has = !strcmp(d->ser[i].cols[c].name, rf->column);
-            if (!has) continue;
-            if (d->traj[i]) rf->value *= SJ_DEG;
-            break;
-        }
-    }
-
-    SjPlotter *p = plotter(L);
+    refs_to_data_units(d, sp);
     SjPlotResult res;
     SjErr err = {0};
-    int rc;
-    if (d->is_table && d->ns == 1) {
-        SjPlotTable t = {d->ser[0].n, d->ser[0].ncols, d->ser[0].cols, NULL, NULL, d->ser[0].label};
-        if (sp->group) {
-            int found = 0;
-            for (int c = 0; c < t.ncols && !found; c++) found = !strcmp(t.cols[c].name, sp->group);
-            if (found) t.group = sp->group;
-            else if (d->group_labels) t.group_labels = d->group_labels;
-            else t.group = sp->group; /* the plot names the missing column */
-        }
-        rc = sj_plot_table(p, &t, &sp->s, &res, &err);
-    } else {
-        rc = sj_plot(p, d->ser, d->ns, &sp->s, &res, &err);
-    }
-    if (rc < 0) return luaL_error(L, "%s", err.msg);
+    if (draw(plotter(L), d, sp, &res, &err) < 0) return luaL_error(L, "%s", err.msg);
     return push_result(L, &res);
 }
 

@@ -18,7 +18,7 @@ if plot_sources.length() > 0
   plot_dep = declare_dependency(link_with : plot_lib, include_directories : plot_inc)
 endif
 if fs.exists('lplot.c')
-  sjlua_sources += files('lplot.c')
+  sjlua_sources += files('lplot.c', 'lplot_spec.c')
   sjlua_deps += plot_dep
   sjlua_args += '-DSJL_HAVE_PLOT'
 endif

@@ -4,11 +4,13 @@
 #include <errno.h>
 #include <fcntl.h>
 #include <poll.h>
+#include <pthread.h>
 #include <signal.h>
 #include <spawn.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/random.h>
 #include <sys/wait.h>
 #include <time.h>
 #include <unistd.h>
@@ -17,7 +19,23 @@
 
 extern char **environ;
 
-#define MARKER "__SJSYNC__ "
+/* The marker line that ends a batch: "__SJSYNC_<nonce>__ <seq> <errno>
+ * <errmsg>". The nonce is random per process, so no text that gnuplot
+ * prints from a title or label can end a batch early. */
+static char marker[40];
+static pthread_once_t marker_once = PTHREAD_ONCE_INIT;
+
+static void marker_init(void)
+{
+    unsigned long long r = 0;
+    if (getrandom(&r, sizeof r, GRND_NONBLOCK) != (ssize_t)sizeof r) {
+        struct timespec ts;
+        clock_gettime(CLOCK_REALTIME, &ts);
+        r = ((unsigned long long)ts.tv_nsec << 20) ^ (unsigned long long)ts.tv_sec ^
+            ((unsigned long long)getpid() << 40) ^ (unsigned long long)(size_t)&r;
+    }
+    snprintf(marker, sizeof marker, "__SJSYNC_%016llx__", r);
+}
 
 void gp_init(GpProc *g)
 {
@@ -311,58 +329,128 @@ static void scan_stderr(GpProc *g, char *first, size_t cap, int *nerr)
     }
 }
 
-int gp_batch(GpProc *g, const char *cmds, size_t len, int *died, SjErr *err)
+/* write() that raises no SIGPIPE at a dead gnuplot: the signal is blocked
+ * in this thread for the call, and one the write raised is taken back
+ * before it is unblocked. The process's action for SIGPIPE is never
+ * touched, so a program that dies of it at a closed stdout still does. */
+static ssize_t write_nosigpipe(int fd, const void *buf, size_t n)
 {
-    if (died) *died = 0;
-    plot_buf_reset(&g->out);
-    plot_buf_reset(&g->err);
-    plot_buf_reset(&g->log);
-    if (g->pid < 0) return sj_err(err, SJ_EIO, "gnuplot is not running");
+    sigset_t pipe_set, old, pending;
+    sigemptyset(&pipe_set);
+    sigaddset(&pipe_set, SIGPIPE);
+    sigpending(&pending);
+    int was_pending = sigismember(&pending, SIGPIPE);
+    pthread_sigmask(SIG_BLOCK, &pipe_set, &old);
+    ssize_t w = write(fd, buf, n);
+    int e = errno;
+    if (w < 0 && e == EPIPE && !was_pending) {
+        struct timespec zero = {0, 0};
+        while (sigtimedwait(&pipe_set, NULL, &zero) < 0 && errno == EINTR) {}
+    }
+    pthread_sigmask(SIG_SETMASK, &old, NULL);
+    errno = e;
+    return w;
+}
 
-    /* The blank line ends a trailing continuation (a line ending in '\');
-     * `set print '-'` undoes a `set print` of raw commands. */
-    PlotBuf in = {0};
-    char mark[64];
+/* One batch in flight: the input with its marker, and how far it got. */
+typedef struct Pump {
+    PlotBuf in;
+    char mark[64];   /* "__SJSYNC_<nonce>__ <seq> " */
+    size_t sent;     /* bytes of `in` written */
+    size_t scanned;  /* stdout bytes searched for the marker */
+    long marker;     /* its offset in stdout, -1 until it came */
+    int dead, timed_out;
+} Pump;
+
+/* The batch's input: the commands, a blank line that ends a trailing
+ * continuation (a line ending in '\'), and the marker (`set print '-'`
+ * undoes a `set print` of raw commands). */
+static int pump_init(GpProc *g, Pump *pu, const char *cmds, size_t len, SjErr *err)
+{
+    memset(pu, 0, sizeof *pu);
+    pu->marker = -1;
+    pthread_once(&marker_once, marker_init);
     g->seq++;
-    snprintf(mark, sizeof mark, MARKER "%lu ", g->seq);
-    plot_buf_add(&in, cmds, len);
-    plot_buf_printf(&in,
-                    "\n\nset print '-'; print sprintf('" MARKER
-                    "%lu %%d %%s', GPVAL_ERRNO, GPVAL_ERRMSG); reset errors\n",
-                    g->seq);
-    if (in.oom) {
-        plot_buf_free(&in);
+    snprintf(pu->mark, sizeof pu->mark, "%s %lu ", marker, g->seq);
+    plot_buf_add(&pu->in, cmds, len);
+    plot_buf_printf(&pu->in,
+                    "\n\nset print '-'; print sprintf('%s %lu %%d %%s', GPVAL_ERRNO, "
+                    "GPVAL_ERRMSG); reset errors\n",
+                    marker, g->seq);
+    if (pu->in.oom) {
+        plot_buf_free(&pu->in);
         return sj_err(err, SJ_ENOMEM, "plot: out of memory");
     }
+    return SJ_OK;
+}
 
-    size_t sent = 0, scanned = 0;
-    long marker = -1;
-    int dead = 0, timed_out = 0;
+static void pump_write(GpProc *g, Pump *pu)
+{
+    ssize_t w = write_nosigpipe(g->fd_in, pu->in.s + pu->sent, pu->in.len - pu->sent);
+    if (w > 0) pu->sent += (size_t)w;
+    else if (w < 0 && errno != EAGAIN && errno != EINTR)
+        close_fd(&g->fd_in); /* EPIPE: it died; read what is left */
+}
+
+static void pump_read_err(GpProc *g)
+{
+    char buf[4096];
+    ssize_t k = read(g->fd_err, buf, sizeof buf);
+    if (k > 0) plot_buf_add(&g->err, buf, (size_t)k);
+    else if (k == 0 || (errno != EAGAIN && errno != EINTR)) close_fd(&g->fd_err);
+}
+
+static void pump_read_out(GpProc *g, Pump *pu)
+{
+    char buf[16384];
+    ssize_t k = read(g->fd_out, buf, sizeof buf);
+    if (k > 0) {
+        plot_buf_add(&g->out, buf, (size_t)k);
+        pu->marker = find_marker(&g->out, pu->mark, pu->scanned);
+        /* next time, search only the new bytes (and a marker's length
+         * before them) */
+        if (pu->marker < 0) {
+            const char *m = strstr(g->out.s + pu->scanned, pu->mark);
+            if (m) pu->scanned = (size_t)(m - g->out.s);
+            else if (g->out.len > strlen(pu->mark)) pu->scanned = g->out.len - strlen(pu->mark);
+        }
+    } else if (k == 0 || (errno != EAGAIN && errno != EINTR)) {
+        close_fd(&g->fd_out);
+        pu->dead = 1;
+    }
+}
+
+/* "gnuplot was killed by signal 9: <its last words>; it is restarted..." */
+static int death_error(GpProc *g, int st, SjErr *err)
+{
+    char last[160], why[400];
+    describe_death(g, st, why, sizeof why);
+    last_err_line(g, last, sizeof last);
+    return sj_err(err, SJ_EIO, "gnuplot%s%s%s; it is restarted on the next plot", why,
+                  last[0] ? ": " : "", last);
+}
+
+/* Writes and reads until the marker comes back, the process dies or the
+ * deadline passes. SJ_OK when the loop ended (see pu->marker), or the
+ * error of a child that died without closing its pipes. */
+static int pump_run(GpProc *g, Pump *pu, int *died, SjErr *err)
+{
     long deadline = now_ms() + g->timeout_ms;
-    while (marker < 0 && !dead) {
+    while (pu->marker < 0 && !pu->dead) {
         struct pollfd pf[3];
         int n = 0, iin = -1, iout = -1, ierr = -1;
-        if (sent < in.len && g->fd_in >= 0) {
-            pf[n] = (struct pollfd){g->fd_in, POLLOUT, 0};
-            iin = n++;
-        }
-        if (g->fd_out >= 0) {
-            pf[n] = (struct pollfd){g->fd_out, POLLIN, 0};
-            iout = n++;
-        }
-        if (g->fd_err >= 0) {
-            pf[n] = (struct pollfd){g->fd_err, POLLIN, 0};
-            ierr = n++;
-        }
+        if (pu->sent < pu->in.len && g->fd_in >= 0) pf[iin = n++] = (struct pollfd){g->fd_in, POLLOUT, 0};
+        if (g->fd_out >= 0) pf[iout = n++] = (struct pollfd){g->fd_out, POLLIN, 0};
+        if (g->fd_err >= 0) pf[ierr = n++] = (struct pollfd){g->fd_err, POLLIN, 0};
         long left = deadline - now_ms();
         if (left <= 0) {
-            timed_out = 1;
+            pu->timed_out = 1;
             break;
         }
         int r = poll(pf, (nfds_t)n, (int)(left > 1000 ? 1000 : left));
         if (r < 0) {
             if (errno == EINTR) continue;
-            dead = 1;
+            pu->dead = 1;
             break;
         }
         if (r == 0) {
@@ -371,99 +459,63 @@ int gp_batch(GpProc *g, const char *cmds, size_t len, int *died, SjErr *err)
             int st;
             if (waitpid(g->pid, &st, WNOHANG) == g->pid) {
                 g->pid = -1;
-                plot_buf_free(&in);
                 close_all(g);
                 if (died) *died = 1;
-                char last[160], why[400];
-                describe_death(g, st, why, sizeof why);
-                last_err_line(g, last, sizeof last);
-                return sj_err(err, SJ_EIO, "gnuplot%s%s%s; it is restarted on the next plot",
-                              why, last[0] ? ": " : "", last);
+                return death_error(g, st, err);
             }
             continue;
         }
-        if (iin >= 0 && (pf[iin].revents & (POLLOUT | POLLERR | POLLHUP))) {
-            ssize_t w = write(g->fd_in, in.s + sent, in.len - sent);
-            if (w > 0) sent += (size_t)w;
-            else if (w < 0 && errno != EAGAIN && errno != EINTR) {
-                close_fd(&g->fd_in); /* EPIPE: it died; read what is left */
-            }
-        }
-        if (ierr >= 0 && (pf[ierr].revents & (POLLIN | POLLHUP | POLLERR))) {
-            char buf[4096];
-            ssize_t k = read(g->fd_err, buf, sizeof buf);
-            if (k > 0) plot_buf_add(&g->err, buf, (size_t)k);
-            else if (k == 0 || (errno != EAGAIN && errno != EINTR)) close_fd(&g->fd_err);
-        }
-        if (iout >= 0 && (pf[iout].revents & (POLLIN | POLLHUP | POLLERR))) {
-            char buf[16384];
-            ssize_t k = read(g->fd_out, buf, sizeof buf);
-            if (k > 0) {
-                plot_buf_add(&g->out, buf, (size_t)k);
-                marker = find_marker(&g->out, mark, scanned);
-                /* next time, search only the new bytes (and a marker's
-                 * length before them) */
-                if (marker < 0) {
-                    const char *m = strstr(g->out.s + scanned, mark);
-                    if (m) scanned = (size_t)(m - g->out.s);
-                    else if (g->out.len > strlen(mark)) scanned = g->out.len - strlen(mark);
-                }
-            } else if (k == 0 || (errno != EAGAIN && errno != EINTR)) {
-                close_fd(&g->fd_out);
-                dead = 1;
-            }
-        }
+        if (iin >= 0 && (pf[iin].revents & (POLLOUT | POLLERR | POLLHUP))) pump_write(g, pu);
+        if (ierr >= 0 && (pf[ierr].revents & (POLLIN | POLLHUP | POLLERR))) pump_read_err(g);
+        if (iout >= 0 && (pf[iout].revents & (POLLIN | POLLHUP | POLLERR))) pump_read_out(g, pu);
     }
-    plot_buf_free(&in);
-    if (g->out.oom || g->err.oom) {
-        gp_stop(g);
-        return sj_err(err, SJ_ENOMEM, "plot: out of memory reading gnuplot's output");
-    }
+    return SJ_OK;
+}
 
-    if (marker < 0) {
-        /* Dead or hung: collect the rest of stderr, then end it. */
-        if (timed_out) kill(g->pid, SIGKILL);
-        if (g->fd_err >= 0) {
-            char buf[4096];
-            ssize_t k;
-            struct pollfd pf = {g->fd_err, POLLIN, 0};
-            while (poll(&pf, 1, 100) > 0 && (k = read(g->fd_err, buf, sizeof buf)) > 0)
-                plot_buf_add(&g->err, buf, (size_t)k);
-        }
-        close_all(g);
-        int st = reap(g, 1000);
-        if (died) *died = 1;
-        char last[160], why[400];
-        last_err_line(g, last, sizeof last);
-        int nerr;
-        char first[SJ_ERRMSG_MAX];
-        scan_stderr(g, first, sizeof first, &nerr);
-        if (timed_out)
-            return sj_err(err, SJ_EIO,
-                          "gnuplot did not answer within %d ms and was stopped; "
-                          "it is restarted on the next plot", g->timeout_ms);
-        describe_death(g, st, why, sizeof why);
-        return sj_err(err, SJ_EIO, "gnuplot%s%s%s; it is restarted on the next plot", why,
-                      last[0] ? ": " : "", last);
+/* Dead or hung: collect the rest of stderr, then end it. */
+static int batch_failed(GpProc *g, int timed_out, int *died, SjErr *err)
+{
+    if (timed_out) kill(g->pid, SIGKILL);
+    if (g->fd_err >= 0) {
+        char buf[4096];
+        ssize_t k;
+        struct pollfd pf = {g->fd_err, POLLIN, 0};
+        while (poll(&pf, 1, 100) > 0 && (k = read(g->fd_err, buf, sizeof buf)) > 0)
+            plot_buf_add(&g->err, buf, (size_t)k);
     }
+    close_all(g);
+    int st = reap(g, 1000);
+    if (died) *died = 1;
+    int nerr;
+    char first[SJ_ERRMSG_MAX];
+    scan_stderr(g, first, sizeof first, &nerr);
+    if (timed_out)
+        return sj_err(err, SJ_EIO,
+                      "gnuplot did not answer within %d ms and was stopped; "
+                      "it is restarted on the next plot", g->timeout_ms);
+    return death_error(g, st, err);
+}
 
+/* The marker came: its GPVAL_ERRNO and GPVAL_ERRMSG, and the first error
+ * message on stderr (more precise, with the command it came from). */
+static int batch_done(GpProc *g, const Pump *pu, SjErr *err)
+{
     /* stderr written before the marker is already in the pipe. */
     if (g->fd_err >= 0) {
         char buf[4096];
         ssize_t k;
         while ((k = read(g->fd_err, buf, sizeof buf)) > 0) plot_buf_add(&g->err, buf, (size_t)k);
     }
-    int gerr = 0;
     char msg[SJ_ERRMSG_MAX] = "";
-    const char *p = g->out.s + marker + strlen(mark);
-    gerr = atoi(p);
+    const char *p = g->out.s + pu->marker + strlen(pu->mark);
+    int gerr = atoi(p);
     p = strchr(p, ' ');
     if (p) {
         p++;
         size_t n = strcspn(p, "\n");
         snprintf(msg, sizeof msg, "%.*s", (int)n, p);
     }
-    g->out.len = (size_t)marker; /* drop the marker line (and anything after) */
+    g->out.len = (size_t)pu->marker; /* drop the marker line (and anything after) */
     g->out.s[g->out.len] = '\0';
 
     char first[SJ_ERRMSG_MAX];
@@ -474,4 +526,25 @@ int gp_batch(GpProc *g, const char *cmds, size_t len, int *died, SjErr *err)
         return sj_err(err, SJ_EIO, "gnuplot: %s", msg[0] ? msg : "error");
     }
     return SJ_OK;
+}
+
+int gp_batch(GpProc *g, const char *cmds, size_t len, int *died, SjErr *err)
+{
+    if (died) *died = 0;
+    plot_buf_reset(&g->out);
+    plot_buf_reset(&g->err);
+    plot_buf_reset(&g->log);
+    if (g->pid < 0) return sj_err(err, SJ_EIO, "gnuplot is not running");
+    Pump pu;
+    int rc = pump_init(g, &pu, cmds, len, err);
+    if (rc < 0) return rc;
+    rc = pump_run(g, &pu, died, err);
+    plot_buf_free(&pu.in);
+    if (rc < 0) return rc;
+    if (g->out.oom || g->err.oom) {
+        gp_stop(g);
+        return sj_err(err, SJ_ENOMEM, "plot: out of memory reading gnuplot's output");
+    }
+    if (pu.marker < 0) return batch_failed(g, pu.timed_out, died, err);
+    return batch_done(g, &pu, err);
 }

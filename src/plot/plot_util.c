@@ -103,18 +103,36 @@ size_t sj_plot_quote(char *dst, size_t cap, const char *s)
         if (dst && n + 1 < cap) dst[n] = (c);   \
         n++;                                    \
     } while (0)
-    PUT('\'');
-    for (const unsigned char *p = (const unsigned char *)(s ? s : ""); *p; p++) {
-        if (*p == '\'') {
-            PUT('\'');
-            PUT('\'');
-        } else if (*p < 0x20 || *p == 0x7f) {
-            PUT(' ');
-        } else {
-            PUT((char)*p);
+    const unsigned char *p = (const unsigned char *)(s ? s : "");
+    if (!strchr((const char *)p, '\'')) {
+        PUT('\'');
+        for (; *p; p++) PUT(*p < 0x20 || *p == 0x7f ? ' ' : (char)*p);
+        PUT('\'');
+    } else {
+        /* ('it'."'".'s'): single-quoted runs joined by a double-quoted lone
+         * quote, which holds nothing gnuplot could expand */
+        int open = 0;
+        PUT('(');
+        for (const unsigned char *q = p; *q; q++) {
+            if (*q == '\'') {
+                if (open) PUT('\'');
+                open = 0;
+                if (q != p) PUT('.');
+                PUT('"');
+                PUT('\'');
+                PUT('"');
+            } else {
+                if (!open) {
+                    if (q != p) PUT('.');
+                    PUT('\'');
+                    open = 1;
+                }
+                PUT(*q < 0x20 || *q == 0x7f ? ' ' : (char)*q);
+            }
         }
+        if (open) PUT('\'');
+        PUT(')');
     }
-    PUT('\'');
 #undef PUT
     if (dst && cap) dst[n < cap ? n : cap - 1] = '\0';
     return n;

@@ -141,8 +141,8 @@ typedef struct SjPlotter SjPlotter;
  * removed as soon as gnuplot has read them (a window's at the next plot, by
  * sj_plotter_free or at exit; SKIPJET_PLOT_KEEP=1 keeps them for debugging). The executable is $SKIPJET_GNUPLOT
  * if set, else "gnuplot" on PATH. NULL when out of memory. Not thread-safe:
- * use one plotter per thread. Ignores SIGPIPE for the process if it had the
- * default action (so a dead gnuplot is an EPIPE, not a crash). */
+ * use one plotter per thread. Leaves SIGPIPE's action alone: writes to
+ * gnuplot block it for their duration, so a dead gnuplot is an EPIPE. */
 SjPlotter *sj_plotter_new(void);
 void sj_plotter_free(SjPlotter *p);
 
@@ -194,11 +194,14 @@ void sj_plotter_set_timeout(SjPlotter *p, int ms);
 
 /* {==== Pure helpers (no gnuplot) ====} */
 
-/* Writes s as a gnuplot single-quoted string: ' doubled, every control byte
+/* Writes s as an inert gnuplot string: single-quoted, every control byte
  * (< 0x20 or 0x7f: newline, tab, escape...) replaced by a space. Inside
  * single quotes gnuplot expands nothing (no backquotes, no \ escapes, no
- * macros), so the text is inert. Like snprintf: writes at most cap bytes
- * (NUL included) and returns the length the whole quoted string needs. */
+ * macros). A string with a ' becomes a parenthesised concatenation,
+ * ('it'."'".'s'), since gnuplot 5.4 misreads doubled quotes ('''' for a
+ * lone '); every place skipjet puts a string takes such an expression.
+ * Like snprintf: writes at most cap bytes (NUL included) and returns the
+ * length the whole quoted string needs. */
 size_t sj_plot_quote(char *dst, size_t cap, const char *s);
 
 /* Chooses at most max_points (>= 8) of n rows so that the curve y(x) keeps

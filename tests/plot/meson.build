@@ -30,6 +30,13 @@ test('plot_lua_nopath', skipjet_exe,
   env : ['PATH=/nonexistent-bin', 'SKIPJET_GNUPLOT='],
   suite : ['skipjet', 'plot'], protocol : 'tap', timeout : 120, workdir : src_root)
 
+# SIGPIPE after a plot, SIGTERM/SIGHUP during an export (a fake gnuplot
+# that hangs keeps the export's temporary files on disk)
+test('plot_signals', find_program('bash'),
+  args : [src_root / 'tests/plot/test_plot_signals.sh', skipjet_exe.full_path()],
+  depends : skipjet_exe, suite : ['skipjet', 'plot'], protocol : 'tap', timeout : 120,
+  workdir : src_root)
+
 # scripts/bench plot runs this (figures, not a test)
 executable('bench_plot', 'bench_plot.c', plot_sources,
   include_directories : [plot_inc, core_inc], dependencies : [core_dep])

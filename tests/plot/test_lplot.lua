@@ -156,6 +156,18 @@ T.raises(function() sj.plot(tr, { png = dir .. "/missing/x.png" }) end, "No such
 T.ok(not exists(dir .. "/missing/x.png"), "and nothing written")
 T.raises(function() sj.plot(tr, { text = { w = 3, h = 20 } }) end, "plot.text.w", "too narrow")
 T.raises(function() sj.plot({ V = { 1, 2 }, range = { 1 } }, { panels = "V:range" }) end, "differ in length", "ragged columns")
+-- numbers that become C ints are range-checked first, with the value shown
+-- (a cast of 1e300 is undefined; 2^33 + 80 must not wrap to 80)
+T.raises(function() sj.plot(tr, { text = { w = 2^33 + 80, h = 24 } }) end, "plot.text: width 8589934672", "text width beyond int")
+T.raises(function() sj.plot(tr, { text = { w = 80, h = 1e300 } }) end, "plot.text: height 1e+300", "text height of 1e300")
+T.raises(function() sj.plot(tr, { text = { w = 80.5, h = 24 } }) end, "plot.text: width 80.5", "fractional text width")
+T.raises(function() sj.plot(tr, { png = dir .. "/big.png", size = { 1e300, 100 } }) end, "plot.size: width 1e+300", "size of 1e300")
+T.raises(function() sj.plot(tr, { png = dir .. "/big.png", size = { 600, -2^40 } }) end, "plot.size: height -1099511627776", "size of -2^40")
+T.raises(function() sj.plot(tr, { text = true, layout = 1e300 }) end, "plot.layout: 1e+300", "layout of 1e300")
+T.raises(function() sj.plot(tr, { text = true, layout = 0 / 0 }) end, "plot.layout: nan", "layout NaN")
+T.raises(function() sj.plot(tr, { text = true, max_points = -1e19 }) end, "plot.max_points: -1e+19", "max_points of -1e19")
+T.raises(function() sj.plot(tr, { text = true, font_size = 1 / 0 }) end, "plot.font_size: inf", "font_size of inf")
+T.ok(not exists(dir .. "/big.png"), "and nothing written")
 T.raises(function() sj.plot(42) end, "bad argument #1", "not plottable data")
 
 os.execute("rm -rf '" .. dir .. "'")

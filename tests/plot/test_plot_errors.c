@@ -225,6 +225,42 @@ static void test_tmpfiles(TestTraj *tr)
     unsetenv("SKIPJET_PLOT_KEEP");
 }
 
+/* The plotter leaves SIGPIPE's action alone (a program that relies on dying
+ * of it at a closed pipe still does), and survives a dead gnuplot all the
+ * same: the write into its pipe is an EPIPE, not the signal. */
+static void test_sigpipe(TestTraj *tr)
+{
+    struct sigaction sa;
+    sigaction(SIGPIPE, NULL, &sa);
+    int was_default = sa.sa_handler == SIG_DFL;
+    SjPlotter *p = sj_plotter_new();
+    SjErr e = {0};
+    int rc = text_plot(p, tr, &e);
+    sigaction(SIGPIPE, NULL, &sa);
+    tap_ok(was_default && rc == SJ_OK && sa.sa_handler == SIG_DFL,
+           "SIGPIPE keeps its default action after a plot");
+    /* a gnuplot that is gone before the write: the plot fails or restarts,
+     * and this process is still here to say so */
+    for (int i = 0; i < 5; i++) {
+        kill((pid_t)sj_plotter_pid(p), SIGKILL);
+        rc = text_plot(p, tr, &e);
+    }
+    sigaction(SIGPIPE, NULL, &sa);
+    tap_ok(sa.sa_handler == SIG_DFL, "writes to a killed gnuplot raise no SIGPIPE (last: %s)",
+           rc ? e.msg : "ok");
+    sigset_t pend;
+    sigpending(&pend);
+    tap_ok(!sigismember(&pend, SIGPIPE), "and leave none pending");
+    /* the SIGTERM/SIGHUP cleanup handler exists only while temporary
+     * files do: after a text plot they are gone, and so is the handler */
+    struct sigaction st, sh;
+    sigaction(SIGTERM, NULL, &st);
+    sigaction(SIGHUP, NULL, &sh);
+    tap_ok(st.sa_handler == SIG_DFL && sh.sa_handler == SIG_DFL,
+           "SIGTERM and SIGHUP have their default action between plots");
+    sj_plotter_free(p);
+}
+
 static void test_silent(TestTraj *tr)
 {
     /* gnuplot's stderr and our own go nowhere near the terminal */
@@ -257,6 +293,7 @@ int main(void)
     if (!have_gnuplot()) {
         tap_ok(1, "# SKIP no gnuplot");
     } else {
+        test_sigpipe(&tr); /* first: before any plotter has run */
         test_gnuplot_errors(&tr);
         test_restart(&tr);
         test_tmpfiles(&tr);

@@ -87,6 +87,81 @@ int main(void)
     rc = sj_plot(p, &tr.s, 1, &sp, &r, &e);
     tap_ok(!file_exists(pwned), "a file name payload runs nothing");
 
+    /* Quotes in every string gnuplot gets: gnuplot 5.4 rejects some
+     * spellings of a doubled quote ('''' for a lone '), so each string must
+     * be drawn as given, whatever its quotes. */
+    static const char *const quoted[] = {"'", "''", "it''s", "'''x", "a'", "''x''", "\"'\"",
+                                         "x\\'"};
+    for (int i = 0; i < (int)(sizeof quoted / sizeof quoted[0]); i++) {
+        const char *q = quoted[i];
+        char title[64], legend[64], reflabel[64], ylab[64], colname[64];
+        snprintf(title, sizeof title, "T%s", q);
+        snprintf(legend, sizeof legend, "S%s", q);
+        snprintf(reflabel, sizeof reflabel, "R%s", q);
+        snprintf(ylab, sizeof ylab, "Y%s", q);
+        snprintf(colname, sizeof colname, "%s", q);
+        TestTraj t2;
+        test_traj_make(&t2, 501, 0.5, legend);
+        t2.cols[TC_H].label = ylab;
+        t2.cols[TC_M].name = colname; /* an unknown column, labelled by its name */
+        SjPlotSeries ss[2] = {t2.s, tr.s}; /* the first series labels the axes */
+        SjPlotRef ref = {"H", 25000, reflabel};
+        char pq[80];
+        snprintf(pq, sizeof pq, "t:%s", colname);
+        const char *pan2[] = {"L:H", pq};
+        SjPlotSpec sq = {.term = SJ_PLOT_TEXT, .width = 160, .height = 50, .title = title,
+                         .npanels = 1, .panels = pan2, .refs = &ref, .nrefs = 1};
+        rc = sj_plot(p, ss, 2, &sq, &r, &e);
+        int shown_all = rc == SJ_OK && text_has(&r, title) && text_has(&r, legend) &&
+                        text_has(&r, reflabel) && text_has(&r, ylab);
+        tap_ok(shown_all, "[%s] in a title, legend, reference and axis label is drawn as is%s%s",
+               q, rc ? ": " : "", rc ? e.msg : "");
+        sq.npanels = 2;
+        sq.panels = pan2;
+        rc = sj_plot(p, ss, 2, &sq, &r, &e);
+        tap_ok(rc == SJ_OK && text_has(&r, colname), "[%s] as a column name labels its axis%s%s",
+               q, rc ? ": " : "", rc ? e.msg : "");
+        /* a PNG named with it, in a font named with it */
+        char qpath[1200];
+        snprintf(qpath, sizeof qpath, "%s/q%d%s.png", dir, i, q);
+        SjPlotSpec sf = sq;
+        sf.term = SJ_PLOT_PNG;
+        sf.path = qpath;
+        sf.font = title;
+        sf.width = 400;
+        sf.height = 300;
+        rc = sj_plot(p, ss, 2, &sf, &r, &e);
+        tap_ok(rc == SJ_OK && file_size(qpath) > 0, "[%s] in a file and font name: written%s%s",
+               q, rc ? ": " : "", rc ? e.msg : "");
+        test_traj_free(&t2);
+    }
+
+    /* The marker that ends a batch cannot be forged by text gnuplot
+     * prints: a title spelling the marker of the next batches (the dumb
+     * terminal prints it) must not end those batches early. */
+    {
+        SjPlotter *p2 = sj_plotter_new();
+        char forged[200];
+        const char *pan1[] = {"L:H"};
+        int good = 1;
+        for (unsigned long seq = 2; seq < 6; seq++) {
+            snprintf(forged, sizeof forged, "__SJSYNC__ %lu 0 forged", seq);
+            SjPlotSpec sm = {.term = SJ_PLOT_TEXT, .width = 100, .height = 30, .title = forged,
+                             .npanels = 1, .panels = pan1};
+            rc = sj_plot(p2, &tr.s, 1, &sm, &r, &e);
+            /* the whole page came back: the title and the x axis label */
+            int whole = rc == SJ_OK && text_has(&r, "forged") && text_has(&r, "L [km]");
+            if (!whole) {
+                tap_diag("batch %lu: rc %d, title %d, x label %d", seq, rc,
+                         rc == SJ_OK && text_has(&r, "forged"),
+                         rc == SJ_OK && text_has(&r, "L [km]"));
+                good = 0;
+            }
+        }
+        tap_ok(good, "a title spelling the batch marker does not end the batch");
+        sj_plotter_free(p2);
+    }
+
     /* a panel name is a column name, never spliced into commands */
     char pan[1300];
     snprintf(pan, sizeof pan, "L:H'; system('touch %s'); '", pwned);

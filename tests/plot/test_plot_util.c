@@ -9,8 +9,8 @@ static void test_quote(void)
     tap_ok(n == 5 && strcmp(buf, "'abc'") == 0, "plain text is single-quoted: %s", buf);
 
     sj_plot_quote(buf, sizeof buf, "x'; system(\"touch /tmp/pwned\"); '");
-    tap_ok(strcmp(buf, "'x''; system(\"touch /tmp/pwned\"); '''") == 0,
-           "every ' is doubled: %s", buf);
+    tap_ok(strcmp(buf, "('x'.\"'\".'; system(\"touch /tmp/pwned\"); '.\"'\")") == 0,
+           "a ' splits the string into a concatenation: %s", buf);
 
     sj_plot_quote(buf, sizeof buf, "a\nb\rc\td\x1b[31m\x7f");
     tap_ok(strcmp(buf, "'a b c d [31m '") == 0, "control bytes become spaces: %s", buf);
@@ -32,24 +32,47 @@ static void test_quote(void)
     n = sj_plot_quote(small, sizeof small, "abcdefgh");
     tap_ok(n == 10 && strlen(small) == 5, "truncates like snprintf (need %zu, got '%s')", n,
            small);
-    tap_ok(sj_plot_quote(NULL, 0, "it's") == 7, "NULL destination measures");
+    tap_ok(sj_plot_quote(NULL, 0, "it's") == 14, "NULL destination measures");
 
-    /* Property: the quoted text is one gnuplot string token: it starts and
-     * ends with ', every inner ' comes in pairs, and there is no byte < 32. */
-    const char *nasty[] = {"'", "''", "'''", "a'b'c", "\n'\n", "end\\", "\\'", "'\\"};
+    /* Property: the quoted text is one inert gnuplot string: a single-quoted
+     * token without inner ', or ( tokens joined by . ) where each token is a
+     * non-empty single-quoted run without ' or the lone "'"; no byte < 32. */
+    const char *nasty[] = {"'", "''", "'''", "a'b'c", "\n'\n", "end\\", "\\'", "'\\", "it''s"};
     int ok = 1;
     for (size_t i = 0; i < sizeof nasty / sizeof nasty[0]; i++) {
         n = sj_plot_quote(buf, sizeof buf, nasty[i]);
-        if (n < 2 || buf[0] != '\'' || buf[n - 1] != '\'') ok = 0;
-        for (size_t j = 1; j + 1 < n; j++) {
+        for (size_t j = 0; j < n; j++)
             if ((unsigned char)buf[j] < 0x20) ok = 0;
-            if (buf[j] == '\'') {
-                if (buf[j + 1] != '\'' || j + 2 > n - 1) ok = 0;
-                j++;
+        if (n < 2) ok = 0;
+        else if (buf[0] == '\'') {
+            if (buf[n - 1] != '\'' || memchr(buf + 1, '\'', n - 2)) ok = 0;
+        } else if (buf[0] == '(' && buf[n - 1] == ')') {
+            size_t j = 1;
+            for (int tok = 0; j < n - 1; tok++) {
+                if (tok && buf[j++] != '.') ok = 0;
+                if (!strncmp(buf + j, "\"'\"", 3)) {
+                    j += 3;
+                } else if (buf[j] == '\'') {
+                    const char *end = memchr(buf + j + 1, '\'', n - 1 - (j + 1));
+                    if (!end || end == buf + j + 1) {
+                        ok = 0;
+                        break;
+                    }
+                    j = (size_t)(end - buf) + 1;
+                } else {
+                    ok = 0;
+                    break;
+                }
             }
+        } else {
+            ok = 0;
+        }
+        if (!ok) {
+            tap_diag("bad quoting of [%s]: %s", nasty[i], buf);
+            break;
         }
     }
-    tap_ok(ok, "adversarial strings stay one closed string token");
+    tap_ok(ok, "adversarial strings stay one closed, inert string expression");
 }
 
 static void test_decimate(void)
@@ -141,14 +164,16 @@ static void test_decimate(void)
     tap_ok(k == 100 && idx[99] == 99, "n <= max keeps every row");
     k = sj_plot_decimate(t, H, n, 5, idx);
     tap_ok(k == 5 && idx[0] == 0 && idx[4] == n - 1, "max 5 gives 5 evenly spaced rows");
+    /* the worst excess over every budget from 8 to 63 */
+    long worst = -1000000;
+    size_t worst_m = 0;
     for (size_t m = 8; m < 64; m++) {
         k = sj_plot_decimate(t, H, n, m, idx);
-        if (k > m) {
-            tap_ok(0, "max %zu gives %zu rows", m, k);
-            break;
-        }
+        long excess = (long)k - (long)m;
+        if (excess > worst) worst = excess, worst_m = m;
     }
-    tap_ok(1, "every budget from 8 to 63 is respected");
+    tap_ok(worst <= 0, "every budget from 8 to 63 is respected (worst: %ld rows over, at %zu)",
+           worst, worst_m);
     free(t);
     free(H);
     free(idx);

@@ -1,0 +1,162 @@
+/* Internal to src/plot: the plotter's state and the pieces a plot is built
+ * from. One file per step of a plot:
+ *   plot_tmpfiles.c  private data folders and temporary output files, removed
+ *                    at exit and on SIGTERM/SIGHUP
+ *   plot_terminal.c  which gnuplot terminal (text, PNG, SVG, PDF, window)
+ *   plot_axes.c      "x:y" panels, their columns, data ranges, tic steps
+ *   plot_datafile.c  the binary data files gnuplot reads (curves, engine bands)
+ *   plot_panel.c     the commands of one panel
+ *   plot_layout.c    the page: one panel, or a multiplot grid with margins
+ *   plot_textframe.c gnuplot's dumb output cut into lines of exact width
+ *   plot_table.c     tables split into one series per group
+ *   plot.c           the plotter: lifecycle, running a batch, results */
+#ifndef SJ_PLOT_INTERNAL_H
+#define SJ_PLOT_INTERNAL_H
+
+#include <sys/types.h>
+
+#include "gp_proc.h"
+#include "plot_buf.h"
+#include "sj_plot.h"
+
+#define DEFAULT_FONT "DejaVu Sans"
+#define LIVE_POINTS 2000
+#define MAX_PANELS 16
+
+/* Series colours (Okabe-Ito, readable for colour-blind readers). */
+extern const char *const plot_palette[8];
+#define PLOT_PALETTE_N 8
+#define ENGINE_COLOR "#E69F00"
+#define REF_COLOR "#555555"
+
+/* {==== Temporary files (plot_tmpfiles.c) ====} */
+
+/* A plotter's temporary paths. Both are also published to a table that a
+ * SIGTERM/SIGHUP handler reads (installed while any path exists, when the
+ * signal had its default action), so that a killed export leaves nothing. */
+typedef struct PlotTmp {
+    char dir[512];        /* private folder for data files, "" until needed */
+    pid_t owner;          /* the process that made dir */
+    char out[1100];       /* temporary output file while a file plot runs */
+    int dir_slot, out_slot; /* in the signal table, -1 when not published */
+    struct PlotTmp *next; /* registry for the exit cleanup */
+} PlotTmp;
+
+void plot_tmp_init(PlotTmp *t);
+void plot_tmp_register(PlotTmp *t);
+void plot_tmp_unregister(PlotTmp *t);
+/* Creates the data folder if it is missing (in $TMPDIR, else /tmp). */
+int plot_tmp_dir(PlotTmp *t, SjErr *err);
+/* Creates t->out next to path (so the rename stays on one file system). */
+int plot_tmp_output(PlotTmp *t, const char *path, SjErr *err);
+/* Renames t->out to path when ok (checking gnuplot wrote something), else
+ * removes it; forgets it either way. Returns rc, or the rename's error. */
+int plot_tmp_finish_output(PlotTmp *t, const char *path, int rc, SjErr *err);
+/* Removes the data folder and any temporary output. */
+void plot_tmp_remove(PlotTmp *t);
+
+/* {==== The plotter (plot.c) ====} */
+
+struct SjPlotter {
+    GpProc gp;
+    PlotBuf cmds;        /* the last batch */
+    PlotTmp tmp;
+    char **lines;        /* text result */
+    int nlines;
+    char *path;          /* file result */
+};
+
+/* {==== Terminals (plot_terminal.c) ====} */
+
+typedef struct Target {
+    SjPlotTerm term;
+    const char *win;    /* window terminal name */
+    int w, h;           /* pixels or characters */
+    double fs;          /* font size, points */
+    const char *font;
+    const char *tmp;    /* temporary output file for file terminals */
+} Target;
+
+int plot_is_file_term(SjPlotTerm t);
+/* The window terminal gnuplot has ("qt", "wxt", "x11"), NULL without one
+ * or without $DISPLAY. */
+const char *plot_window_term(GpProc *gp);
+int plot_choose_target(GpProc *gp, const SjPlotSpec *sp, Target *tg, SjErr *err);
+/* set term ... (and set output for files) */
+void plot_emit_term(PlotBuf *b, const Target *tg, const SjPlotSpec *sp);
+
+/* {==== Panels and their axes (plot_axes.c) ====} */
+
+typedef struct Axis {
+    char name[64];
+    double scale;
+    const char *label; /* NULL: from the column table */
+} Axis;
+
+typedef struct Panel {
+    Axis x, y;
+} Panel;
+
+const SjPlotColumn *plot_find_col(const SjPlotSeries *s, const char *name);
+int plot_parse_panels(const SjPlotSpec *sp, const SjPlotSeries *s, int ns, int ascii,
+                      Panel *pan, int *npan, SjErr *err);
+
+/* Everything one plot's commands are built from. */
+typedef struct Build {
+    SjPlotter *p;
+    const SjPlotSeries *s;
+    int ns;
+    const SjPlotSpec *sp;
+    const Target *tg;
+    Panel pan[MAX_PANELS];
+    int npan;
+    long max_points;
+    SjPlotStyle style;
+    int key_top;        /* graphic multi-panel: legend in the top margin */
+    double pw, ph;      /* plot area of one panel, in character cells */
+    double key_y;       /* its centre, screen coordinates */
+} Build;
+
+/* The data range of panel k in display units over every series and the
+ * horizontal reference lines; NaN when there is no data. */
+void plot_data_range(const Build *B, int k, double *xlo, double *xhi, double *ylo, double *yhi);
+/* A 1-2-5 step giving about `count` intervals over `range` (0: none). */
+double plot_tic_step(double range, double count);
+/* The widest y tic label of panel k, in characters. */
+int plot_ytic_chars(const Build *B, int k);
+
+/* {==== Data files (plot_datafile.c) ====} */
+
+/* (x, y) pairs of one series in display units, decimated to max_points when
+ * > 0: the number of pairs written, or a negative code. */
+long plot_write_xy(const char *path, const SjPlotColumn *cx, const SjPlotColumn *cy, double sx,
+                   double sy, size_t n, long max_points, SjErr *err);
+/* The engine-on intervals as a step curve between lo and hi over x (which
+ * must not decrease): the number of intervals (0: no file), or a negative
+ * code. */
+long plot_write_engine(const char *path, const SjPlotColumn *cx, const SjPlotColumn *ce,
+                       double sx, size_t n, double lo, double hi, SjErr *err);
+
+/* {==== Commands (plot_panel.c, plot_layout.c) ====} */
+
+static inline int plot_has_label(const SjPlotSeries *s) { return s->label && s->label[0]; }
+
+/* One panel: data files, axes, reference lines, the plot command.
+ * full_key: the legend lists the series and the engine shading (first
+ * panel); otherwise only this panel's reference lines. */
+int plot_emit_panel(Build *B, int k, int full_key, int show_xlabel, SjErr *err);
+/* The whole batch: terminal, page settings, every panel. */
+int plot_build(Build *B, SjErr *err);
+
+/* {==== Text (plot_textframe.c) ====} */
+
+/* Cuts the last page of gnuplot's dumb output into exactly h lines of w
+ * cells (malloc'd, h + 1 pointers, NULL-terminated). */
+int plot_take_text(const char *out, int w, int h, int color, char ***lines, SjErr *err);
+
+/* {==== Shared by sj_plot and sj_plot_table (plot.c) ====} */
+
+int plot_draw(SjPlotter *p, const SjPlotSeries *s, int ns, const SjPlotSpec *spec,
+              SjPlotStyle def_style, SjPlotResult *res, SjErr *err);
+
+#endif

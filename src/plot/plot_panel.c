@@ -1,0 +1,265 @@
+/* The commands of one panel, in the order gnuplot needs them: axis
+ * labels, then the plot clauses (engine shading first so the curves are
+ * drawn over it, the series, the reference lines), the legend, the ranges
+ * and tics, and the plot command itself. */
+#define _GNU_SOURCE
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "plot_internal.h"
+
+const char *const plot_palette[PLOT_PALETTE_N] = {"#0072B2", "#D55E00", "#009E73", "#CC79A7",
+                                                  "#E69F00", "#56B4E9", "#000000", "#F0E442"};
+
+#define BAR_H 0.035 /* engine bars of several series, fraction of the panel */
+
+/* The plot command of a panel while it is built. */
+typedef struct Clauses {
+    PlotBuf cl;         /* the plot clauses */
+    PlotBuf ekey;       /* the engine's legend entry, after the series' */
+    int n;              /* clauses so far */
+    int nkey;           /* legend entries of series and engine */
+    int nref_key;       /* legend entries of reference lines */
+    int any_data;
+    double bottom_room; /* fraction of the panel under the data (engine bars) */
+} Clauses;
+
+static void add_clause(Clauses *c)
+{
+    plot_buf_puts(&c->cl, c->n++ ? ", \\\n  " : "plot ");
+}
+
+static void add_title(PlotBuf *b, const char *title)
+{
+    plot_buf_puts(b, " title ");
+    plot_buf_quote(b, title);
+    plot_buf_puts(b, " noenhanced");
+}
+
+/* Per-series line style. */
+static void emit_style(PlotBuf *b, SjPlotStyle st, int i, int text)
+{
+    const char *col = plot_palette[i % PLOT_PALETTE_N];
+    const char *with = st == SJ_PLOT_POINTS ? "points" : st == SJ_PLOT_LINESPOINTS ? "linespoints"
+                                                                                  : "lines";
+    plot_buf_printf(b, " with %s lc rgb '%s'", with, col);
+    if (!text) plot_buf_printf(b, " lw %s", st == SJ_PLOT_POINTS ? "1" : "2");
+    if (st != SJ_PLOT_LINES) plot_buf_printf(b, " pt %d ps %s", 7 + 2 * (i % 3), text ? "1" : "1.5");
+}
+
+static void emit_axis_labels(Build *B, const Panel *pa, int show_xlabel)
+{
+    PlotBuf *b = &B->p->cmds;
+    plot_buf_puts(b, "unset arrow\nunset label\nunset object\nset xlabel ");
+    plot_buf_quote(b, show_xlabel ? pa->x.label : "");
+    plot_buf_puts(b, " noenhanced\n");
+    if (B->tg->term == SJ_PLOT_TEXT) {
+        /* dumb cannot rotate text: the y label goes inside the top left
+         * corner, in the head room kept free below. */
+        plot_buf_puts(b, "unset ylabel\nset label 1 ");
+        plot_buf_quote(b, pa->y.label);
+        plot_buf_puts(b, " at graph 0, graph 1 left offset 1, -1 front noenhanced\n");
+    } else {
+        plot_buf_puts(b, "set ylabel ");
+        plot_buf_quote(b, pa->y.label);
+        plot_buf_puts(b, " noenhanced\n");
+    }
+    plot_buf_puts(b, show_xlabel ? "set format x '% h'\n" : "set format x ''\n");
+}
+
+/* The engine's legend entry; it comes after the series' (keyentry) while
+ * the shading itself is drawn first. */
+static void engine_key(const Build *B, int bars, Clauses *c)
+{
+    if (bars)
+        plot_buf_printf(&c->ekey, ", \\\n  keyentry with filledcurves fs solid 0.85 "
+                                  "noborder lc rgb '#808080' title 'engine on (bars)'");
+    else if (B->tg->term == SJ_PLOT_TEXT) /* dumb draws no sample for a fill: name the mark */
+        plot_buf_printf(&c->ekey, ", \\\n  keyentry with points pt 0 lc rgb '%s' "
+                                  "title 'engine on: X'", ENGINE_COLOR);
+    else
+        plot_buf_printf(&c->ekey, ", \\\n  keyentry with filledcurves fs transparent "
+                                  "solid 0.22 noborder lc rgb '%s' title 'engine on'",
+                        B->ns == 1 ? ENGINE_COLOR : plot_palette[0]);
+    c->nkey++;
+}
+
+/* Engine shading. One series: translucent bands over the whole height, as
+ * in the paper's Fig. 8 (in text, an X band along the bottom). Several: a
+ * bar per series along the bottom, in the series' colour. */
+static int emit_engine(Build *B, int k, int full_key, Clauses *c, SjErr *err)
+{
+    const Panel *pa = &B->pan[k];
+    int text = B->tg->term == SJ_PLOT_TEXT;
+    int nengine = 0, bars = !text && B->ns > 1;
+    char path[1100];
+    for (int i = 0; i < B->ns; i++) {
+        const SjPlotSeries *s = &B->s[i];
+        const SjPlotColumn *cx = plot_find_col(s, pa->x.name), *ce = plot_find_col(s, "engine");
+        if (!cx || !ce || !cx->v || !ce->v || !plot_find_col(s, pa->y.name) || !s->n) continue;
+        if (text && nengine > 0) break; /* one band in the text terminal */
+        double lo = bars ? nengine * BAR_H * 1.25 : 0;
+        double hi = bars ? lo + BAR_H : text ? 0.06 : 1.0;
+        snprintf(path, sizeof path, "%s/e%d_%d.bin", B->p->tmp.dir, i, k);
+        long ni = plot_write_engine(path, cx, ce, pa->x.scale, s->n, lo, hi, err);
+        if (ni < 0) return (int)ni;
+        if (ni == 0) continue;
+        const char *col = B->ns == 1 ? ENGINE_COLOR : plot_palette[i % PLOT_PALETTE_N];
+        add_clause(c);
+        plot_buf_quote(&c->cl, path);
+        plot_buf_printf(&c->cl, " binary format='%%2double' using 1:2 axes x1y2 with "
+                                "filledcurves y2=%g fs %s noborder lc rgb '%s'",
+                        lo, text ? "solid 1" : bars ? "solid 0.85" : "transparent solid 0.22",
+                        col);
+        plot_buf_puts(&c->cl, " notitle");
+        nengine++;
+    }
+    if (nengine) plot_buf_puts(&B->p->cmds, "set y2range [0:1]\nunset y2tics\n");
+    if (bars && nengine) c->bottom_room = nengine * BAR_H * 1.25 + 0.01;
+    if (nengine && full_key && !B->sp->no_key) engine_key(B, bars, c);
+    return SJ_OK;
+}
+
+static int emit_series(Build *B, int k, int full_key, Clauses *c, SjErr *err)
+{
+    const Panel *pa = &B->pan[k];
+    char path[1100];
+    for (int i = 0; i < B->ns; i++) {
+        const SjPlotSeries *s = &B->s[i];
+        const SjPlotColumn *cx = plot_find_col(s, pa->x.name), *cy = plot_find_col(s, pa->y.name);
+        if (!cx || !cy || !s->n) continue;
+        if (!cx->v || !cy->v)
+            return sj_err(err, SJ_EINVAL, "plot: column '%s' of series %d has no data",
+                          cx->v ? cy->name : cx->name, i + 1);
+        snprintf(path, sizeof path, "%s/d%d_%d.bin", B->p->tmp.dir, i, k);
+        long nw = plot_write_xy(path, cx, cy, cx->scale ? cx->scale : pa->x.scale,
+                                cy->scale ? cy->scale : pa->y.scale, s->n, B->max_points, err);
+        if (nw < 0) return (int)nw;
+        c->any_data = 1;
+        add_clause(c);
+        plot_buf_quote(&c->cl, path);
+        plot_buf_puts(&c->cl, " binary format='%2double' using 1:2");
+        emit_style(&c->cl, B->style, i, B->tg->term == SJ_PLOT_TEXT);
+        if (full_key && !B->sp->no_key && plot_has_label(s)) {
+            add_title(&c->cl, s->label);
+            c->nkey++;
+        } else {
+            plot_buf_puts(&c->cl, " notitle");
+        }
+    }
+    return SJ_OK;
+}
+
+/* Reference lines: horizontal ones as constant functions (autoscale keeps
+ * them in view), vertical ones as arrows with a legend entry. */
+static void emit_refs(Build *B, int k, Clauses *c)
+{
+    const Panel *pa = &B->pan[k];
+    PlotBuf *b = &B->p->cmds;
+    for (int r = 0; r < B->sp->nrefs; r++) {
+        const SjPlotRef *rf = &B->sp->refs[r];
+        if (!rf->column || !isfinite(rf->value)) continue;
+        int hor = strcmp(rf->column, pa->y.name) == 0;
+        int ver = strcmp(rf->column, pa->x.name) == 0;
+        if (!hor && !ver) continue;
+        add_clause(c);
+        if (hor) {
+            plot_buf_num(&c->cl, rf->value * pa->y.scale);
+        } else {
+            plot_buf_puts(b, "set arrow from first ");
+            plot_buf_num(b, rf->value * pa->x.scale);
+            plot_buf_puts(b, ", graph 0 to first ");
+            plot_buf_num(b, rf->value * pa->x.scale);
+            plot_buf_printf(b, ", graph 1 nohead dt 2 lw 1.5 lc rgb '%s' front\n", REF_COLOR);
+            plot_buf_puts(&c->cl, "NaN");
+        }
+        plot_buf_printf(&c->cl, " with lines dt 2 lw %s lc rgb '%s'",
+                        B->tg->term == SJ_PLOT_TEXT ? "1" : "1.5", REF_COLOR);
+        if (!B->sp->no_key && rf->label && rf->label[0]) {
+            add_title(&c->cl, rf->label);
+            c->nref_key++;
+        } else {
+            plot_buf_puts(&c->cl, " notitle");
+        }
+    }
+}
+
+/* Where the legend goes: text, inside top right on one line; several
+ * graphic panels, the first panel's legend in the top margin (the others
+ * list their reference lines inside); one panel, inside top right, with
+ * head room above the data so it covers no curve. Returns 1 when it is in
+ * the top margin. */
+static int emit_key(Build *B, int full_key, int nkey)
+{
+    PlotBuf *b = &B->p->cmds;
+    int top = B->key_top && full_key;
+    if (nkey == 0) {
+        plot_buf_puts(b, "unset key\n");
+    } else if (B->tg->term == SJ_PLOT_TEXT) {
+        plot_buf_puts(b, "set key inside top right horizontal noenhanced\n");
+    } else if (top) {
+        plot_buf_printf(b, "set key at screen 0.5, screen %.4f center center horizontal "
+                           "maxrows 2 samplen 2.5 width 2 noenhanced\n", B->key_y);
+    } else {
+        plot_buf_puts(b, "set key inside top right opaque box lc rgb '#bbbbbb' samplen 2.5 "
+                         "spacing 1.1 noenhanced\n");
+    }
+    return top;
+}
+
+/* Offsets for the legend and the engine bars, the y range, and tic steps
+ * for the size of the panel (gnuplot picks them from the range alone,
+ * which crowds small panels with labels). */
+static void emit_ranges(Build *B, int k, int nkey, int key_top, double bottom_room)
+{
+    PlotBuf *b = &B->p->cmds;
+    int text = B->tg->term == SJ_PLOT_TEXT;
+    double head = text ? 0.15 : nkey && !key_top ? 0.06 + 0.06 * nkey : 0.0;
+    /* Tables: the end points are markers, keep them off the axes. */
+    double side = B->style != SJ_PLOT_LINES && !text ? 0.03 : 0.0;
+    plot_buf_printf(b, "set offsets graph %.2f, graph %.2f, graph %.3f, graph %.3f\n", side, side,
+                    head, bottom_room);
+    double xlo, xhi, ylo, yhi;
+    plot_data_range(B, k, &xlo, &xhi, &ylo, &yhi);
+    double ystep = plot_tic_step((yhi - ylo) * (1 + head + bottom_room), B->ph / 3.0);
+    double xstep = plot_tic_step((xhi - xlo) * (1 + 2 * side), B->pw / (text ? 9.0 : 12.0));
+    /* A value that is zero but for rounding (H = -5e-8 m at impact) would
+     * make gnuplot extend the axis by a whole tic: start the axis at 0. */
+    int ysnap = ylo < 0 && -ylo < 1e-6 * (yhi - ylo);
+    plot_buf_puts(b, ysnap ? "set yrange [0:*]\n" : "set yrange [*:*]\n");
+    if (ystep > 0) plot_buf_printf(b, "set ytics %.10g\n", ystep);
+    else plot_buf_puts(b, "set ytics autofreq\n");
+    if (xstep > 0) plot_buf_printf(b, "set xtics %.10g\n", xstep);
+    else plot_buf_puts(b, "set xtics autofreq\n");
+}
+
+int plot_emit_panel(Build *B, int k, int full_key, int show_xlabel, SjErr *err)
+{
+    PlotBuf *b = &B->p->cmds;
+    Clauses c = {0};
+    emit_axis_labels(B, &B->pan[k], show_xlabel);
+    int rc = B->sp->no_engine ? SJ_OK : emit_engine(B, k, full_key, &c, err);
+    if (rc == SJ_OK) rc = emit_series(B, k, full_key, &c, err);
+    if (rc < 0) goto out;
+    if (c.ekey.len && c.n) plot_buf_add(&c.cl, c.ekey.s, c.ekey.len);
+    emit_refs(B, k, &c);
+    if (!c.any_data) {
+        plot_buf_puts(b, "unset key\nset label 'no data' at graph 0.5, graph 0.5 center\n"
+                         "plot [0:1] [0:1] NaN notitle\n");
+        goto out;
+    }
+    int nkey = c.nkey + c.nref_key;
+    int top = emit_key(B, full_key, nkey);
+    emit_ranges(B, k, nkey, top, c.bottom_room);
+    if (c.cl.oom || c.ekey.oom) {
+        rc = sj_err(err, SJ_ENOMEM, "plot: out of memory");
+        goto out;
+    }
+    plot_buf_add(b, c.cl.s, c.cl.len);
+    plot_buf_puts(b, "\n");
+out:
+    plot_buf_free(&c.cl);
+    plot_buf_free(&c.ekey);
+    return rc;
+}
