@@ -24,6 +24,15 @@ enum {
     E_COUNT
 };
 
+/* Fuel is resolved to this: the fuel-out event's tolerance. Less fuel
+ * than this, or less than a subtraction from the mass can see, is none. */
+#define FUEL_RESOLUTION_KG 1e-10
+
+static int no_fuel(double mass, double fuel)
+{
+    return !(fuel > FUEL_RESOLUTION_KG) || mass - fuel == mass;
+}
+
 typedef enum { PH_BOOST, PH_COAST, PH_HYBRID, PH_BASIC, PH_DESCENT, PH_DONE } Phase;
 
 typedef struct Work {
@@ -77,10 +86,22 @@ static double engine_code(const Flight *F)
     return F->dyn.engine == SJ_ENG_RAMJET ? 1.0 : F->dyn.engine == SJ_ENG_BOOSTER ? 2.0 : 0.0;
 }
 
+/* The ramjet's envelope extremes take in every state it runs at, in the
+ * hybrid boost too. */
+static void track_envelope(Flight *F, double M, double H)
+{
+    SjSummary *s = F->s;
+    if (M < s->envelope_M_min) s->envelope_M_min = M;
+    if (M > s->envelope_M_max) s->envelope_M_max = M;
+    if (H < s->envelope_H_min) s->envelope_H_min = H;
+    if (H > s->envelope_H_max) s->envelope_H_max = H;
+}
+
 static void track(Flight *F, double t, const double *y, const SjForces *f)
 {
     (void)t;
     SjSummary *s = F->s;
+    if (F->dyn.engine == SJ_ENG_RAMJET && F->isp->source != SJ_ISP_CONST) track_envelope(F, f->M, y[SJ_Y_H]);
     if (!F->after_boost) return;
     if (y[SJ_Y_H] > s->H_max) s->H_max = y[SJ_Y_H];
     if (y[SJ_Y_V] > s->V_max) s->V_max = y[SJ_Y_V];
@@ -92,12 +113,6 @@ static void track(Flight *F, double t, const double *y, const SjForces *f)
     }
     if (f->q > s->q_max) s->q_max = f->q;
     if (f->heat_rate > s->heat_rate_max) s->heat_rate_max = f->heat_rate;
-    if (F->dyn.engine == SJ_ENG_RAMJET && F->isp->source != SJ_ISP_CONST) {
-        if (f->M < s->envelope_M_min) s->envelope_M_min = f->M;
-        if (f->M > s->envelope_M_max) s->envelope_M_max = f->M;
-        if (y[SJ_Y_H] < s->envelope_H_min) s->envelope_H_min = y[SJ_Y_H];
-        if (y[SJ_Y_H] > s->envelope_H_max) s->envelope_H_max = y[SJ_Y_H];
-    }
 }
 
 static void push_row(Flight *F, double t, const double *y)
@@ -208,10 +223,14 @@ static void ev_eval(double t, const double *y, double *g, void *ud)
     }
 }
 
-static int inside_at(const Flight *F, const double *y)
+/* Is the state inside the Isp table? An exit's state counts in the
+ * envelope's extremes, so an exit always shows in them. */
+static int inside_at(Flight *F, const double *y, int running)
 {
     double H, M = mach_at(F, y, &H);
-    return sj_isp_inside(F->isp, M, H);
+    int in = sj_isp_inside(F->isp, M, H);
+    if (running && !in) track_envelope(F, M, H);
+    return in;
 }
 
 /* The ramjet's envelope state changed (or may have) at t. With the cutoff
@@ -222,7 +241,7 @@ static int inside_at(const Flight *F, const double *y)
 
 static void envelope_update(Flight *F, double t, const double *y, int running)
 {
-    int out = running && !inside_at(F, y);
+    int out = running && !inside_at(F, y, running);
     SjTrajectory *tr = F->tr;
     if (out && !F->env_out) {
         if (F->env_entered && t - F->env_enter_t < ENV_MERGE_S) {
@@ -298,8 +317,6 @@ static void start_extremes(SjSummary *s, const double *y)
     s->V_max = y[SJ_Y_V];
     s->theta_min = s->theta_max = y[SJ_Y_TH];
     s->theta_min_basic = s->theta_max_basic = y[SJ_Y_TH];
-    s->envelope_M_min = s->envelope_H_min = INFINITY;
-    s->envelope_M_max = s->envelope_H_max = -INFINITY;
 }
 
 /* A cruise at the basic segment's start (H, V): level flight, thrust =
@@ -374,7 +391,7 @@ static void start_basic(Flight *F, double t, double *y)
         end_flight(F, SJ_END_THETA_MAX, t, y);
     else if (y[SJ_Y_V] < sc->stop.V_min)
         end_flight(F, SJ_END_V_MIN, t, y);
-    else if (sc->mode == SJ_MODE_GLIDE || (sc->mode == SJ_MODE_SKIP && sc->vehicle.fuel <= 0))
+    else if (sc->mode == SJ_MODE_GLIDE || no_fuel(y[SJ_Y_M], sc->vehicle.fuel))
         start_descent(F, t, y);
     else if (sc->mode == SJ_MODE_CRUISE)
         start_cruise(F, t, y);
@@ -405,10 +422,14 @@ static double next_time_event(const Flight *F)
 static void end_flight(Flight *F, SjEndReason why, double t, const double *y)
 {
     SjSummary *s = F->s;
+    s->end_segment = F->phase == PH_BASIC ? SJ_SEG_BASIC : F->phase == PH_DESCENT ? SJ_SEG_DESCENT : SJ_SEG_BOOST;
     if (F->phase == PH_BASIC) start_descent(F, t, y);
     if (!F->after_boost) {
+        /* ended in the boost: the segments after it are this one point */
+        F->after_boost = 1;
         s->t_basic = s->t_descent = t;
         s->L_basic = s->L_descent = y[SJ_Y_L];
+        start_extremes(s, y);
         s->H_min = y[SJ_Y_H];
         F->Q_basic = y[SJ_Y_Q];
     }
@@ -453,6 +474,13 @@ static void time_event(Flight *F, double t, double *y)
         return;
     case PH_COAST:
         F->phase = PH_HYBRID;
+        if (no_fuel(y[SJ_Y_M], sc->boost.ramjet_fuel)) {
+            /* nothing to burn: the boost ends as the intake opens */
+            add_event(F, SJ_EV_INTAKE_OPEN, t, y);
+            add_event(F, SJ_EV_FUEL_OUT, t, y);
+            end_boost(F, t, y);
+            return;
+        }
         F->m_fuel_out = y[SJ_Y_M] - sc->boost.ramjet_fuel;
         set_engine(F, SJ_ENG_RAMJET, t, y);
         F->dyn.throttle = 1;
@@ -548,7 +576,7 @@ static void setup_events(Flight *F)
     ev->direction[E_VMIN] = -1, ev->terminal[E_VMIN] = 1, ev->gtol[E_VMIN] = 1e-6;
     ev->direction[E_THMAX] = 1, ev->terminal[E_THMAX] = 1, ev->gtol[E_THMAX] = 1e-9;
     ev->direction[E_THMIN] = -1, ev->terminal[E_THMIN] = 1, ev->gtol[E_THMIN] = 1e-9;
-    ev->direction[E_FUEL] = -1, ev->terminal[E_FUEL] = 1, ev->gtol[E_FUEL] = 1e-10;
+    ev->direction[E_FUEL] = -1, ev->terminal[E_FUEL] = 1, ev->gtol[E_FUEL] = FUEL_RESOLUTION_KG;
     ev->direction[E_GUIDE] = 1, ev->terminal[E_GUIDE] = 1, ev->gtol[E_GUIDE] = 1e-6;
     int cut = F->sc->engine.envelope == SJ_ENV_CUTOFF;
     for (int k = E_ENV_MLO; k <= E_ENV_HHI; k++) {
@@ -578,6 +606,8 @@ static int flight_open(Flight *F, const SjScenario *sc, volatile int *cancel, Sj
     F->dyn.ramjet = (SjRamjet){&w->isp, sc->engine.capture > 0 ? sc->engine.capture : S,
                                sc->engine.alpha, sc->engine.L0};
     F->dyn.throttle = 1;
+    F->s->envelope_M_min = F->s->envelope_H_min = INFINITY;
+    F->s->envelope_M_max = F->s->envelope_H_max = -INFINITY;
     setup_events(F);
     /* tolerances: component i is controlled to atol*scale[i] + rtol*|y_i| */
     static const double scale[SJ_NY] = {1e4, 1e3, 1e2, 1.0, 1e2, 1e8};

@@ -204,8 +204,9 @@ static double locate(const SjOde *d, int k, const Step *s)
     return b.tb;
 }
 
-/* The events crossed in the step (a sign change in the wanted direction;
- * an event at exactly 0 at either end has not crossed). */
+/* The events crossed in the step: a sign change in the wanted direction
+ * (an event at exactly 0 at the step's end has not crossed yet; one that
+ * started at exactly 0 has the sign prepare() gave it). */
 static void find_roots(const SjOde *d, const Step *s, Roots *r)
 {
     const SjEvents *ev = d->events;
@@ -300,7 +301,12 @@ static int prepare(SjOde *d, double t, const double *y, double t_stop)
     SjEvents *ev = d->events;
     if (ev && !d->have_g) {
         ev->eval(t, y, d->g0, ev->ud);
-        for (int k = 0; k < ev->n; k++) d->sign[k] = sgn(d->g0[k]);
+        for (int k = 0; k < ev->n; k++) {
+            /* an event at exactly 0 with a direction is on the side it
+             * leaves by that direction: a fuel-out event at m = m_out
+             * fires as the mass drops, not never */
+            d->sign[k] = d->g0[k] != 0 ? sgn(d->g0[k]) : -ev->direction[k];
+        }
         d->have_g = 1;
     }
     if (d->type->adaptive && !(d->h > 0)) d->h = first_step(d, t, y, t_stop);

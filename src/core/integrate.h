@@ -44,7 +44,11 @@ extern const SjStepType sj_step_dopri5;
 typedef struct SjEvents {
     int n;
     void (*eval)(double t, const double *y, double *g, void *ud);
-    int direction[SJ_ODE_MAXEV]; /* +1: rising only, -1: falling only, 0: both */
+    /* +1: rising only, -1: falling only, 0: both. An event with a
+     * direction that is exactly 0 where the integration (re)starts counts
+     * as on the side it leaves by that direction, so it fires at once if
+     * it moves that way. */
+    int direction[SJ_ODE_MAXEV];
     int terminal[SJ_ODE_MAXEV];  /* 1: evolve() stops at the root and returns it */
     int active[SJ_ODE_MAXEV];    /* 0: ignored */
     double gtol[SJ_ODE_MAXEV];   /* terminal roots are refined until |g| <= gtol */

@@ -13,10 +13,11 @@ typedef struct SjRamjet {
     double L0;         /* stoichiometric air/fuel mass ratio */
 } SjRamjet;
 
-/* Fuel flow at full throttle, kg/s. */
+/* Fuel flow at full throttle, kg/s; no air flows in flying backwards
+ * (V < 0, which only a failed boost reaches), so no fuel either. */
 static inline double sj_ramjet_full_flow(const SjRamjet *r, double rho, double V)
 {
-    return rho * V * r->capture_m2 / (r->alpha * r->L0);
+    return rho * (V > 0 ? V : 0.0) * r->capture_m2 / (r->alpha * r->L0);
 }
 
 /* Thrust (N) and fuel flow (kg/s) at throttle tau; *outside as sj_isp_eval. */

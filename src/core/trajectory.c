@@ -42,6 +42,8 @@ const char *const sj_end_names[SJ_NENDS] = {
     "ground", "t_max", "V_min", "theta_max", "max_steps", "interrupted", "error",
 };
 
+const char *const sj_segment_names[SJ_NSEGS] = {"boost", "basic", "descent"};
+
 void sj_traj_init(SjTrajectory *tr)
 {
     memset(tr, 0, sizeof *tr);

@@ -52,6 +52,11 @@ typedef enum {
 
 extern const char *const sj_end_names[SJ_NENDS];
 
+/* The segments of a flight (flight.h) */
+typedef enum { SJ_SEG_BOOST, SJ_SEG_BASIC, SJ_SEG_DESCENT, SJ_NSEGS } SjSegment;
+
+extern const char *const sj_segment_names[SJ_NSEGS];
+
 typedef struct SjSummary {
     double range;         /* m, ground range of basic + descent segments */
     double range_basic;   /* m, basic segment */
@@ -69,12 +74,19 @@ typedef struct SjSummary {
     double q_max;         /* Pa, dynamic pressure, after the boost */
     double heat_rate_max; /* W/m^2 */
     SjEndReason end_reason;
+    SjSegment end_segment; /* the segment the flight ended in */
+    /* The state at the boost's end; has_boost = 0 when there was no boost
+     * or the flight ended during it (end_segment = SJ_SEG_BOOST). A flight
+     * that ends in its boost has no range: its after-boost quantities are
+     * those of the end state. */
     int has_boost;
     struct { double t, L, H, V, theta, m; } boost_end;
     double t_basic, L_basic;     /* start of the basic segment */
     double t_descent, L_descent; /* start of the descent segment */
     double t_end, L_end, H_end, V_end, m_end;
-    /* the ramjet outside its Isp table while running */
+    /* the ramjet outside its Isp table while running (in a hybrid boost
+     * too); the extremes are of every state it ran at, NaN if it never ran
+     * on a table */
     int envelope_exits;
     double envelope_time; /* s */
     double envelope_M_min, envelope_M_max, envelope_H_min, envelope_H_max; /* while on */

@@ -84,6 +84,8 @@ void sjl_pushsummary(lua_State *L, const SjTrajectory *tr)
     setnum(L, "heat_rate_max", s->heat_rate_max);
     lua_pushstring(L, sj_end_names[s->end_reason]);
     lua_setfield(L, -2, "end_reason");
+    lua_pushstring(L, sj_segment_names[s->end_segment]);
+    lua_setfield(L, -2, "end_segment");
     setnum(L, "t_end", s->t_end);
     setnum(L, "H_end", s->H_end);
     setnum(L, "V_end", s->V_end);

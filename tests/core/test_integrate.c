@@ -102,6 +102,42 @@ static void reports_in_time_order(void)
     sj_ode_free(d);
 }
 
+/* y' = -1 from y = 0 */
+static int down(double t, const double *y, double *dy, void *ud)
+{
+    (void)t, (void)y, (void)ud;
+    dy[0] = -1;
+    return 0;
+}
+
+static void ev_y(double t, const double *y, double *g, void *ud)
+{
+    (void)t, (void)ud;
+    g[0] = y[0];
+}
+
+/* A falling event that starts at exactly 0 fires as soon as g goes
+ * negative (a fuel-out event with no fuel), for every method. */
+static void event_starting_at_zero(void)
+{
+    const SjStepType *T[3] = {&sj_step_rk2, &sj_step_rk4, &sj_step_dopri5};
+    for (int m = 0; m < 3; m++) {
+        SjEvents ev = {.n = 1, .eval = ev_y};
+        ev.active[0] = ev.terminal[0] = 1;
+        ev.direction[0] = -1;
+        ev.gtol[0] = 1e-10;
+        SjOde *d = sj_ode_new(&(SjOdeSpec){.type = T[m], .n = 1, .h = m == 2 ? 0 : 0.5, .rtol = 1e-8,
+                                           .atol = 1e-8, .events = &ev},
+                              down, NULL);
+        double y[1] = {0}, t = 0;
+        int k = -1;
+        int rc = sj_ode_evolve(d, &t, y, 10.0, &k);
+        tap_ok(rc == SJ_ODE_EVENT && k == 0 && t < 1e-9 && fabs(y[0]) <= 1e-10,
+               "%s: a falling event starting at 0 fires at once (t = %.2g, rc %d)", T[m]->name, t, rc);
+        sj_ode_free(d);
+    }
+}
+
 int main(void)
 {
     const double y0[2] = {0, 1}, tend = 10;
@@ -181,5 +217,6 @@ int main(void)
         sj_ode_free(d);
     }
     reports_in_time_order();
+    event_starting_at_zero();
     return tap_done();
 }

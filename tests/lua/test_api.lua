@@ -107,6 +107,13 @@ end
 T.close(s.range, s.range_basic + s.range_descent, 1e-12, "range = basic + descent")
 T.close(s.mean_speed, s.range / s.duration, 1e-12, "mean speed = range / duration")
 T.ok(s.end_reason == "ground" and s.burns == 13, "fig7 preset: ends on the ground after 13 burns")
+do -- a hybrid boost too weak to climb: the summary says the flight ended in it
+  local w = sj.simulate(p:with { vehicle = { mass = 1000, fuel = 100 },
+    boost = { kind = "hybrid", fuel = 50, ramjet_fuel = 300, theta0 = 30 } }).summary
+  T.ok(s.end_segment == "descent" and w.end_segment == "boost" and w.end_reason == "ground" and
+    w.boost_end == nil and w.range == 0,
+    ("impact during the boost at t = %.1f s: end_segment %s, no boost_end"):format(w.t_end, w.end_segment))
+end
 T.ok(#tr == tr.n and #tr > 4000, "#tr rows: " .. #tr)
 local H = tr:column("H")
 T.ok(#H == #tr and H.unit == "m" and H.name == "H", "a column view has the rows' length and a unit")
