@@ -65,6 +65,7 @@ typedef struct Flight {
     int env_out, env_entered;
     double env_t, env_enter_t;
     int error;
+    volatile int *cancel;
 } Flight;
 
 /* {==== derived quantities and rows ====} */
@@ -158,12 +159,14 @@ static void add_event(Flight *F, SjEventKind kind, double t, const double *y)
 
 /* Step hook: rows at multiples of output.dt by the step's dense output,
  * extremes at the step's end, cruise throttle book-keeping. */
-static void on_step(void *ud, double t0, const double *y0, const double *f0, double t1,
-                    const double *y1, const double *f1)
+static int on_step(void *ud, double t0, const double *y0, const double *f0, double t1,
+                   const double *y1, const double *f1)
 {
     Flight *F = ud;
     if (F->rows) {
-        for (;;) {
+        /* a step may hold many rows: stop at an allocation error or a
+         * cancel, and return it to stop the integrator */
+        while (!F->error && !(F->cancel && *F->cancel)) {
             double to = F->out_t0 + (double)F->out_k * F->out_dt;
             if (to > t1) break;
             if (to > t0) {
@@ -181,6 +184,8 @@ static void on_step(void *ud, double t0, const double *y0, const double *f0, dou
         if (f.tau > F->s->tau_max) F->s->tau_max = f.tau;
         if (f.tau > 1) F->s->thrust_short_time += t1 - t0;
     }
+    if (F->error) return F->error;
+    return F->cancel && *F->cancel ? SJ_EINTR : 0;
 }
 
 /* {==== events ====} */
@@ -595,6 +600,7 @@ static int flight_open(Flight *F, const SjScenario *sc, volatile int *cancel, Sj
     F->sc = sc;
     F->tr = tr;
     F->s = &tr->sum;
+    F->cancel = cancel;
     if (!tr->work && !(tr->work = malloc(sizeof(Work)))) return sj_err(err, SJ_ENOMEM, "out of memory");
     Work *w = tr->work;
     int rc = sj_isp_init(&w->isp, sc->engine.has_table ? &sc->engine.table : NULL, sc->engine.isp,

@@ -258,8 +258,8 @@ static int refine_root(SjOde *d, const Step *s, const Roots *r, Point *q)
 
 /* Reports the non-terminal roots before t_cut in time order (the dense
  * output of the whole step s), calls the step hook, and moves the current
- * point to q. */
-static void commit(SjOde *d, double *t, double *y, const Step *s, Roots *r, const Point *q, double t_cut)
+ * point to q. Returns the hook's code. */
+static int commit(SjOde *d, double *t, double *y, const Step *s, Roots *r, const Point *q, double t_cut)
 {
     const int n = d->n;
     SjEvents *ev = d->events;
@@ -275,7 +275,7 @@ static void commit(SjOde *d, double *t, double *y, const Step *s, Roots *r, cons
             sj_hermite(n, s->t0, s->y0, s->f0, s->p1.t, s->p1.y, s->p1.f, r->t[j], yr);
             ev->report(r->k[j], r->t[j], yr, r->dir[j], ev->ud);
         }
-    if (d->hook) d->hook(d->hook_ud, *t, y, d->f0, q->t, q->y, q->f);
+    int rc = d->hook ? d->hook(d->hook_ud, *t, y, d->f0, q->t, q->y, q->f) : 0;
     *t = q->t;
     memcpy(y, q->y, (size_t)n * sizeof *y);
     memcpy(d->f0, q->f, (size_t)n * sizeof *d->f0);
@@ -285,6 +285,7 @@ static void commit(SjOde *d, double *t, double *y, const Step *s, Roots *r, cons
             if (q->g[k] != 0) d->sign[k] = sgn(q->g[k]);
         }
     d->stats.steps++;
+    return rc;
 }
 
 /* The derivative and event values at the current point, when the model
@@ -373,14 +374,16 @@ int sj_ode_evolve(SjOde *d, double *t, double *y, double t_stop, int *event)
         Roots r;
         find_roots(d, &s, &r);
         if (r.kt < 0) {
-            commit(d, t, y, &s, &r, &s.p1, INFINITY);
+            rc = commit(d, t, y, &s, &r, &s.p1, INFINITY);
+            if (rc) return rc;
             continue;
         }
         Point q;
         if (refine_root(d, &s, &r, &q)) return SJ_EUSER;
         int crossed = sgn(s.p1.g[r.kt]);
-        commit(d, t, y, &s, &r, &q, q.t);
+        rc = commit(d, t, y, &s, &r, &q, q.t);
         d->sign[r.kt] = crossed; /* the crossing is done, whatever side |g| <= gtol left it on */
+        if (rc) return rc;
         *event = r.kt;
         return SJ_ODE_EVENT;
     }

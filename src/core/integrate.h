@@ -60,9 +60,10 @@ typedef struct SjEvents {
 } SjEvents;
 
 /* Called after every accepted step with the step's two ends and their
- * derivatives (for dense output). */
-typedef void (*SjStepHook)(void *ud, double t0, const double *y0, const double *f0, double t1,
-                           const double *y1, const double *f1);
+ * derivatives (for dense output). Returns 0 to go on, or an SJ_E* code
+ * that stops evolve() after the step (evolve() returns it). */
+typedef int (*SjStepHook)(void *ud, double t0, const double *y0, const double *f0, double t1,
+                          const double *y1, const double *f1);
 
 /* What an integration needs besides its right-hand side. */
 typedef struct SjOdeSpec {
@@ -105,7 +106,8 @@ void sj_ode_set_rhs(SjOde *d, SjRhs f, void *ud);
 /* Advances (*t, y) towards t_stop. Returns SJ_ODE_REACHED with *t == t_stop
  * exactly, SJ_ODE_EVENT with *event set and (*t, y) at the root of a
  * terminal event, or a negative SJ_E* code (y and *t then hold the last
- * good step): SJ_EMAXSTEPS, SJ_ENONFINITE, SJ_ESTEP, SJ_EUSER, SJ_EINTR. */
+ * good step): SJ_EMAXSTEPS, SJ_ENONFINITE, SJ_ESTEP, SJ_EUSER, SJ_EINTR,
+ * or the step hook's. */
 int sj_ode_evolve(SjOde *d, double *t, double *y, double t_stop, int *event);
 
 SjOdeStats sj_ode_stats(const SjOde *d);
