@@ -744,9 +744,24 @@ static void finish_summary(Flight *F, double t, const double *y)
     s->rhs_evals = st.rhs;
 }
 
+/* Rows at output.dt over the whole of stop.t_max: at most output.max_rows
+ * (the rows at engine switches and at the end come on top). */
+static int check_rows(const SjScenario *sc, SjErr *err)
+{
+    if (!(sc->output.dt > 0)) return SJ_OK;
+    double rows = floor(sc->stop.t_max / sc->output.dt) + 1;
+    if (rows <= (double)sc->output.max_rows) return SJ_OK;
+    double mb = (double)sc->output.max_rows * SJ_NCOLS * sizeof(double) / (1 << 20);
+    return sj_err(err, SJ_EINVAL,
+                  "output.dt: %g s gives up to %.3g rows over stop.t_max = %g s, more than "
+                  "output.max_rows = %ld (%.0f MB); raise output.dt or output.max_rows, or lower stop.t_max",
+                  sc->output.dt, rows, sc->stop.t_max, sc->output.max_rows, mb);
+}
+
 int sj_simulate(const SjScenario *sc, volatile int *cancel, SjTrajectory *tr, SjErr *err)
 {
     int rc = sj_scenario_check(sc, err);
+    if (!rc) rc = check_rows(sc, err);
     if (rc) return rc;
     if (sc->mode == SJ_MODE_CRUISE && !(sc->vehicle.K > 0))
         return sj_err(err, SJ_EINVAL, "vehicle.K: must be > 0 for a cruise (got %g)", sc->vehicle.K);

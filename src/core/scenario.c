@@ -49,6 +49,7 @@ void sj_scenario_default(SjScenario *sc)
     sc->stop.V_min = 50;
     sc->stop.theta_max = 85 * SJ_DEG;
     sc->output.dt = 1;
+    sc->output.max_rows = 500000;
 }
 
 #define FINITE(field, v)                                                                   \
@@ -148,6 +149,8 @@ int sj_scenario_check(const SjScenario *sc, SjErr *err)
     REQUIRE(sc->stop.theta_max > 0 && sc->stop.theta_max <= SJ_PI / 2 + 1e-12, "stop.theta_max",
             "in (0, 90] deg", sc->stop.theta_max * deg);
     REQUIRE(sc->output.dt >= 0, "output.dt", ">= 0 (0: no rows)", sc->output.dt);
+    if (sc->output.max_rows <= 0)
+        return sj_err(err, SJ_EINVAL, "output.max_rows: must be > 0 (got %ld)", sc->output.max_rows);
     return SJ_OK;
 }
 

@@ -63,7 +63,8 @@ typedef struct SjScenario {
         double theta_max; /* rad, |theta| limit after the boost */
     } stop;
     struct {
-        double dt; /* s between trajectory rows; 0: no rows (summary and events only) */
+        double dt;     /* s between trajectory rows; 0: no rows (summary and events only) */
+        long max_rows; /* rows at output.dt over stop.t_max are refused beyond this */
     } output;
 } SjScenario;
 

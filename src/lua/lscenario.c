@@ -72,6 +72,7 @@ static const Field fields[] = {
     {"stop", "V_min", T_NUM, O(stop.V_min), 1, 50, NULL, NULL, "m/s"},
     {"stop", "theta_max", T_NUM, O(stop.theta_max), SJ_DEG, 85, NULL, NULL, "deg"},
     {"output", "dt", T_NUM, O(output.dt), 1, 1, NULL, NULL, "s"},
+    {"output", "max_rows", T_INT, O(output.max_rows), 1, 500000, NULL, NULL, ""},
 };
 #define NFIELDS (sizeof fields / sizeof fields[0])
 

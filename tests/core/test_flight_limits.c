@@ -1,7 +1,14 @@
 /* Flights at the edges of their inputs: fuel below what the flight
  * resolves is none, a boost that fails ends on the ground with a summary
- * that says so, and mass is conserved whatever the fuel. */
+ * that says so, mass is conserved whatever the fuel, and the rows a
+ * scenario asks for are bounded, stopped by a cancel and by a failed
+ * allocation. */
+#define _GNU_SOURCE
+#include <pthread.h>
+#include <stdlib.h>
 #include <string.h>
+#include <sys/resource.h>
+#include <time.h>
 
 #include "earth.h"
 #include "flight.h"
@@ -102,12 +109,108 @@ static void impact_in_the_boost(void)
            s->envelope_exits, s->envelope_M_min, s->envelope_M_max, s->envelope_H_min, s->envelope_H_max);
 }
 
+static void row_bound(void)
+{
+    SjScenario sc;
+    sj_scenario_default(&sc);
+    sc.output.dt = 1e-9;
+    SjErr err = {0};
+    int rc = sj_simulate(&sc, NULL, &tr, &err);
+    tap_ok(rc == SJ_EINVAL && strstr(err.msg, "output.dt: 1e-09 s") && strstr(err.msg, "output.max_rows = 500000"),
+           "output.dt = 1e-9 is refused, naming the field and the limit: %s", err.msg);
+    sj_scenario_default(&sc);
+    sc.stop.t_max = 1000;
+    sc.output.dt = 1;
+    sc.output.max_rows = 1001; /* t = 0, 1, ..., 1000 */
+    rc = run(&sc);
+    tap_ok(rc == 0 && tr.n == 1001, "1001 rows fit output.max_rows = 1001 (%zu)", tr.n);
+    sc.output.max_rows = 1000;
+    tap_ok(sj_simulate(&sc, NULL, &tr, &err) == SJ_EINVAL, "and not 1000");
+}
+
+typedef struct { volatile int *flag; long ms; } Canceller;
+
+static void *cancel_later(void *p)
+{
+    Canceller *c = p;
+    struct timespec ts = {0, c->ms * 1000000L};
+    nanosleep(&ts, NULL);
+    *c->flag = 1;
+    return NULL;
+}
+
+/* rk4 steps of 10 s with a row every 10 us: a million rows per step, more
+ * than a cancel 20 ms into the first steps can see through */
+static void dense_rows(SjScenario *sc)
+{
+    sj_scenario_default(sc);
+    sc->integrator.method = SJ_METHOD_RK4;
+    sc->integrator.dt = 10;
+    sc->output.dt = 1e-5;
+    sc->output.max_rows = 10000000000L;
+}
+
+static void rows_stop_at_cancel(void)
+{
+    SjScenario sc;
+    dense_rows(&sc);
+    volatile int cancel = 0;
+    Canceller c = {&cancel, 20};
+    pthread_t th;
+    pthread_create(&th, NULL, cancel_later, &c);
+    SjErr err = {0};
+    int rc = sj_simulate(&sc, &cancel, &tr, &err);
+    pthread_join(th, NULL);
+    tap_ok(rc == SJ_EINTR && tr.n < 1000000, "a cancel stops the rows within a step (%zu rows, %s)", tr.n,
+           err.msg);
+}
+
+/* The process's address space now, bytes. */
+static unsigned long address_space(void)
+{
+    unsigned long pages = 0;
+    FILE *f = fopen("/proc/self/statm", "r");
+    if (f) {
+        if (fscanf(f, "%lu", &pages) != 1) pages = 0;
+        fclose(f);
+    }
+    return pages * 4096UL;
+}
+
+/* Address space for some 200 MB of rows: the row loop must stop at the
+ * first failed allocation instead of going on through the flight. */
+static void rows_stop_at_enomem(void)
+{
+    if (getenv("SKIPJET_SANITIZED")) {
+        tap_diag("not in a sanitized build: its shadow memory needs the address space");
+        return;
+    }
+    struct rlimit old, lim;
+    getrlimit(RLIMIT_AS, &old);
+    lim = old;
+    lim.rlim_cur = address_space() + (200UL << 20);
+    setrlimit(RLIMIT_AS, &lim);
+    SjScenario sc;
+    dense_rows(&sc);
+    SjTrajectory big;
+    sj_traj_init(&big);
+    SjErr err = {0};
+    int rc = sj_simulate(&sc, NULL, &big, &err);
+    setrlimit(RLIMIT_AS, &old);
+    tap_ok(rc == SJ_ENOMEM && big.sum.end_reason == SJ_END_ERROR && big.sum.t_end < 1000,
+           "out of memory for rows ends the run at once (t = %.0f s, %zu rows): %s", big.sum.t_end, big.n, err.msg);
+    sj_traj_free(&big);
+}
+
 int main(void)
 {
     sj_traj_init(&tr);
     fuel_below_resolution();
     hybrid_edges();
     impact_in_the_boost();
+    row_bound();
+    rows_stop_at_cancel();
+    rows_stop_at_enomem();
     sj_traj_free(&tr);
     return tap_done();
 }
