@@ -2,7 +2,7 @@ project('skipjet', 'c',
   version : '0.1.0',
   license : 'MIT',
   meson_version : '>=0.60',
-  default_options : ['c_std=gnu11', 'warning_level=2', 'buildtype=debugoptimized',
+  default_options : ['c_std=gnu11', 'cpp_std=c++17', 'warning_level=2', 'buildtype=debugoptimized',
                      'b_ndebug=if-release'])
 
 cc = meson.get_compiler('c')
@@ -11,6 +11,23 @@ threads = dependency('threads')
 lua = dependency('lua5.4', 'lua-5.4', 'lua54', version : '>=5.4')
 curses = dependency('ncursesw')
 nlopt = dependency('nlopt')
+
+# pagmo2 (the pagmo:NAME optimisers) is C++17; the C core stays C11 and
+# calls it through src/core/optim/pagmo_method.h. libpagmo-dev ships no
+# pkg-config file: the library and headers are found directly.
+pagmo_opt = get_option('pagmo')
+pagmo_dep = dependency('', required : false)
+if not pagmo_opt.disabled() and add_languages('cpp', required : pagmo_opt, native : false)
+  cxx = meson.get_compiler('cpp')
+  pagmo_lib = cxx.find_library('pagmo', required : pagmo_opt,
+    has_headers : ['pagmo/algorithm.hpp'])
+  pagmo_boost = dependency('boost', modules : ['serialization'], required : pagmo_opt)
+  pagmo_eigen = dependency('eigen3', required : pagmo_opt)
+  if pagmo_lib.found() and pagmo_boost.found() and pagmo_eigen.found()
+    pagmo_dep = declare_dependency(dependencies : [pagmo_lib, pagmo_boost, pagmo_eigen, threads])
+  endif
+endif
+have_pagmo = pagmo_dep.found()
 
 add_project_arguments('-DSKIPJET_VERSION="' + meson.project_version() + '"', language : 'c')
 

@@ -4,7 +4,7 @@
 
 SJ_ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
 SJ_PACKAGES=(meson ninja-build pkg-config gcc libc6-dev liblua5.4-dev lua5.4
-             libncurses-dev gnuplot-nox libnlopt-dev tmux python3)
+             libncurses-dev gnuplot-nox libnlopt-dev libpagmo-dev g++ tmux python3)
 
 sj_missing_packages() {
     local p missing=()

@@ -20,7 +20,7 @@ core_sources = files(
 core_inc = include_directories('.', 'optim')
 core_lib = static_library('skipjet_core', core_sources,
   include_directories : core_inc,
-  dependencies : [libm, threads, nlopt],
+  dependencies : [libm, threads, nlopt, pagmo_dep],
   pic : true)
 core_dep = declare_dependency(link_with : core_lib, include_directories : core_inc,
-  dependencies : [libm, threads, nlopt])
+  dependencies : [libm, threads, nlopt, pagmo_dep])

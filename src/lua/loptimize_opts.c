@@ -11,7 +11,8 @@
 static const char *const known_opts[] = {
     "burns", "param", "method", "seed", "evals", "time", "threads", "batch", "target", "stall",
     "objective", "range", "constraints", "bounds", "horizon", "burn_max", "burn_min",
-    "from_scenario", "search_rtol", "progress", "progress_every", NULL};
+    "from_scenario", "search_rtol", "progress", "progress_every", "islands", "population",
+    "migrate_every", NULL};
 
 static int opt_field(lua_State *L, int opts, const char *key)
 {
@@ -283,6 +284,10 @@ static void read_run_options(lua_State *L, int opts, SjSchedOptions *o)
     if (opt_field(L, opts, "threads") != LUA_TNIL) o->opt.threads = clamp_int(L, "threads", th, 1, 256);
     lua_pop(L, 1);
     o->opt.batch = clamp_int(L, "batch", opt_integer(L, opts, "batch", 0), 0, 4096);
+    o->opt.islands = clamp_int(L, "islands", opt_integer(L, opts, "islands", 1), 1, 256);
+    o->opt.population = clamp_int(L, "population", opt_integer(L, opts, "population", 0), 0, 100000);
+    o->opt.migrate_every =
+        clamp_int(L, "migrate_every", opt_integer(L, opts, "migrate_every", 0), 0, 1000000);
     o->opt.stall_evals = (long)opt_integer(L, opts, "stall", 0);
     o->horizon_s = opt_number(L, opts, "horizon", 0);
     o->burn_max_s = opt_number(L, opts, "burn_max", 0);

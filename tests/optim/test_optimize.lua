@@ -102,4 +102,27 @@ T.raises(function() sj.optimize(sc, { evals = 30, objective = function() return 
 T.raises(function() sj.optimize(sc, { evals = 100, progress_every = 10, progress = function() error("pboom") end }) end,
   "pboom", "an error in progress is raised")
 
+-- pagmo methods behind the same options and result
+local okp, perr = pcall(sj.optimize, sc, { method = "pagmo:cmaes", evals = 1 })
+if not okp and tostring(perr):find("built without pagmo", 1, true) then
+  T.ok(tostring(perr):find("-Dpagmo=enabled", 1, true), "without pagmo the error says how to build it")
+else
+  local a = sj.optimize(sc, { method = "pagmo:sade", islands = 2, evals = 300, seed = 4, threads = 2 })
+  local b = sj.optimize(sc, { method = "pagmo:sade", islands = 2, evals = 300, seed = 4, threads = 1 })
+  T.ok(a.method == "pagmo:sade" and a.evals == 300 and a.stop == "evals" and a.summary.range >= a.initial_range,
+    ("pagmo:sade, 2 islands: 300 evaluations, %.1f km from %.1f km"):format(a.summary.range / 1e3,
+      a.initial_range / 1e3))
+  T.ok(a.value == b.value and a.summary.range == b.summary.range, "pagmo:sade: threads 1 and 2 give the same run")
+  local flownp = sj.simulate(a.best_scenario)
+  T.ok(flownp.summary.range == a.summary.range, "pagmo: best_scenario flies the result's range")
+  local cp = sj.optimize(sc, { method = "pagmo:pso_gen", evals = 400, seed = 2,
+    constraints = { theta_max_basic = 10, theta_min_basic = -10 } })
+  T.ok(#cp.constraints == 2 and cp.constraints[1].k ~= nil, "pagmo:pso_gen with constraints reports them")
+  T.raises(function() sj.optimize(sc, { method = "pagmo:simplex" }) end, "known: cmaes, xnes, sade",
+    "unknown pagmo algorithm lists the known ones")
+  T.raises(function() sj.optimize(sc, { method = "pagmo:cmaes", islands = 0 }) end,
+    "opts.islands: must be in 1..256 (got 0)", "islands < 1")
+  T.raises(function() sj.optimize(sc, { islands = 2 }) end, "opts.islands: only for the pagmo", "islands with adaptive")
+end
+
 T.done()

@@ -10,3 +10,8 @@ optim_sources = files(
   'nlopt_method.c',
   'schedule_opt.c',
 )
+if have_pagmo
+  optim_sources += files('pagmo_method.cpp', 'pagmo_algos.cpp')
+else
+  optim_sources += files('pagmo_none.c')
+endif

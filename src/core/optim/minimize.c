@@ -8,9 +8,12 @@
 #include <unistd.h>
 
 #include "optim_internal.h"
+#include "pagmo_method.h"
 
 #define SJ_OPT_MAX_THREADS 256
 #define SJ_OPT_MAX_BATCH 4096
+#define SJ_OPT_MAX_ISLANDS 256
+#define SJ_OPT_MAX_POPULATION 100000
 
 const char *sj_opt_stop_name(SjOptStop stop)
 {
@@ -60,9 +63,15 @@ int sj_opt_method_check(const char *method, SjErr *err)
             return sj_err(err, SJ_EINVAL, "opts.method: %s", e.msg);
         return SJ_OK;
     }
+    if (strncmp(method, "pagmo:", 6) == 0) {
+        SjErr e = {0};
+        if (sj_opt_pagmo_check(method + 6, NULL, &e) < 0)
+            return sj_err(err, SJ_EINVAL, "opts.method: %s", e.msg);
+        return SJ_OK;
+    }
     return sj_err(err, SJ_EINVAL,
-                  "opts.method: unknown method '%s' (adaptive, or nlopt:NAME such as "
-                  "nlopt:LN_SBPLX)", method);
+                  "opts.method: unknown method '%s' (adaptive, nlopt:NAME such as "
+                  "nlopt:LN_SBPLX, or pagmo:NAME such as pagmo:cmaes)", method);
 }
 
 /* {==== points ====} */
@@ -217,6 +226,26 @@ void sj_optrun_clamp(const SjOptRun *r, double *x)
 
 /* {==== options ====} */
 
+/* islands, population, migrate_every: only meaningful for pagmo methods */
+static int check_pagmo_options(const SjOptOptions *o, SjErr *err)
+{
+    if (o->islands < 0 || o->islands > SJ_OPT_MAX_ISLANDS)
+        return sj_err(err, SJ_EINVAL, "opts.islands: must be in 1..%d (got %d)",
+                      SJ_OPT_MAX_ISLANDS, o->islands);
+    if (o->population < 0 || o->population > SJ_OPT_MAX_POPULATION)
+        return sj_err(err, SJ_EINVAL, "opts.population: must be in 1..%d (got %d)",
+                      SJ_OPT_MAX_POPULATION, o->population);
+    if (o->migrate_every < 0 || o->migrate_every > 1000000)
+        return sj_err(err, SJ_EINVAL, "opts.migrate_every: must be in 1..1000000 generations "
+                      "(got %d)", o->migrate_every);
+    int pagmo = o->method && strncmp(o->method, "pagmo:", 6) == 0;
+    if (!pagmo && (o->islands > 1 || o->population > 0 || o->migrate_every > 0))
+        return sj_err(err, SJ_EINVAL, "opts.%s: only for the pagmo:NAME methods (method is "
+                      "'%s')", o->islands > 1 ? "islands" : o->population > 0 ? "population"
+                      : "migrate_every", o->method ? o->method : "adaptive");
+    return SJ_OK;
+}
+
 static int check_options(const SjOptOptions *o, SjErr *err)
 {
     if (o->dim < 1)
@@ -267,7 +296,7 @@ static int check_options(const SjOptOptions *o, SjErr *err)
     if (!(o->penalty_raise == 0 || o->penalty_raise > 1) || !isfinite(o->penalty_raise))
         return sj_err(err, SJ_EINVAL, "opts.penalty_raise: must be > 1, 0 meaning 10 (got %g)",
                       o->penalty_raise);
-    return SJ_OK;
+    return check_pagmo_options(o, err);
 }
 
 void sj_opt_result_free(SjOptResult *res)
@@ -370,6 +399,11 @@ int sj_optimize(const SjOptOptions *o, SjOptEvalFn eval, void *ud, SjOptResult *
         snprintf(method, sizeof method, "nlopt:%s", canon);
         r.threads = 1;
         rc = sj_opt_nlopt(&r, x0, canon, err);
+    } else if (o->method && strncmp(o->method, "pagmo:", 6) == 0) {
+        char canon[32];
+        sj_opt_pagmo_check(o->method + 6, canon, NULL);
+        snprintf(method, sizeof method, "pagmo:%s", canon);
+        rc = sj_opt_pagmo(&r, x0, canon, err);
     } else {
         rc = sj_opt_adaptive(&r, x0, err);
     }

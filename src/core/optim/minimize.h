@@ -14,6 +14,14 @@
  *                GN_CRS2_LM, GN_ISRES, GN_ESCH, GN_DIRECT_L, ...), seeded
  *                with nlopt_srand, on the same composite; NLopt evaluates
  *                one point at a time (thread index 0).
+ *   "pagmo:NAME" a pagmo2 population-based algorithm (cmaes, xnes, sade,
+ *                de1220, pso_gen, gaco, ...; pagmo_method.cpp), when
+ *                skipjet is built with pagmo: one or more islands
+ *                (populations) evolving in epochs of `migrate_every`
+ *                generations with synchronous migration; islands, or the
+ *                batches of the algorithms with a batch evaluator, run on
+ *                the thread pool, and a seed gives the same result whatever
+ *                the thread count.
  *
  * The evaluation callback is called from several threads at once (with
  * distinct `thread` indices in 0..threads-1, so the caller can keep one
@@ -73,7 +81,7 @@ typedef struct SjOptOptions {
     const double *x0;         /* start point, or NULL for the box centre (clamped into the box) */
     int ncon;                 /* number of constraints (0 .. SJ_MAX_CONSTRAINTS) */
     const SjConstraint *con;  /* their declarations */
-    const char *method;       /* NULL or "adaptive", or "nlopt:NAME" */
+    const char *method;       /* NULL or "adaptive", "nlopt:NAME" or "pagmo:NAME" */
     uint64_t seed;
     int threads;              /* 0: the core count */
     int batch;                /* adaptive: points per batch (0: 8); results never depend on threads */
@@ -88,6 +96,9 @@ typedef struct SjOptOptions {
     long progress_every;      /* evaluations between progress calls; 0: 100 */
     volatile int *cancel;     /* polled between evaluations; may be NULL */
     double penalty_raise;     /* factor for raising penalty coefficients; 0: 10 */
+    int islands;              /* pagmo: populations (0: 1) */
+    int population;           /* pagmo: individuals per island (0: the algorithm's default) */
+    int migrate_every;        /* pagmo: generations between migrations (0: 10) */
 } SjOptOptions;
 
 /* Fills the defaults (everything zero, method "adaptive", target NaN,
@@ -120,7 +131,7 @@ typedef struct SjOptResult {
     int restarts;
     int threads;         /* threads used */
     uint64_t seed;
-    char method[48];     /* canonical name: "adaptive", "nlopt:LN_SBPLX" */
+    char method[48];     /* canonical name: "adaptive", "nlopt:LN_SBPLX", "pagmo:cmaes" */
     long n_history;
     SjOptHistory *history;
 } SjOptResult;
@@ -142,5 +153,11 @@ int sj_opt_default_threads(void);
 /* Checks a method name without running: SJ_OK, or SJ_EINVAL with the
  * known names in the message. */
 int sj_opt_method_check(const char *method, SjErr *err);
+
+/* 1 when skipjet was built with pagmo (the pagmo:NAME methods). */
+int sj_opt_pagmo_available(void);
+
+/* The pagmo algorithm names, comma-separated ("" without pagmo). */
+const char *sj_opt_pagmo_names(void);
 
 #endif
