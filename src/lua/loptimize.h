@@ -37,6 +37,7 @@ typedef struct LOptSpace {
     SjSchedConstraint con[SJ_MAX_CONSTRAINTS];
     SjConstraint ucon[SJ_MAX_CONSTRAINTS];
     double lower[SJ_PARAM_MAX_DIM], upper[SJ_PARAM_MAX_DIM];
+    double ref[SJ_OPT_MAX_OBJECTIVES];
 } LOptSpace;
 
 /* loptimize_opts.c: opts (a table at index `opts`, 0 for none) -> o and
@@ -46,6 +47,11 @@ void lopt_read_options(lua_State *L, int opts, LOpt *lo, SjSchedOptions *o, LOpt
  * the objective and the parameterisation; fills lo->param. */
 void lopt_read_box(lua_State *L, int opts, const SjScenario *sc, LOpt *lo, SjSchedOptions *o,
                    LOptSpace *sp);
+
+/* loptimize_front.c: opts.objectives and opts.ref (opts a table index);
+ * r.front into the result table at R (nothing for a single objective). */
+void lopt_read_objectives(lua_State *L, int opts, SjSchedOptions *o, double *ref);
+void lopt_push_front(lua_State *L, int R, int sc_idx, const SjSchedFront *f);
 
 /* loptimize_run.c: the callbacks the core calls during the run. */
 int lopt_user_fn(void *ud, int thread, const SjSchedule *s, const SjTrajectory *tr, double *phi,

@@ -12,7 +12,7 @@ static const char *const known_opts[] = {
     "burns", "param", "method", "seed", "evals", "time", "threads", "batch", "target", "stall",
     "objective", "range", "constraints", "bounds", "horizon", "burn_max", "burn_min",
     "from_scenario", "search_rtol", "progress", "progress_every", "islands", "population",
-    "migrate_every", NULL};
+    "migrate_every", "objectives", "ref", NULL};
 
 static int opt_field(lua_State *L, int opts, const char *key)
 {
@@ -343,6 +343,7 @@ void lopt_read_options(lua_State *L, int opts, LOpt *lo, SjSchedOptions *o, LOpt
         check_known(L, opts);
         read_run_options(L, opts, o);
         read_functions(L, opts, lo, o, sp);
+        lopt_read_objectives(L, opts, o, sp->ref);
     }
     lo->objective = o->objective;
     lo->unit = 1e6;

@@ -72,7 +72,7 @@ static void push_history(lua_State *L, int R, const SjOptResult *op, const SjSch
         setnum(L, "value", op->history[i].value);
         setnum(L, "objective", op->history[i].objective);
         setnum(L, "wall_s", op->history[i].wall_s);
-        if (o->objective == SJ_SOBJ_RANGE && op->history[i].objective < 10)
+        if (o->objective == SJ_SOBJ_RANGE && o->nobj < 2 && op->history[i].objective < 10)
             setnum(L, "range", lo->unit / op->history[i].objective);
         lua_rawseti(L, -2, (lua_Integer)i + 1);
     }
@@ -153,4 +153,5 @@ void lopt_push_result(lua_State *L, int sc_idx, SjSchedResult *r, const SjSchedO
     push_history(L, R, &r->opt, o, lo);
     push_constraints(L, R, r, o);
     push_run(L, r);
+    lopt_push_front(L, R, sc_idx, &r->front);
 }

@@ -408,6 +408,15 @@ static int l_plot(lua_State *L)
 {
     luaL_checkany(L, 1);
     lua_settop(L, 2);
+    /* an object that knows how to be drawn (an optimiser's Pareto front)
+     * turns itself into data and spec */
+    if (luaL_getmetafield(L, 1, "__sjplot") != LUA_TNIL) {
+        lua_pushvalue(L, 1);
+        lua_pushvalue(L, 2);
+        lua_call(L, 2, 2);
+        lua_replace(L, 2);
+        lua_replace(L, 1);
+    }
     lua_newtable(L); /* 3: anchor */
     Data *d = lua_newuserdatauv(L, sizeof *d, 0); /* 4 */
     memset(d, 0, sizeof *d);

@@ -23,7 +23,8 @@ if fs.exists('lplot.c')
   sjlua_args += '-DSJL_HAVE_PLOT'
 endif
 if fs.exists('loptimize.c')
-  sjlua_sources += files('loptimize.c', 'loptimize_opts.c', 'loptimize_run.c', 'loptimize_result.c')
+  sjlua_sources += files('loptimize.c', 'loptimize_opts.c', 'loptimize_run.c', 'loptimize_result.c',
+    'loptimize_front.c')
   sjlua_args += '-DSJL_HAVE_OPTIMIZE'
 endif
 sjlua_inc = include_directories('.', '../plot')

@@ -123,6 +123,53 @@ else
   T.raises(function() sj.optimize(sc, { method = "pagmo:cmaes", islands = 0 }) end,
     "opts.islands: must be in 1..256 (got 0)", "islands < 1")
   T.raises(function() sj.optimize(sc, { islands = 2 }) end, "opts.islands: only for the pagmo", "islands with adaptive")
+
+  -- multi-objective: a Pareto front of range against heat load
+  local mo = sj.optimize(sc, { method = "pagmo:nsga2", objectives = { "range", { "Q", "min" } }, evals = 480,
+    seed = 1, threads = 2 })
+  local fr = mo.front
+  T.ok(fr and #fr.points >= 2 and fr.objectives[1].name == "range" and fr.objectives[1].sense == "max"
+    and fr.objectives[2].name == "Q" and fr.objectives[2].sense == "min",
+    ("nsga2 on {range, Q}: a front of %d points"):format(fr and #fr.points or 0))
+  local nd = true
+  for i, p in ipairs(fr.points) do
+    for j, q in ipairs(fr.points) do
+      if i ~= j and q.values.range >= p.values.range and q.values.Q <= p.values.Q
+        and (q.values.range > p.values.range or q.values.Q < p.values.Q) then nd = false end
+    end
+    nd = nd and p.values.range == p.summary.range and p.values.Q == p.summary.Q
+  end
+  T.ok(nd, "no point of the front dominates another; values are the points' summaries")
+  local sweep, best_q = 0, fr.ref.Q
+  for i = #fr.points, 1, -1 do -- by range, longest first: Q falls along the front
+    local p = fr.points[i]
+    if p.values.Q < best_q then
+      sweep = sweep + (p.values.range - fr.ref.range) * (best_q - p.values.Q)
+      best_q = p.values.Q
+    end
+  end
+  T.ok(math.abs(fr.hypervolume - sweep) <= 1e-12 * sweep and not fr.ref_given,
+    ("hypervolume %.6g against the default reference point matches a sweep line"):format(fr.hypervolume))
+  local kp = fr.points[fr.knee]
+  local flownk = sj.simulate(kp.scenario)
+  T.ok(flownk.summary.range == kp.values.range and flownk.summary.Q == kp.values.Q,
+    "the knee's scenario flies its values")
+  local okplot, pres = pcall(sj.plot, fr, { text = { w = 64, h = 18 } })
+  local ptext = okplot and table.concat(pres, "\n") or tostring(pres)
+  T.ok(okplot and ptext:find("knee", 1, true) and ptext:find("range [km]", 1, true) and ptext:find("Q [", 1, true),
+    "sj.plot(r.front) draws Q against range with the knee marked")
+  T.raises(function() sj.optimize(sc, { method = "pagmo:nsga2", objectives = { "range", "Q" }, evals = 48,
+    ref = { range = 1e9, Q = 0 } }) end, "opts.ref: no point of the front dominates", "a reference point nothing dominates")
+  T.raises(function() sj.optimize(sc, { method = "pagmo:nsga2", objectives = { "range", "heat" } }) end,
+    "opts.objectives[2]: 'heat' is not a summary quantity", "an objective that is not a summary quantity")
+  T.raises(function() sj.optimize(sc, { method = "pagmo:cmaes", objectives = { "range", "Q" } }) end,
+    "pagmo:cmaes is single-objective", "objectives with a single-objective method")
+  T.raises(function() sj.optimize(sc, { objectives = { "range", "Q" } }) end,
+    "need a multi-objective method", "objectives with the adaptive method")
+  T.raises(function() sj.optimize(sc, { method = "pagmo:nsga2", objectives = { "range" } }) end,
+    "give 2 or 3 quantities", "one objective")
+  T.raises(function() sj.optimize(sc, { method = "pagmo:nsga2", objectives = { { "Q", "least" }, "range" } }) end,
+    "sense \"max\" or \"min\"", "a bad sense")
 end
 
 T.done()

@@ -9,9 +9,11 @@ optim_sources = files(
   'adaptive.c',
   'nlopt_method.c',
   'schedule_opt.c',
+  'front.c',
+  'schedule_front.c',
 )
 if have_pagmo
-  optim_sources += files('pagmo_method.cpp', 'pagmo_algos.cpp')
+  optim_sources += files('pagmo_method.cpp', 'pagmo_algos.cpp', 'pagmo_front.cpp')
 else
   optim_sources += files('pagmo_none.c')
 endif

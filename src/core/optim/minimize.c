@@ -239,6 +239,13 @@ static int check_pagmo_options(const SjOptOptions *o, SjErr *err)
         return sj_err(err, SJ_EINVAL, "opts.migrate_every: must be in 1..1000000 generations "
                       "(got %d)", o->migrate_every);
     int pagmo = o->method && strncmp(o->method, "pagmo:", 6) == 0;
+    if (o->nobj < 0 || o->nobj > SJ_OPT_MAX_OBJECTIVES)
+        return sj_err(err, SJ_EINVAL, "opts.objectives: 1..%d objectives (got %d)",
+                      SJ_OPT_MAX_OBJECTIVES, o->nobj);
+    if (o->nobj >= 2 && !pagmo)
+        return sj_err(err, SJ_EINVAL, "opts.objectives: %d objectives need a multi-objective "
+                      "method (pagmo:nsga2, pagmo:moead or pagmo:nspso; method is '%s')", o->nobj,
+                      o->method ? o->method : "adaptive");
     if (!pagmo && (o->islands > 1 || o->population > 0 || o->migrate_every > 0))
         return sj_err(err, SJ_EINVAL, "opts.%s: only for the pagmo:NAME methods (method is "
                       "'%s')", o->islands > 1 ? "islands" : o->population > 0 ? "population"
@@ -307,6 +314,9 @@ void sj_opt_result_free(SjOptResult *res)
     free(res->holds);
     free(res->penalty_k);
     free(res->history);
+    free(res->front_x);
+    free(res->front_obj);
+    free(res->front_c);
     memset(res, 0, sizeof *res);
 }
 
@@ -350,6 +360,12 @@ static int fill_result(SjOptRun *r, SjOptResult *res, const char *method, const 
     res->history = r->hist;
     res->n_history = r->nhist;
     r->hist = NULL;
+    res->nobj = r->nobj;
+    res->nfront = r->nfront;
+    res->front_x = r->front_x;
+    res->front_obj = r->front_obj;
+    res->front_c = r->front_c;
+    r->front_x = r->front_obj = r->front_c = NULL;
     return SJ_OK;
 }
 
@@ -379,6 +395,7 @@ int sj_optimize(const SjOptOptions *o, SjOptEvalFn eval, void *ud, SjOptResult *
     r.threads = o->threads > 0 ? o->threads : sj_opt_default_threads();
     r.stall_ref = HUGE_VAL;
     r.t_start = sj_optrun_now();
+    r.nobj = o->nobj > 1 ? o->nobj : 1;
 
     double *x0 = malloc((size_t)o->dim * sizeof *x0);
     if (!x0 || sj_optpoint_alloc(&r.best, r.dim, r.ncon) < 0 ||
@@ -414,6 +431,9 @@ int sj_optimize(const SjOptOptions *o, SjOptEvalFn eval, void *ud, SjOptResult *
     }
     if (rc < 0) sj_opt_result_free(res);
     free(r.hist);
+    free(r.front_x);
+    free(r.front_obj);
+    free(r.front_c);
     free(x0);
     sj_optpoint_free(&r.best);
     sj_optpoint_free(&r.feas);

@@ -40,7 +40,9 @@
 
 /* Evaluates the objective Phi(x) and the constraint values (phi_j or
  * psi_j, as declared in SjOptOptions.con) at x (dim values, inside the
- * box). Returns 0 on success; non-zero means a failed evaluation. */
+ * box). Returns 0 on success; non-zero means a failed evaluation. In a
+ * multi-objective run (SjOptOptions.nobj >= 2) `objective` has room for
+ * nobj values, each to be minimised. */
 typedef int (*SjOptEvalFn)(void *ud, int thread, const double *x, double *objective,
                            double *constraints);
 
@@ -99,6 +101,8 @@ typedef struct SjOptOptions {
     int islands;              /* pagmo: populations (0: 1) */
     int population;           /* pagmo: individuals per island (0: the algorithm's default) */
     int migrate_every;        /* pagmo: generations between migrations (0: 10) */
+    int nobj;                 /* objectives: 0 or 1; 2 or 3 for a multi-objective pagmo method
+                                 (nsga2, moead, nspso), which returns a Pareto front */
 } SjOptOptions;
 
 /* Fills the defaults (everything zero, method "adaptive", target NaN,
@@ -134,7 +138,17 @@ typedef struct SjOptResult {
     char method[48];     /* canonical name: "adaptive", "nlopt:LN_SBPLX", "pagmo:cmaes" */
     long n_history;
     SjOptHistory *history;
+    /* multi-objective runs: the non-dominated feasible points evaluated
+     * (in the order found), at most SJ_OPT_MAX_FRONT */
+    int nobj;
+    int nfront;
+    double *front_x;   /* nfront x dim */
+    double *front_obj; /* nfront x nobj, the objectives as minimised */
+    double *front_c;   /* nfront x ncon */
 } SjOptResult;
+
+#define SJ_OPT_MAX_FRONT 200
+#define SJ_OPT_MAX_OBJECTIVES 3
 
 /* Runs the minimisation. Returns SJ_OK whenever a run took place, whatever
  * stopped it (res->stop says what; a cancelled or interrupted run keeps the

@@ -49,6 +49,10 @@ typedef struct SjOptRun {
     SjOptHistory *hist;
     long nhist, caphist;
     int nomem;
+
+    int nobj;                 /* 1, or 2..3 for a multi-objective run */
+    int nfront;               /* its front, filled by the method (malloc'd, moved to the result) */
+    double *front_x, *front_obj, *front_c;
 } SjOptRun;
 
 double sj_optrun_now(void);

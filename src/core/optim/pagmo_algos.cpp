@@ -116,7 +116,7 @@ pagmo::algorithm mk_nsga2(unsigned g, unsigned, unsigned s, const pagmo::bfe *b)
 pagmo::algorithm mk_moead(unsigned g, unsigned pop, unsigned s, const pagmo::bfe *)
 {
     unsigned neigh = std::min(20u, pop > 1 ? pop - 1 : 1u);
-    return pagmo::algorithm(pagmo::moead(g, "grid", "tchebycheff", neigh, 1.0, 0.5, 20., 0.9, 2u,
+    return pagmo::algorithm(pagmo::moead(g, "low discrepancy", "tchebycheff", neigh, 1.0, 0.5, 20., 0.9, 2u,
                                          true, s));
 }
 pagmo::algorithm mk_nspso(unsigned g, unsigned, unsigned s, const pagmo::bfe *b)

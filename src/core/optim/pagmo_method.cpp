@@ -40,6 +40,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <exception>
 #include <functional>
@@ -70,7 +71,7 @@ const unsigned DEFAULT_MIGRATE_EVERY = 10;
 const double INIT_SPREAD = 0.1; /* like the adaptive method's first steps */
 
 struct Cached {
-    double obj;
+    std::vector<double> obj;
     std::vector<double> c;
     bool ok;
 };
@@ -79,8 +80,13 @@ struct Cached {
 struct Eval {
     std::vector<double> x; /* the full parameter vector flown */
     std::vector<double> c;
-    double obj = NAN;
+    std::vector<double> obj; /* nobj values */
     int rc = 0;
+};
+
+/* a point of a multi-objective run's front */
+struct FrontPoint {
+    std::vector<double> x, f, c;
 };
 
 struct Run;
@@ -110,6 +116,8 @@ struct Run {
     std::vector<Island> islands;
     SjPool *pool = nullptr;
     bool batch_on_pool = false; /* one island; its batches go to the pool */
+    size_t nobj = 1;
+    std::vector<FrontPoint> front; /* multi-objective: non-dominated feasible points */
 };
 
 bool admit(Island &I)
@@ -140,32 +148,40 @@ void u_to_x(const Run &R, const double *u, std::vector<double> &x)
 /* flies e.x (sized by the caller); no allocation, so it can run on a worker */
 void evaluate(const Run &R, int thread, Eval &e)
 {
-    e.rc = R.r->eval(R.r->ud, thread, e.x.data(), &e.obj, e.c.data());
+    e.rc = R.r->eval(R.r->ud, thread, e.x.data(), e.obj.data(), e.c.data());
 }
 
 bool eval_ok(const SjOptRun *r, const Eval &e)
 {
-    if (e.rc != 0 || !std::isfinite(e.obj)) return false;
+    if (e.rc != 0) return false;
+    for (double v : e.obj)
+        if (!std::isfinite(v)) return false;
     for (int j = 0; j < r->ncon; j++)
         if (!std::isfinite(e.c[(size_t)j])) return false;
     return true;
 }
 
-double score(const SjOptRun *r, double obj, const double *c, bool ok)
+/* the fitness: each objective's composite with the current coefficients */
+pagmo::vector_double score(const SjOptRun *r, const std::vector<double> &obj, const double *c,
+                           bool ok)
 {
-    double v = ok ? sj_optrun_value(r, obj, c, 1) : HUGE_VAL;
-    return std::isfinite(v) ? v : FAIL;
+    pagmo::vector_double f(obj.size(), FAIL);
+    for (size_t i = 0; ok && i < obj.size(); i++) {
+        double v = sj_optrun_value(r, obj[i], c, 1);
+        if (std::isfinite(v) && v < FAIL) f[i] = v;
+    }
+    return f;
 }
 
 /* logs an evaluation made for decision vector u and returns its fitness */
-double accept(Island &I, const double *u, size_t nu, Eval &&e)
+pagmo::vector_double accept(Island &I, const double *u, size_t nu, Eval &&e)
 {
     const SjOptRun *r = I.run->r;
     bool ok = eval_ok(r, e);
-    double v = score(r, e.obj, e.c.data(), ok);
-    I.cache[std::vector<double>(u, u + nu)] = Cached{e.obj, e.c, ok && v < FAIL};
+    pagmo::vector_double f = score(r, e.obj, e.c.data(), ok);
+    I.cache[std::vector<double>(u, u + nu)] = Cached{e.obj, e.c, ok};
     I.log.push_back(std::move(e));
-    return v;
+    return f;
 }
 
 Eval fresh_eval(const Run &R, const double *u)
@@ -173,20 +189,22 @@ Eval fresh_eval(const Run &R, const double *u)
     Eval e;
     u_to_x(R, u, e.x);
     e.c.assign((size_t)(R.r->ncon > 0 ? R.r->ncon : 1), 0.0);
+    e.obj.assign(R.nobj, NAN);
     return e;
 }
 
-/* pagmo's view of the problem: the unit cube, one objective */
+/* pagmo's view of the problem: the unit cube, nobj objectives */
 struct Udp {
     Island *isl = nullptr;
     pagmo::vector_double fitness(const pagmo::vector_double &u) const
     {
         Island &I = *isl;
-        if (!admit(I)) return {FAIL};
+        if (!admit(I)) return pagmo::vector_double(I.run->nobj, FAIL);
         Eval e = fresh_eval(*I.run, u.data());
         evaluate(*I.run, I.thread, e);
-        return {accept(I, u.data(), u.size(), std::move(e))};
+        return accept(I, u.data(), u.size(), std::move(e));
     }
+    pagmo::vector_double::size_type get_nobj() const { return isl ? isl->run->nobj : 1; }
     std::pair<pagmo::vector_double, pagmo::vector_double> get_bounds() const
     {
         size_t m = isl->run->active.size();
@@ -212,8 +230,8 @@ struct Bfe {
     {
         Island &I = *p.extract<Udp>()->isl;
         const Run &R = *I.run;
-        size_t nx = p.get_nx(), n = nx ? dvs.size() / nx : 0;
-        pagmo::vector_double f(n, FAIL);
+        size_t nx = p.get_nx(), n = nx ? dvs.size() / nx : 0, nf = R.nobj;
+        pagmo::vector_double f(n * nf, FAIL);
         size_t k = 0;
         while (k < n && admit(I)) k++;
         std::vector<Eval> ev;
@@ -223,7 +241,10 @@ struct Bfe {
         if (R.pool && k > 1) sj_pool_run(R.pool, (int)k, batch_item, &ctx);
         else
             for (size_t i = 0; i < k; i++) evaluate(R, I.thread, ev[i]);
-        for (size_t i = 0; i < k; i++) f[i] = accept(I, &dvs[i * nx], nx, std::move(ev[i]));
+        for (size_t i = 0; i < k; i++) {
+            pagmo::vector_double fi = accept(I, &dvs[i * nx], nx, std::move(ev[i]));
+            std::copy(fi.begin(), fi.end(), f.begin() + (std::ptrdiff_t)(i * nf));
+        }
         return f;
     }
 };
@@ -231,6 +252,77 @@ struct Bfe {
 unsigned next_seed(Island &I)
 {
     return (unsigned)sj_splitmix64(&I.seed_state);
+}
+
+bool dominates(const std::vector<double> &a, const std::vector<double> &b)
+{
+    bool less = false;
+    for (size_t i = 0; i < a.size(); i++) {
+        if (a[i] > b[i]) return false;
+        less = less || a[i] < b[i];
+    }
+    return less;
+}
+
+/* the most crowded point: smallest distance to its nearest neighbour, in
+ * objectives scaled by the front's extent (the first such, for ties) */
+size_t most_crowded(const std::vector<FrontPoint> &F)
+{
+    size_t m = F[0].f.size();
+    std::vector<double> lo(m, HUGE_VAL), hi(m, -HUGE_VAL);
+    for (const FrontPoint &p : F)
+        for (size_t i = 0; i < m; i++) lo[i] = std::min(lo[i], p.f[i]), hi[i] = std::max(hi[i], p.f[i]);
+    size_t worst = 0;
+    double dmin = HUGE_VAL;
+    for (size_t a = 0; a < F.size(); a++) {
+        double d = HUGE_VAL;
+        for (size_t b = 0; b < F.size(); b++) {
+            if (a == b) continue;
+            double s = 0;
+            for (size_t i = 0; i < m; i++) {
+                double w = hi[i] > lo[i] ? hi[i] - lo[i] : 1;
+                double t = (F[a].f[i] - F[b].f[i]) / w;
+                s += t * t;
+            }
+            d = std::min(d, s);
+        }
+        if (d < dmin) dmin = d, worst = a;
+    }
+    return worst;
+}
+
+/* a recorded evaluation into the front: feasible, not dominated, not a
+ * duplicate; it removes the points it dominates */
+void front_add(Run &R, const Eval &e)
+{
+    const SjOptRun *r = R.r;
+    if (!eval_ok(r, e) || !sj_penalty_feasible(&r->pen, e.c.data())) return;
+    for (const FrontPoint &p : R.front)
+        if (p.f == e.obj || dominates(p.f, e.obj)) return;
+    R.front.erase(std::remove_if(R.front.begin(), R.front.end(),
+                                 [&](const FrontPoint &p) { return dominates(e.obj, p.f); }),
+                  R.front.end());
+    R.front.push_back(FrontPoint{e.x, e.obj, std::vector<double>(e.c.begin(), e.c.begin() + r->ncon)});
+    if (R.front.size() > SJ_OPT_MAX_FRONT) R.front.erase(R.front.begin() + (std::ptrdiff_t)most_crowded(R.front));
+}
+
+/* the front into the run (malloc'd arrays, moved to the result) */
+int front_out(Run &R, SjErr *err)
+{
+    SjOptRun *r = R.r;
+    size_t n = R.front.size(), d = (size_t)r->dim, m = R.nobj, c = (size_t)r->ncon;
+    r->front_x = (double *)std::malloc((n * d > 0 ? n * d : 1) * sizeof(double));
+    r->front_obj = (double *)std::malloc((n * m > 0 ? n * m : 1) * sizeof(double));
+    r->front_c = (double *)std::malloc((n * c > 0 ? n * c : 1) * sizeof(double));
+    if (!r->front_x || !r->front_obj || !r->front_c)
+        return sj_err(err, SJ_ENOMEM, "opts.objectives: out of memory for the front");
+    for (size_t i = 0; i < n; i++) {
+        std::copy(R.front[i].x.begin(), R.front[i].x.end(), r->front_x + i * d);
+        std::copy(R.front[i].f.begin(), R.front[i].f.end(), r->front_obj + i * m);
+        std::copy(R.front[i].c.begin(), R.front[i].c.end(), r->front_c + i * c);
+    }
+    r->nfront = (int)n;
+    return SJ_OK;
 }
 
 typedef std::function<void(Island &)> IslandJob;
@@ -282,7 +374,8 @@ long run_epoch(Run &R, const IslandJob &job)
         if (I.error) std::rethrow_exception(I.error);
         for (const Eval &e : I.log) {
             if (r->stop != SJ_STOP_NONE) break;
-            sj_optrun_record(r, e.x.data(), e.rc, e.obj, e.c.data());
+            sj_optrun_record(r, e.x.data(), e.rc, e.obj[0], e.c.data());
+            if (R.nobj > 1) front_add(R, e);
         }
         I.log.clear();
     }
@@ -329,7 +422,7 @@ void rescore(Run &R)
             auto it = I.cache.find(xs[i]);
             if (it == I.cache.end()) continue;
             const Cached &k = it->second;
-            I.pop->set_xf(i, xs[i], {score(R.r, k.obj, k.c.data(), k.ok)});
+            I.pop->set_xf(i, xs[i], score(R.r, k.obj, k.c.data(), k.ok));
         }
     }
 }
@@ -339,7 +432,7 @@ void rescore(Run &R)
 void migrate(Run &R)
 {
     size_t n = R.islands.size();
-    if (n < 2) return;
+    if (n < 2 || R.nobj > 1) return;
     std::vector<pagmo::vector_double> bx(n), bf(n);
     std::vector<Cached> bc(n);
     std::vector<bool> have(n, false);
@@ -370,9 +463,13 @@ int setup(Run &R, SjOptRun *r, const char *name, SjErr *err)
     R.r = r;
     R.algo = sj_pagmo_algo_find(name);
     if (!R.algo) return sj_err(err, SJ_EINVAL, "opts.method: unknown pagmo algorithm '%s'", name);
-    if (R.algo->multi)
+    R.nobj = (size_t)r->nobj;
+    if (R.algo->multi && R.nobj < 2)
         return sj_err(err, SJ_EINVAL, "opts.method: pagmo:%s is multi-objective: give "
                       "opts.objectives", name);
+    if (!R.algo->multi && R.nobj > 1)
+        return sj_err(err, SJ_EINVAL, "opts.objectives: pagmo:%s is single-objective (the "
+                      "multi-objective ones: nsga2, moead, nspso)", name);
     R.base.assign(r->lo, r->lo + r->dim);
     for (int i = 0; i < r->dim; i++)
         if (r->hi[i] > r->lo[i]) R.active.push_back(i);
@@ -409,11 +506,10 @@ int setup(Run &R, SjOptRun *r, const char *name, SjErr *err)
 /* no free parameter: the start point is the answer */
 void fixed_point(SjOptRun *r, const double *x0)
 {
-    std::vector<double> c((size_t)(r->ncon > 0 ? r->ncon : 1));
-    double obj = NAN;
-    int rc = r->eval(r->ud, 0, x0, &obj, c.data());
+    std::vector<double> c((size_t)(r->ncon > 0 ? r->ncon : 1)), obj((size_t)r->nobj, NAN);
+    int rc = r->eval(r->ud, 0, x0, obj.data(), c.data());
     r->made++;
-    sj_optrun_record(r, x0, rc, obj, c.data());
+    sj_optrun_record(r, x0, rc, obj[0], c.data());
     if (r->stop == SJ_STOP_NONE) r->stop = SJ_STOP_CONVERGED;
 }
 
@@ -449,7 +545,8 @@ int drive(SjOptRun *r, const double *x0, const char *name, SjErr *err)
         if (any) {
             made += run_epoch(R, [&](Island &I) {
                 if (!restart[(size_t)I.index]) return;
-                pagmo::vector_double best = I.pop->get_x()[I.pop->best_idx()];
+                size_t b = R.nobj > 1 ? 0 : I.pop->best_idx();
+                pagmo::vector_double best = I.pop->get_x()[b];
                 fill_population(R, I, best);
             });
             for (bool b : restart) r->restarts += b;
@@ -463,7 +560,7 @@ int drive(SjOptRun *r, const double *x0, const char *name, SjErr *err)
         for (Island &I : R.islands) trim_cache(I);
         if (sj_optrun_raise(r) > 0) rescore(R);
     }
-    return SJ_OK;
+    return R.nobj > 1 ? front_out(R, err) : SJ_OK;
 }
 
 } // namespace

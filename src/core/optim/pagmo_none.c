@@ -1,5 +1,6 @@
 /* The "pagmo:NAME" methods when skipjet is built without pagmo2: every
  * call says so and how to build it. */
+#include "front.h"
 #include "pagmo_method.h"
 
 #define SJ_PAGMO_HOW "skipjet was built without pagmo (install libpagmo-dev and reconfigure " \
@@ -25,4 +26,12 @@ int sj_opt_pagmo(SjOptRun *r, const double *x0, const char *name, SjErr *err)
 {
     (void)r, (void)x0;
     return sj_err(err, SJ_EINVAL, "opts.method: pagmo:%s needs pagmo: " SJ_PAGMO_HOW, name);
+}
+
+int sj_front_hypervolume(const double *pts, int n, int m, const double *ref, double *hv,
+                         const char *field, SjErr *err)
+{
+    (void)pts, (void)n, (void)m, (void)ref;
+    *hv = 0;
+    return sj_err(err, SJ_EINVAL, "%s: the hypervolume needs pagmo: " SJ_PAGMO_HOW, field);
 }

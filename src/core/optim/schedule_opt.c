@@ -198,6 +198,7 @@ typedef struct Ctx {
     int user_con0;    /* first user constraint */
     double unit;
     volatile int *cancel;
+    double obj_scale[SJ_OPT_MAX_OBJECTIVES]; /* multi-objective: each quantity in the start flight */
 } Ctx;
 
 static int eval_flight(void *ud, int thread, const double *x, double *phi, double *c)
@@ -224,6 +225,13 @@ static int eval_flight(void *ud, int thread, const double *x, double *phi, doubl
         rc = o->user(o->user_ud, thread, &w->sc.schedule, &w->tr,
                      o->objective == SJ_SOBJ_USER ? phi : NULL, c + k->user_con0);
         if (rc != 0) return rc;
+    }
+    if (o->nobj > 1) {
+        for (int q = 0; q < o->nobj; q++)
+            phi[q] = sj_sched_obj_phi(&o->objs[q],
+                                      sj_sched_qty_value(s, (SjSchedQty)o->objs[q].qty),
+                                      k->obj_scale[q]) + (landed ? 0 : 10);
+        return 0;
     }
     if (o->objective == SJ_SOBJ_RANGE) *phi = k->unit / fmax(s->range, 1000);
     else if (o->objective == SJ_SOBJ_FUEL) {
@@ -303,10 +311,35 @@ static int build_constraints(Ctx *k, SjSchedResult *res, SjConstraint *con, SjEr
     return SJ_OK;
 }
 
+/* a multi-objective run's objectives, and their scales from the start
+ * flight tr0 (NULL if none) */
+static int check_objectives(const SjSchedOptions *o, const SjTrajectory *tr0, double *scale,
+                            SjErr *err)
+{
+    if (o->nobj == 0 || o->nobj == 1) return SJ_OK;
+    if (o->nobj < 0 || o->nobj > SJ_OPT_MAX_OBJECTIVES)
+        return sj_err(err, SJ_EINVAL, "opts.objectives: give 2 or 3 objectives (got %d)", o->nobj);
+    if (o->objective != SJ_SOBJ_RANGE)
+        return sj_err(err, SJ_EINVAL, "opts.objectives: replaces opts.objective (give one of them)");
+    for (int q = 0; q < o->nobj; q++) {
+        if ((unsigned)o->objs[q].qty >= SJ_NSQ)
+            return sj_err(err, SJ_EINVAL, "opts.objectives[%d]: unknown quantity %d", q + 1,
+                          o->objs[q].qty);
+        for (int p = 0; p < q; p++)
+            if (o->objs[p].qty == o->objs[q].qty)
+                return sj_err(err, SJ_EINVAL, "opts.objectives[%d]: %s given twice", q + 1,
+                              sj_sched_qty_name((SjSchedQty)o->objs[q].qty));
+        double v = tr0 ? fabs(sj_sched_qty_value(&tr0->sum, (SjSchedQty)o->objs[q].qty)) : 0;
+        scale[q] = v > 0 && isfinite(v) ? v : 1;
+    }
+    return SJ_OK;
+}
+
 void sj_sched_result_free(SjSchedResult *res)
 {
     if (!res) return;
     sj_opt_result_free(&res->opt);
+    sj_sched_front_free(&res->front);
     sj_traj_free(&res->trajectory);
     sj_traj_init(&res->trajectory);
 }
@@ -338,6 +371,11 @@ int sj_sched_optimize(const SjScenario *sc, const SjSchedOptions *o, SjSchedResu
     Ctx k = {.o = o, .sc = sc};
     k.unit = o->range_unit_m > 0 ? o->range_unit_m : 1e6;
     k.cancel = o->opt.cancel;
+    rc = check_objectives(o, flown ? &tr0 : NULL, k.obj_scale, err);
+    if (rc < 0) {
+        sj_traj_free(&tr0);
+        return rc;
+    }
     rc = derive_param(sc, o, flown ? &tr0 : NULL, &k.param, err);
     sj_traj_free(&tr0);
     if (rc < 0) return rc;
@@ -362,6 +400,7 @@ int sj_sched_optimize(const SjScenario *sc, const SjSchedOptions *o, SjSchedResu
     opt.x0 = x0;
     opt.ncon = k.ncon;
     opt.con = con;
+    opt.nobj = o->nobj > 1 ? o->nobj : 0;
     rc = sj_opt_method_check(opt.method, err);
     if (rc < 0) return rc;
     if (opt.threads < 0)
@@ -418,5 +457,13 @@ int sj_sched_optimize(const SjScenario *sc, const SjSchedOptions *o, SjSchedResu
     res->feasible = res->flight_ok;
     for (int j = 0; j < k.ncon; j++)
         if (!res->con_holds[j]) res->feasible = 0;
+    if (o->nobj > 1) {
+        rc = sj_sched_front_build(sc, &k.param, &res->opt, o->nobj, o->objs, o->front_ref,
+                                  &res->front, err);
+        if (rc < 0) {
+            sj_sched_result_free(res);
+            return rc;
+        }
+    }
     return SJ_OK;
 }

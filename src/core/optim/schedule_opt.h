@@ -41,6 +41,7 @@
 #include "flight.h"
 #include "minimize.h"
 #include "param.h"
+#include "schedule_front.h"
 
 typedef enum SjSchedObjective {
     SJ_SOBJ_RANGE = 0,
@@ -111,6 +112,10 @@ typedef struct SjSchedOptions {
     int user_ncon;           /* extra constraints from user() */
     const SjConstraint *user_con;
     double search_rtol;      /* dopri5 rtol floor during the search; 0: the scenario's own */
+    int nobj;                /* 2 or 3: a multi-objective run on these quantities (objective
+                                must be range, the default; needs a multi-objective method) */
+    SjSchedObjQty objs[SJ_OPT_MAX_OBJECTIVES];
+    const double *front_ref; /* the front's reference point (nobj values, SI); NULL: default */
     SjOptOptions opt;        /* method, seed, threads, batch, max_evals, max_time_s, target,
                                 stall, progress, cancel; dim, bounds, x0 and constraints are
                                 filled in by sj_sched_optimize */
@@ -135,6 +140,7 @@ typedef struct SjSchedResult {
     SjTrajectory trajectory; /* the best schedule flown with the scenario's settings */
     double initial_range_m; /* range of the scenario's own schedule (its settings), NAN if none */
     int flight_ok;          /* the best flight ended on the ground */
+    SjSchedFront front;     /* multi-objective runs: the Pareto front (n = 0 otherwise) */
 } SjSchedResult;
 
 /* Optimises the schedule of sc (mode skip). Returns SJ_OK when a run took
