@@ -24,7 +24,12 @@ if not pagmo_opt.disabled() and add_languages('cpp', required : pagmo_opt, nativ
   pagmo_boost = dependency('boost', modules : ['serialization'], required : pagmo_opt)
   pagmo_eigen = dependency('eigen3', required : pagmo_opt)
   if pagmo_lib.found() and pagmo_boost.found() and pagmo_eigen.found()
-    pagmo_dep = declare_dependency(dependencies : [pagmo_lib, pagmo_boost, pagmo_eigen, threads])
+    # libpagmo was built against glibc's malloc, which Eigen trusts to align;
+    # Eigen switches to its own aligned allocator under AddressSanitizer, and
+    # pagmo objects allocated in the library would then be freed the wrong
+    # way in ours: keep Eigen's choice the library's
+    pagmo_dep = declare_dependency(dependencies : [pagmo_lib, pagmo_boost, pagmo_eigen, threads],
+      compile_args : ['-DEIGEN_MALLOC_ALREADY_ALIGNED=1'])
   endif
 endif
 have_pagmo = pagmo_dep.found()

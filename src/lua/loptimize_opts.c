@@ -12,7 +12,7 @@ static const char *const known_opts[] = {
     "burns", "param", "method", "seed", "evals", "time", "threads", "batch", "target", "stall",
     "objective", "range", "constraints", "bounds", "horizon", "burn_max", "burn_min",
     "from_scenario", "search_rtol", "progress", "progress_every", "islands", "population",
-    "migrate_every", "objectives", "ref", NULL};
+    "migrate_every", "objectives", "ref", "polish", "polish_evals", NULL};
 
 static int opt_field(lua_State *L, int opts, const char *key)
 {
@@ -289,6 +289,12 @@ static void read_run_options(lua_State *L, int opts, SjSchedOptions *o)
     o->opt.migrate_every =
         clamp_int(L, "migrate_every", opt_integer(L, opts, "migrate_every", 0), 0, 1000000);
     o->opt.stall_evals = (long)opt_integer(L, opts, "stall", 0);
+    if (opt_field(L, opts, "polish") != LUA_TNIL) {
+        if (!lua_isstring(L, -1)) luaL_error(L, "optimize: opts.polish: expected a string");
+        o->opt.polish = lua_tostring(L, -1); /* opts keeps it alive */
+    }
+    lua_pop(L, 1);
+    o->opt.polish_evals = (long)opt_integer(L, opts, "polish_evals", 0);
     o->horizon_s = opt_number(L, opts, "horizon", 0);
     o->burn_max_s = opt_number(L, opts, "burn_max", 0);
     o->burn_min_s = opt_number(L, opts, "burn_min", 0);

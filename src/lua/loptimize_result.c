@@ -138,6 +138,7 @@ static void push_run(lua_State *L, const SjSchedResult *r)
     setint(L, "dim", op->dim);
     setstr(L, "stop", sj_opt_stop_name(op->stop));
     setint(L, "restarts", op->restarts);
+    if (op->polish_at > 0) setint(L, "polish_at", op->polish_at);
     if (isfinite(r->initial_range_m)) setnum(L, "initial_range", r->initial_range_m);
 }
 

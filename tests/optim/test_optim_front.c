@@ -142,7 +142,7 @@ static int run_mo(const char *method, int threads, SjOptResult *res)
     SjOptOptions o;
     sj_opt_options_init(&o);
     o.dim = 1, o.lower = lo, o.upper = hi, o.method = method, o.seed = 3;
-    o.threads = threads, o.max_evals = 6000, o.nobj = 2;
+    o.threads = threads, o.max_evals = 2500, o.nobj = 2;
     SjErr err = {0};
     int rc = sj_optimize(&o, f_schaffer, NULL, res, &err);
     if (rc < 0) tap_diag("%s: %s", method, err.msg);

@@ -18,6 +18,8 @@
 #include "minimize.h"
 #include "tap.h"
 
+static void bad(const SjOptOptions *o, const char *want, const char *what);
+
 typedef struct Ctx {
     int n;
     atomic_int max_thread;
@@ -257,6 +259,35 @@ static void check_control(void)
     sj_opt_result_free(&r);
 }
 
+/* a polish from the global method's best, inside the same budget */
+static void check_polish(void)
+{
+    double lo[4] = {-2, -2, -2, -2}, hi[4] = {2, 2, 2, 2};
+    SjOptOptions o;
+    sj_opt_options_init(&o);
+    o.dim = 4, o.lower = lo, o.upper = hi, o.method = "pagmo:sade", o.seed = 1;
+    o.max_evals = 4000, o.threads = 1;
+    Ctx k = {4, 0, 0};
+    SjOptResult a, b;
+    SjErr err = {0};
+    int rc = sj_optimize(&o, f_rosen, &k, &a, &err);
+    o.polish = "nlopt:LN_BOBYQA";
+    rc |= sj_optimize(&o, f_rosen, &k, &b, &err);
+    if (!tap_ok(rc == SJ_OK, "sade with and without a polish run%s%s", rc ? ": " : "", err.msg))
+        return;
+    tap_ok(b.evals <= 4000 && b.polish_at == 3200 && !strcmp(b.method, "pagmo:sade+nlopt:LN_BOBYQA") &&
+               b.objective < 1e-8 && b.objective < a.objective,
+           "sade on rosen-4, 4000 evaluations: %.2e alone, %.2e with a BOBYQA polish from "
+           "evaluation %ld (%s, %ld evaluations in all)", a.objective, b.objective, b.polish_at,
+           b.method, b.evals);
+    sj_opt_result_free(&a);
+    sj_opt_result_free(&b);
+    o.polish = "nlopt:GN_ESCH";
+    bad(&o, "opts.polish: a local NLopt method", "a global method as polish");
+    o.polish = "nlopt:LN_BOBYQA", o.polish_evals = 4000;
+    bad(&o, "opts.polish_evals: must be in 0..3999", "a polish budget that leaves nothing");
+}
+
 static void bad(const SjOptOptions *o, const char *want, const char *what)
 {
     Ctx k = {o->dim, 0, 0};
@@ -301,6 +332,7 @@ int main(void)
     check_threads("pagmo:pso_gen", 1); /* batches on the pool */
     check_threads("pagmo:gaco", 1);
     check_control();
+    check_polish();
     check_errors();
     return tap_done();
 }

@@ -118,6 +118,11 @@ else
   local cp = sj.optimize(sc, { method = "pagmo:pso_gen", evals = 400, seed = 2,
     constraints = { theta_max_basic = 10, theta_min_basic = -10 } })
   T.ok(#cp.constraints == 2 and cp.constraints[1].k ~= nil, "pagmo:pso_gen with constraints reports them")
+  local pol = sj.optimize(sc, { method = "pagmo:cmaes", polish = "nlopt:LN_BOBYQA", evals = 400, seed = 1 })
+  T.ok(pol.method == "pagmo:cmaes+nlopt:LN_BOBYQA" and pol.polish_at == 320 and pol.evals <= 400,
+    ("polish: %s from evaluation %d, %d in all"):format(pol.method, pol.polish_at or -1, pol.evals))
+  T.raises(function() sj.optimize(sc, { method = "pagmo:cmaes", polish = "nlopt:GN_ESCH" }) end,
+    "opts.polish: a local NLopt method", "a global polish")
   T.raises(function() sj.optimize(sc, { method = "pagmo:simplex" }) end, "known: cmaes, xnes, sade",
     "unknown pagmo algorithm lists the known ones")
   T.raises(function() sj.optimize(sc, { method = "pagmo:cmaes", islands = 0 }) end,

@@ -239,6 +239,20 @@ static int check_pagmo_options(const SjOptOptions *o, SjErr *err)
         return sj_err(err, SJ_EINVAL, "opts.migrate_every: must be in 1..1000000 generations "
                       "(got %d)", o->migrate_every);
     int pagmo = o->method && strncmp(o->method, "pagmo:", 6) == 0;
+    if (o->polish) {
+        SjErr e = {0};
+        if (strncmp(o->polish, "nlopt:LN_", 9) != 0 && strncmp(o->polish, "nlopt:ln_", 9) != 0)
+            return sj_err(err, SJ_EINVAL, "opts.polish: a local NLopt method such as "
+                          "nlopt:LN_BOBYQA or nlopt:LN_SBPLX (got '%s')", o->polish);
+        if (sj_opt_nlopt_check(o->polish + 6, NULL, &e) < 0)
+            return sj_err(err, SJ_EINVAL, "opts.polish: %s", e.msg);
+        if (o->nobj > 1)
+            return sj_err(err, SJ_EINVAL, "opts.polish: not for a multi-objective run");
+    }
+    long budget = o->max_evals > 0 ? o->max_evals : 10000;
+    if (o->polish_evals < 0 || o->polish_evals >= budget)
+        return sj_err(err, SJ_EINVAL, "opts.polish_evals: must be in 0..%ld, below the budget "
+                      "(got %ld)", budget - 1, o->polish_evals);
     if (o->nobj < 0 || o->nobj > SJ_OPT_MAX_OBJECTIVES)
         return sj_err(err, SJ_EINVAL, "opts.objectives: 1..%d objectives (got %d)",
                       SJ_OPT_MAX_OBJECTIVES, o->nobj);
@@ -369,6 +383,35 @@ static int fill_result(SjOptRun *r, SjOptResult *res, const char *method, const 
     return SJ_OK;
 }
 
+/* The local polish after the method: a local NLopt method from the best
+ * point with the rest of the budget (total), starting with steps of 1 % of
+ * the box. Skipped when the method stopped for a reason that ends the run
+ * (cancel, time, target, progress). */
+static int run_polish(SjOptRun *r, const SjOptOptions *o, long total, char *method,
+                      size_t method_size, long *polish_at, SjErr *err)
+{
+    SjOptStop why = r->stop;
+    r->max_evals = total;
+    if (why == SJ_STOP_CANCEL || why == SJ_STOP_TIME || why == SJ_STOP_TARGET ||
+        why == SJ_STOP_PROGRESS || !r->have_best || r->made >= total)
+        return SJ_OK;
+    char canon[32];
+    sj_opt_nlopt_check(o->polish + 6, canon, NULL);
+    size_t len = strlen(method);
+    snprintf(method + len, method_size - len, "+nlopt:%s", canon);
+    r->stop = SJ_STOP_NONE;
+    r->stall_ref = r->best.val;
+    r->stall_at = r->evals;
+    r->nlopt_step0 = 0.01;
+    *polish_at = r->made;
+    double *start = malloc((size_t)r->dim * sizeof *start);
+    if (!start) return sj_err(err, SJ_ENOMEM, "opts.polish: out of memory");
+    memcpy(start, r->best.x, (size_t)r->dim * sizeof *start);
+    int rc = sj_opt_nlopt(r, start, canon, err);
+    free(start);
+    return rc;
+}
+
 int sj_optimize(const SjOptOptions *o, SjOptEvalFn eval, void *ud, SjOptResult *res,
                 SjErr *err)
 {
@@ -409,6 +452,12 @@ int sj_optimize(const SjOptOptions *o, SjOptEvalFn eval, void *ud, SjOptResult *
         x0[i] = o->x0 ? o->x0[i] : 0.5 * (o->lower[i] + o->upper[i]);
     sj_optrun_clamp(&r, x0);
 
+    /* a polish keeps its share of the budget from the method */
+    long total = r.max_evals, polish_share = 0;
+    if (o->polish) {
+        polish_share = o->polish_evals > 0 ? o->polish_evals : total / 5;
+        r.max_evals = total - polish_share;
+    }
     char method[48] = "adaptive";
     if (o->method && strncmp(o->method, "nlopt:", 6) == 0) {
         char canon[32];
@@ -424,10 +473,13 @@ int sj_optimize(const SjOptOptions *o, SjOptEvalFn eval, void *ud, SjOptResult *
     } else {
         rc = sj_opt_adaptive(&r, x0, err);
     }
+    long polish_at = 0;
+    if (rc >= 0 && o->polish) rc = run_polish(&r, o, total, method, sizeof method, &polish_at, err);
     if (rc >= 0 && r.nomem) rc = sj_err(err, SJ_ENOMEM, "opts: out of memory for the history");
     if (rc >= 0) {
         rc = fill_result(&r, res, method, x0);
         if (rc < 0) sj_err(err, rc, "opts: out of memory for the result");
+        res->polish_at = polish_at;
     }
     if (rc < 0) sj_opt_result_free(res);
     free(r.hist);

@@ -103,6 +103,9 @@ typedef struct SjOptOptions {
     int migrate_every;        /* pagmo: generations between migrations (0: 10) */
     int nobj;                 /* objectives: 0 or 1; 2 or 3 for a multi-objective pagmo method
                                  (nsga2, moead, nspso), which returns a Pareto front */
+    const char *polish;       /* NULL, or a local NLopt method ("nlopt:LN_BOBYQA") run from
+                                 the best point after the method, inside max_evals */
+    long polish_evals;        /* evaluations kept for the polish; 0: a fifth of max_evals */
 } SjOptOptions;
 
 /* Fills the defaults (everything zero, method "adaptive", target NaN,
@@ -135,7 +138,9 @@ typedef struct SjOptResult {
     int restarts;
     int threads;         /* threads used */
     uint64_t seed;
-    char method[48];     /* canonical name: "adaptive", "nlopt:LN_SBPLX", "pagmo:cmaes" */
+    char method[48];     /* canonical name: "adaptive", "nlopt:LN_SBPLX", "pagmo:cmaes", with
+                            "+nlopt:LN_BOBYQA" for a polish */
+    long polish_at;      /* evaluations when the polish started (0: none) */
     long n_history;
     SjOptHistory *history;
     /* multi-objective runs: the non-dominated feasible points evaluated

@@ -110,7 +110,7 @@ int sj_opt_nlopt(SjOptRun *r, const double *x0, const char *name, SjErr *err)
     }
     memcpy(x, x0, (size_t)dim * sizeof *x);
     uint64_t seed_state = r->o->seed;
-    double step_frac = 0.1;
+    double step_frac = r->nlopt_step0 > 0 ? r->nlopt_step0 : 0.1;
     for (int round = 0; sj_optrun_check(r) == SJ_STOP_NONE; round++) {
         long left = sj_optrun_remaining(r);
         long budget = left;

@@ -50,6 +50,7 @@ typedef struct SjOptRun {
     long nhist, caphist;
     int nomem;
 
+    double nlopt_step0;       /* NLopt's first step, fraction of the box (0: 0.1) */
     int nobj;                 /* 1, or 2..3 for a multi-objective run */
     int nfront;               /* its front, filled by the method (malloc'd, moved to the result) */
     double *front_x, *front_obj, *front_c;

@@ -268,8 +268,9 @@ bool dominates(const std::vector<double> &a, const std::vector<double> &b)
  * objectives scaled by the front's extent (the first such, for ties) */
 size_t most_crowded(const std::vector<FrontPoint> &F)
 {
-    size_t m = F[0].f.size();
-    std::vector<double> lo(m, HUGE_VAL), hi(m, -HUGE_VAL);
+    size_t m = std::min(F[0].f.size(), (size_t)SJ_OPT_MAX_OBJECTIVES);
+    double lo[SJ_OPT_MAX_OBJECTIVES], hi[SJ_OPT_MAX_OBJECTIVES];
+    for (size_t i = 0; i < m; i++) lo[i] = HUGE_VAL, hi[i] = -HUGE_VAL;
     for (const FrontPoint &p : F)
         for (size_t i = 0; i < m; i++) lo[i] = std::min(lo[i], p.f[i]), hi[i] = std::max(hi[i], p.f[i]);
     size_t worst = 0;
