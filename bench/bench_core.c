@@ -20,7 +20,7 @@ static double now(void)
 
 static void fig5(SjScenario *sc)
 {
-    sj_scenario_default(sc);
+    sj_scenario_fig7(sc);
     strcpy(sc->name, "fig5_glide");
     sc->mode = SJ_MODE_GLIDE;
     sc->vehicle.fuel = 0;
@@ -29,7 +29,7 @@ static void fig5(SjScenario *sc)
 
 static void fig7(SjScenario *sc)
 {
-    sj_scenario_default(sc); /* H0 20 km, V0 1000 m/s, 600 kg, 360 kg fuel, K 3.5, 15 x 85 s every 280 s */
+    sj_scenario_fig7(sc); /* H0 20 km, V0 1000 m/s, 600 kg, 360 kg fuel, K 3.5, 15 x 85 s every 280 s */
     strcpy(sc->name, "fig7_skip");
 }
 

@@ -12,6 +12,7 @@ core_sources = files(
   'integrate.c',
   'steppers.c',
   'schedule.c',
+  'scenario_fields.c',
   'scenario.c',
   'trajectory.c',
   'flight.c',

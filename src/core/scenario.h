@@ -4,6 +4,8 @@
 #ifndef SJ_SCENARIO_H
 #define SJ_SCENARIO_H
 
+#include <stddef.h>
+
 #include "isp.h"
 #include "schedule.h"
 #include "sj_error.h"
@@ -68,12 +70,98 @@ typedef struct SjScenario {
     } output;
 } SjScenario;
 
-/* The defaults of DESIGN §1: the paper's Fig. 7 case with a fixed
- * 15-burn schedule (on 85 s every 280 s from t = 0). */
+/* {==== the schema: one row per field (scenario_fields.c) ====}
+ *
+ * Everything about a field that is not physics lives in its row: where it
+ * is in SjScenario, its type, default, bounds, unit, enum names and a
+ * one-line doc. sj_scenario_default, the range checks of
+ * sj_scenario_check, the enum names, the Lua binding's conversions,
+ * sj.fields(), tostring(sc), the TUI's editor and the field table of
+ * share/doc/lua-api.md are all derived from the rows. */
+
+typedef enum SjFieldType {
+    SJ_FT_NUMBER,    /* double */
+    SJ_FT_INTEGER,   /* long */
+    SJ_FT_BOOLEAN,   /* int, 0 or 1 */
+    SJ_FT_STRING,    /* char[size], no control characters */
+    SJ_FT_ENUM,      /* int, an index into names */
+    SJ_FT_ISP,       /* a name of names but the last, or a number: then the last name's
+                        index, and the number (bounded by min, max) at aux */
+    SJ_FT_ISP_TABLE, /* an SjIspTable; aux: its int "given" flag (absent: Table 1) */
+    SJ_FT_SCHEDULE,  /* an SjSchedule (checked by sj_schedule_check) */
+    SJ_FT_COUNT
+} SjFieldType;
+
+enum { /* SjField.flags */
+    SJ_FF_MIN_OPEN = 1 << 0, /* min itself is out of range */
+    SJ_FF_MAX_OPEN = 1 << 1, /* max itself is out of range */
+    SJ_FF_INTERVAL = 1 << 2, /* messages state the whole interval, not the bound crossed */
+    SJ_FF_SWITCH = 1 << 3    /* an enum whose first name means "the group is absent"
+                                (boost.kind: no boost); the group's other fields are
+                                checked only when it is present */
+};
+
+typedef struct SjField {
+    const char *path;          /* "vehicle.mass"; top-level fields have no dot */
+    SjFieldType type;
+    size_t offset;             /* of the member in SjScenario */
+    size_t size;               /* of the member (a string's buffer) */
+    size_t aux;                /* see SJ_FT_ISP, SJ_FT_ISP_TABLE */
+    double def;                /* default of a number, integer or boolean (user units) */
+    const char *sdef;          /* default of a string or enum (a name) */
+    double min, max;           /* bounds of numbers and integers (user units) */
+    unsigned flags;            /* SJ_FF_* */
+    double scale;              /* core value = user value * scale (SJ_DEG for degrees) */
+    const char *unit;          /* at the user interface: "kg", "deg", "-" dimensionless */
+    const char *const *names;  /* enum names, NULL-terminated */
+    const char *hint;          /* appended to a range message: "0: no rows" */
+    const char *doc;           /* one line, for sj.fields() and lua-api.md */
+} SjField;
+
+extern const SjField sj_fields[];
+extern const int sj_nfields;
+
+/* The row of a path ("vehicle.mass", "mode"), or NULL. */
+const SjField *sj_field_find(const char *path);
+/* The row of key in group (group_len bytes of group; 0: top level), or NULL. */
+const SjField *sj_field_lookup(const char *group, size_t group_len, const char *key);
+/* The part of the path after the dot (the whole path at the top level). */
+const char *sj_field_key(const SjField *f);
+/* Length of the group part of the path (0 at the top level). */
+size_t sj_field_group_len(const SjField *f);
+/* Number of enum names (for SJ_FT_ISP: the names before the number's). */
+int sj_field_nnames(const SjField *f);
+
+/* The member of f in sc, and its value in user units. */
+void *sj_field_ptr(const SjField *f, SjScenario *sc);
+const void *sj_field_cptr(const SjField *f, const SjScenario *sc);
+
+/* Sets f in sc to its default. */
+void sj_field_default(const SjField *f, SjScenario *sc);
+
+/* Is the field in use in sc (a field of an absent group is not)? */
+int sj_field_active(const SjField *f, const SjScenario *sc);
+
+/* Checks f's value in sc against its row: finite, within bounds, a known
+ * enum index, a string without control characters. The message names the
+ * field and the value in user units. */
+int sj_field_check(const SjField *f, const SjScenario *sc, SjErr *err);
+
+/* Checks a string for a text field (len bytes, which may hold NULs): it
+ * fits the field and has no control characters. */
+int sj_field_check_text(const SjField *f, const char *s, size_t len, SjErr *err);
+
+/* The schema's defaults: the Lua binding's `sj.scenario{}` (named
+ * "unnamed", an empty schedule, no boost). */
 void sj_scenario_default(SjScenario *sc);
 
+/* The paper's Fig. 7 case as share/skipjet/scenarios/fig7.lua has it: the
+ * defaults, named "fig7", with 15 burns of 85 s every 280 s from t = 0. */
+void sj_scenario_fig7(SjScenario *sc);
+
 /* Checks every parameter; the message names the field and its value
- * (user-facing names, angles reported in degrees). */
+ * (user-facing names, angles reported in degrees). Each field against its
+ * row, then the rules between fields (fuel below the mass, ...). */
 int sj_scenario_check(const SjScenario *sc, SjErr *err);
 
 const char *sj_mode_name(SjMode m);

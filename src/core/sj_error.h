@@ -32,4 +32,11 @@ int sj_err(SjErr *e, int code, const char *fmt, ...)
 
 const char *sj_strerror(int code);
 
+/* v for a message: a NaN of either sign prints as "nan" (printf shows a
+ * negative NaN, 0/0 on x86, as "-nan"). */
+static inline double sj_printable(double v)
+{
+    return v != v ? __builtin_nan("") : v;
+}
+
 #endif

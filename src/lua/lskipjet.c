@@ -399,12 +399,21 @@ static int run_sandboxed(lua_State *L)
     return rc;
 }
 
+/* The file's stem as a scenario name: cut to the name's 63 bytes (at a
+ * UTF-8 boundary), control characters as '_'. */
 static const char *basename_noext(lua_State *L, const char *path)
 {
     const char *b = strrchr(path, '/');
     b = b ? b + 1 : path;
     const char *dot = strrchr(b, '.');
-    return lua_pushlstring(L, b, dot && dot > b ? (size_t)(dot - b) : strlen(b));
+    size_t n = dot && dot > b ? (size_t)(dot - b) : strlen(b);
+    char name[sizeof((SjScenario *)0)->name];
+    if (n >= sizeof name) {
+        n = sizeof name - 1;
+        while (n > 0 && ((unsigned char)b[n] & 0xC0) == 0x80) n--; /* b[n] continues a character */
+    }
+    for (size_t i = 0; i < n; i++) name[i] = (unsigned char)b[i] < 32 || b[i] == 127 ? '_' : b[i];
+    return lua_pushlstring(L, name, n);
 }
 
 static int load_scenario_file(lua_State *L, const char *path, const char *label)

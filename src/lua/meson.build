@@ -1,7 +1,8 @@
 # The Lua binding: one set of sources, built into the program (sjlua_dep)
 # and as the C module skipjet.so for a stock lua5.4.
 fs = import('fs')
-sjlua_sources = files('lskipjet.c', 'lscenario.c', 'ltrajectory.c')
+sjlua_sources = files('lskipjet.c', 'lscenario.c', 'lscenario_read.c', 'lscenario_push.c',
+  'lscenario_source.c', 'ltrajectory.c')
 sjlua_args = [
   '-DSKIPJET_SRCDATA="' + src_root / 'share' / 'skipjet' + '"',
   '-DSKIPJET_DATADIR="' + datadir_abs + '"',

@@ -12,7 +12,7 @@
 static void switches(SjMethod method)
 {
     SjScenario sc;
-    sj_scenario_default(&sc); /* Fig. 7 case, 15 burns on 85 s every 280 s */
+    sj_scenario_fig7(&sc); /* Fig. 7 case, 15 burns on 85 s every 280 s */
     sc.integrator.method = method;
     sc.integrator.dt = method == SJ_METHOD_DOPRI5 ? 0 : 0.1;
     sc.schedule.burn[3].on_s = 840.123456789; /* off the fixed-step grid */
@@ -44,7 +44,7 @@ static void switches(SjMethod method)
 static void fuel_integral(void)
 {
     SjScenario sc;
-    sj_scenario_default(&sc);
+    sj_scenario_fig7(&sc);
     sc.vehicle.fuel = 60;
     sc.schedule.n = 3;
     sc.schedule.burn[0] = (SjBurn){0, 50};
@@ -77,7 +77,7 @@ static void fuel_integral(void)
 static void boosts(void)
 {
     SjScenario sc;
-    sj_scenario_default(&sc);
+    sj_scenario_fig7(&sc);
     sc.vehicle.mass = 1000;
     sc.vehicle.fuel = 0;
     sc.mode = SJ_MODE_GLIDE;
@@ -107,7 +107,7 @@ static void boosts(void)
 static void guards(void)
 {
     SjScenario sc;
-    sj_scenario_default(&sc);
+    sj_scenario_fig7(&sc);
     sc.mode = SJ_MODE_GLIDE;
     sc.start.V = 300;
     sc.start.theta = -60 * SJ_DEG;
@@ -118,7 +118,7 @@ static void guards(void)
            "a steep dive without lift ends at the theta guard (%s)", sj_end_names[tr.sum.end_reason]);
     tap_ok(fabs(fabs(tr.sum.theta_min) - 70 * SJ_DEG) < 1e-6, "it stops at |theta| = 70 deg (%.6f)",
            tr.sum.theta_min / SJ_DEG);
-    sj_scenario_default(&sc);
+    sj_scenario_fig7(&sc);
     sc.mode = SJ_MODE_GLIDE;
     sc.start.V = 400;
     sc.start.theta = 89 * SJ_DEG;
@@ -129,16 +129,16 @@ static void guards(void)
     tap_ok(rc == 0 && tr.sum.end_reason == SJ_END_V_MIN, "a steep climb ends at the speed guard (%s)",
            sj_end_names[tr.sum.end_reason]);
     tap_close(tr.sum.V_end, 50, 1e-6, "it stops at V = V_min");
-    sj_scenario_default(&sc);
+    sj_scenario_fig7(&sc);
     sc.stop.t_max = 500;
     tap_ok(run(&sc) == 0 && tr.sum.end_reason == SJ_END_T_MAX && tr.sum.t_end == 500,
            "t_max stops the flight exactly");
-    sj_scenario_default(&sc);
+    sj_scenario_fig7(&sc);
     sc.integrator.max_steps = 100;
     tap_ok(run(&sc) == 0 && tr.sum.end_reason == SJ_END_MAX_STEPS, "max_steps stops the flight");
     volatile int cancel = 1;
     SjErr err;
-    sj_scenario_default(&sc);
+    sj_scenario_fig7(&sc);
     tap_ok(sj_simulate(&sc, &cancel, &tr, &err) == SJ_EINTR && tr.sum.end_reason == SJ_END_INTERRUPTED,
            "a set cancel flag interrupts the run");
 }
@@ -146,7 +146,7 @@ static void guards(void)
 static void envelope(void)
 {
     SjScenario sc;
-    sj_scenario_default(&sc);
+    sj_scenario_fig7(&sc);
     double r[3];
     for (int p = 0; p < 3; p++) {
         sc.engine.envelope = (SjEnvelope)p;
@@ -159,7 +159,7 @@ static void envelope(void)
     tap_diag("Fig. 7 fixed schedule range: extrapolate %.1f km, clamp %.1f km, cutoff %.1f km", r[0] / 1e3,
              r[1] / 1e3, r[2] / 1e3);
     /* a cruise outside the table is reported */
-    sj_scenario_default(&sc);
+    sj_scenario_fig7(&sc);
     sc.mode = SJ_MODE_CRUISE;
     sc.start.V = 2400;
     run(&sc);

@@ -30,7 +30,7 @@ static int mass_conserved(const SjScenario *sc)
 static void fuel_below_resolution(void)
 {
     SjScenario sc;
-    sj_scenario_default(&sc); /* Fig. 7: 600 kg, schedule from t = 0 */
+    sj_scenario_fig7(&sc); /* Fig. 7: 600 kg, schedule from t = 0 */
     sc.vehicle.fuel = 0;
     tap_ok(run(&sc) == 0, "skip with no fuel flies");
     double glide = tr.sum.range;
@@ -54,7 +54,7 @@ static void fuel_below_resolution(void)
 
 static void hybrid(SjScenario *sc, double booster_fuel, double ramjet_fuel)
 {
-    sj_scenario_default(sc);
+    sj_scenario_fig7(sc);
     sc->vehicle.mass = 1000;
     sc->boost.kind = SJ_BOOST_HYBRID;
     sc->boost.fuel = booster_fuel;
@@ -112,13 +112,13 @@ static void impact_in_the_boost(void)
 static void row_bound(void)
 {
     SjScenario sc;
-    sj_scenario_default(&sc);
+    sj_scenario_fig7(&sc);
     sc.output.dt = 1e-9;
     SjErr err = {0};
     int rc = sj_simulate(&sc, NULL, &tr, &err);
     tap_ok(rc == SJ_EINVAL && strstr(err.msg, "output.dt: 1e-09 s") && strstr(err.msg, "output.max_rows = 500000"),
            "output.dt = 1e-9 is refused, naming the field and the limit: %s", err.msg);
-    sj_scenario_default(&sc);
+    sj_scenario_fig7(&sc);
     sc.stop.t_max = 1000;
     sc.output.dt = 1;
     sc.output.max_rows = 1001; /* t = 0, 1, ..., 1000 */
@@ -143,7 +143,7 @@ static void *cancel_later(void *p)
  * than a cancel 20 ms into the first steps can see through */
 static void dense_rows(SjScenario *sc)
 {
-    sj_scenario_default(sc);
+    sj_scenario_fig7(sc);
     sc->integrator.method = SJ_METHOD_RK4;
     sc->integrator.dt = 10;
     sc->output.dt = 1e-5;

@@ -14,7 +14,7 @@
 static void circular_orbit(void)
 {
     SjScenario sc;
-    sj_scenario_default(&sc);
+    sj_scenario_fig7(&sc);
     double H = 200e3, r = SJ_R_EARTH + H;
     double V = sqrt(sj_gravity(H) * r);
     double period = 2 * SJ_PI * r / V;
@@ -38,7 +38,7 @@ static void circular_orbit(void)
 static void energy(void)
 {
     SjScenario sc;
-    sj_scenario_default(&sc);
+    sj_scenario_fig7(&sc);
     sc.mode = SJ_MODE_GLIDE;
     sc.vehicle.cx = 0; /* no drag, hence no lift */
     sc.vehicle.fuel = 0;
@@ -72,7 +72,7 @@ static void energy(void)
 static void breguet(SjIspSource src)
 {
     SjScenario sc;
-    sj_scenario_default(&sc);
+    sj_scenario_fig7(&sc);
     sc.mode = SJ_MODE_CRUISE;
     sc.engine.isp = src;
     sc.engine.isp_const = 10500;
@@ -101,7 +101,7 @@ static void glide_methods(void)
     for (int i = 0; i < 3; i++) {
         double K = 1.5 + i;
         SjScenario sc;
-        sj_scenario_default(&sc);
+        sj_scenario_fig7(&sc);
         sc.mode = SJ_MODE_GLIDE;
         sc.vehicle.K = K;
         sc.vehicle.fuel = 0;

@@ -73,7 +73,7 @@ static const struct { const char *what; Mutate f; const char *field, *value; } c
     {"zero L0", L0_zero, "engine.L0", "got 0"},
     {"zero launch angle", boost_theta0, "boost.theta0", "got 0"},
     {"booster thrust below weight", boost_ratio, "boost.thrust_ratio", "got 0.5"},
-    {"boost fuel exceeding the mass", boost_fuel_total, "vehicle.fuel", "600"},
+    {"boost fuel exceeding the mass", boost_fuel_total, "boost.fuel", "= 660 kg"},
     {"hybrid without ramjet fuel", hybrid_no_ramjet_fuel, "boost.ramjet_fuel", "got 0"},
     {"cruise with K = 0", cruise_k0, "vehicle.K", "got 0"},
     {"cruise with a boost", cruise_boost, "mode", "solid"},
@@ -86,7 +86,7 @@ int main(void)
     SjTrajectory tr;
     sj_traj_init(&tr);
     SjScenario ok;
-    sj_scenario_default(&ok);
+    sj_scenario_fig7(&ok);
     SjErr err = {0};
     tap_ok(sj_scenario_check(&ok, &err) == 0, "the default scenario is valid");
     for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {

@@ -26,13 +26,35 @@ T.ok(sc.boost == nil, "no boost unless asked")
 local b = sj.scenario { vehicle = { mass = 1000, fuel = 360 }, boost = { fuel = 400 } }
 T.ok(b.boost.kind == "solid" and b.boost.theta0 == 60 and b.boost.thrust_ratio == 10, "boost defaults")
 
+-- the schema: sj.fields() gives the defaults sj.scenario fills in
+local plain, boosted = sj.scenario {}, sj.scenario { vehicle = { mass = 1000 }, boost = {} }
+local agree, described, nfields = true, true, 0
+for _, f in ipairs(sj.fields()) do
+  nfields = nfields + 1
+  local from = f.group == "boost" and boosted or plain
+  local v = f.group == "" and from[f.key] or from[f.group][f.key]
+  if f.type ~= "schedule" and f.type ~= "isp_table" and v ~= f.default then
+    agree = false
+    T.diag(f.path, tostring(v), tostring(f.default))
+  end
+  if type(f.doc) ~= "string" or #f.doc < 8 or type(f.unit) ~= "string" then described = false end
+  if (f.type == "number" or f.type == "integer") and not (f.min <= f.default and f.default <= f.max) then
+    described = false
+  end
+end
+T.ok(agree and nfields > 30, "sj.fields() defaults are sj.scenario{}'s (" .. nfields .. " fields)")
+T.ok(described, "every field has a doc line and a unit; every number's default lies in [min, max]")
+local fmass = sj.fields()[3]
+T.ok(fmass.path == "vehicle.mass" and fmass.min == 0 and fmass.min_open and fmass.unit == "kg",
+  "sj.fields() entries carry bounds and units")
+
 -- tostring round trip
 local p = sj.preset("fig7")
 local src = tostring(p)
 local back = sj.scenario(load(src)())
 T.ok(tostring(back) == src, "tostring(sc) loads back to an equal scenario")
 T.ok(#back.schedule == 15 and back.schedule[15][2] == 280 * 14 + 85, "schedule survives the round trip")
-local weird = sj.scenario { name = 'a "quoted"\nname\\', start = { theta = 1 / 3 } }
+local weird = sj.scenario { name = 'a "quoted" [[name]]\\ ]==]', start = { theta = 1 / 3 } }
 T.ok(tostring(sj.scenario(load(tostring(weird))())) == tostring(weird), "round trip with odd strings and numbers")
 local long = {}
 for i = 0, 14 do long[#long + 1] = { 280 * i + 0.123456789012345, 280 * i + 85.98765432109876 } end

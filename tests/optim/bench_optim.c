@@ -99,7 +99,7 @@ int main(void)
     if (seeds < 1) seeds = 1;
     if (seeds > 64) seeds = 64;
     SjScenario sc;
-    sj_scenario_default(&sc);
+    sj_scenario_fig7(&sc);
 
     /* throughput */
     long tp_evals = quick ? 100 : 2000;

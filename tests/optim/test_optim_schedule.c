@@ -136,7 +136,7 @@ static void test_failed_flights(void)
     /* every flight stops at t_max = 500 s: none lands, all count as failed
      * (Phi = 10 + L_unit / L) */
     SjScenario sc;
-    sj_scenario_default(&sc);
+    sj_scenario_fig7(&sc);
     sc.stop.t_max = 500;
     SjSchedOptions o;
     sj_sched_options_init(&o);
@@ -239,7 +239,7 @@ static void test_bad(const SjScenario *sc)
 int main(void)
 {
     SjScenario sc;
-    sj_scenario_default(&sc);
+    sj_scenario_fig7(&sc);
     test_quantities();
     test_box(&sc);
     test_run(&sc);

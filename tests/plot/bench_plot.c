@@ -46,7 +46,7 @@ static double time_plot(SjPlotter *p, const SjPlotSeries *s, const SjPlotSpec *s
 static int run(double out_dt, SjPlotter *p, const char *dir)
 {
     SjScenario sc;
-    sj_scenario_default(&sc);
+    sj_scenario_fig7(&sc);
     sc.output.dt = out_dt;
     SjTrajectory tr;
     sj_traj_init(&tr);
