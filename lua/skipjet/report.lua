@@ -6,19 +6,22 @@
 --   report.table(rows, { {"range", "range [km]", 1e-3, "%.1f"}, "burns" })
 --
 -- A column is a field name, or {field, header, scale, format}. Values are
--- printed as given unless a scale or format is set; `range`-like fields
--- (range, range_basic, range_descent, H_min, H_max, L, H) default to km.
+-- printed as given unless a scale or format is set. A name's header carries
+-- its unit from the schemas (sj.summary_fields(), sj.fields(), sj.columns()):
+-- "duration [s]"; lengths in metres (range, H_min, L, start.H, ...) are
+-- shown in km.
 -- opts.out: a file handle (default io.stdout); opts.title: a heading line.
-local M = {}
+local units = require "skipjet.units"
 
-local km = { range = true, range_basic = true, range_descent = true, H_min = true, H_max = true,
-             L = true, H = true }
+local M = {}
 
 local function spec(c)
   if type(c) == "table" then
     return { field = c[1], header = c[2] or c[1], scale = c[3], fmt = c[4] }
   end
-  if km[c] then return { field = c, header = c .. " [km]", scale = 1e-3, fmt = "%.1f" } end
+  local unit = units.of(c)
+  if unit == "m" then return { field = c, header = c .. " [km]", scale = 1e-3, fmt = "%.1f" } end
+  if unit and unit ~= "" and unit ~= "-" then return { field = c, header = ("%s [%s]"):format(c, unit) } end
   return { field = c, header = c }
 end
 

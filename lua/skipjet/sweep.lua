@@ -12,7 +12,9 @@
 -- opts:
 --   run      function(scenario) -> trajectory or summary table; default sj.simulate
 --   fields   summary fields to keep (default: all numeric and string fields)
---   csv      write the rows to this file (whole or not at all)
+--   csv      write the rows to this file (whole or not at all): the axes, then
+--            `fields` or the summary's main quantities (sj.summary_fields()
+--            with main = true), each header with its unit ("range [m]")
 --   progress true/false; default: a progress line on stderr when the sweep
 --            has more than 20 points and stderr is a terminal or SKIPJET_PROGRESS=1
 --   keep_going  true: a failing point gives a row with ok = false and its
@@ -20,6 +22,7 @@
 -- Each row holds the axis values under their paths, the summary fields,
 -- and ok = true.
 local sj = require "skipjet"
+local units = require "skipjet.units"
 
 local M = {}
 
@@ -64,7 +67,8 @@ local function is_tty_stderr()
   return r == "y"
 end
 
---- Writes rows to path as CSV with a header (the given column order).
+--- Writes rows to path as CSV with a header (the given column order), each
+--- column named with its unit when it has one.
 function M.csv(rows, path, columns)
   if not columns then
     columns = {}
@@ -82,7 +86,12 @@ function M.csv(rows, path, columns)
   local tmp = path .. ".tmp"
   local f, err = io.open(tmp, "w")
   if not f then error(("sweep.csv: cannot write '%s': %s"):format(path, err), 2) end
-  local out = { table.concat(columns, ",") }
+  local head = {}
+  for i, c in ipairs(columns) do
+    local h = units.header(c)
+    head[i] = h:find('[",\n]') and '"' .. h:gsub('"', '""') .. '"' or h
+  end
+  local out = { table.concat(head, ",") }
   for _, r in ipairs(rows) do
     local cells = {}
     for i, c in ipairs(columns) do
@@ -156,9 +165,13 @@ function M.run(scenario, axes, opts)
   if opts.csv then
     local cols = {}
     for _, a in ipairs(list) do cols[#cols + 1] = a.path end
-    local extra = opts.fields or { "range", "range_basic", "range_descent", "duration", "burns", "burn_time",
-      "fuel_used", "mean_speed", "H_min", "H_max", "V_max", "theta_min", "theta_max", "Q", "q_max",
-      "heat_rate_max", "end_reason" }
+    local extra = opts.fields
+    if not extra then
+      extra = {}
+      for _, q in ipairs(sj.summary_fields()) do
+        if q.main then extra[#extra + 1] = q.name end
+      end
+    end
     for _, k in ipairs(extra) do cols[#cols + 1] = k end
     if opts.keep_going then cols[#cols + 1] = "ok"; cols[#cols + 1] = "error" end
     M.csv(rows, opts.csv, cols)

@@ -15,6 +15,7 @@ core_sources = files(
   'scenario_fields.c',
   'scenario.c',
   'trajectory.c',
+  'summary_fields.c',
   'flight.c',
 ) + optim_sources
 

@@ -96,6 +96,54 @@ typedef struct SjSummary {
     long steps, rhs_evals;
 } SjSummary;
 
+/* {==== the summary's schema: one row per quantity (summary_fields.c) ====}
+ *
+ * What the Lua summary table holds, sj.summary_fields(), the optimiser's
+ * constraint quantities (by name), the columns of sweeps and reports and the
+ * summary table of lua-api.md all come from these rows: a new quantity is a
+ * member of SjSummary that the flight fills in, plus one row. */
+
+typedef enum SjSummaryType {
+    SJ_SUM_REAL,  /* double */
+    SJ_SUM_COUNT, /* int */
+    SJ_SUM_LONG,  /* long */
+    SJ_SUM_NAME   /* an enum (SjEndReason, SjSegment) shown by its name in names */
+} SjSummaryType;
+
+enum { /* SjSummaryField.flags */
+    SJ_SUMF_ANGLE = 1 << 0, /* rad in the core, deg at the user interface */
+    SJ_SUMF_BOOST = 1 << 1, /* only when the flight got past a boost (has_boost) */
+    SJ_SUMF_MAIN = 1 << 2   /* in sweeps' CSV files by default */
+};
+
+typedef struct SjSummaryField {
+    const char *name;  /* unique: "range", "envelope_time" (group "envelope", key "time") */
+    const char *group; /* NULL, or the table of the Lua summary it sits in; name = group_key */
+    SjSummaryType type;
+    size_t offset;     /* of the member in SjSummary */
+    const char *unit;  /* at the user interface ("deg" for angles, "-" dimensionless, "" none) */
+    double eps;        /* a constraint's default accuracy floor, SI; 0: not a constraint quantity */
+    unsigned flags;    /* SJ_SUMF_* */
+    const char *doc;   /* one line */
+    const char *const *names; /* SJ_SUM_NAME: the enum's names */
+} SjSummaryField;
+
+extern const SjSummaryField sj_summary_fields[];
+extern const int sj_summary_nfields;
+
+/* Row index of a quantity by name ("envelope_time"; "envelope.time" too),
+ * -1 if unknown. */
+int sj_summary_find(const char *name);
+/* Its key in its group's table ("time"); the name at the top level. */
+const char *sj_summary_key(const SjSummaryField *f);
+/* The quantity q of a summary as a double, SI units (rad for angles). */
+double sj_summary_value(const SjSummary *s, int q);
+/* 1 when q is an angle; 1 when a constraint can bound q. */
+int sj_summary_is_angle(int q);
+int sj_summary_is_quantity(int q);
+/* "range", or "?" for an index out of range. */
+const char *sj_summary_name(int q);
+
 typedef struct SjTrajectory {
     size_t n, cap;
     double *col[SJ_NCOLS];

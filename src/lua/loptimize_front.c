@@ -34,8 +34,8 @@ static void parse_one(lua_State *L, int idx, int i, SjSchedObjQty *q)
     if (!name)
         luaL_error(L, "optimize: opts.objectives[%d]: expected a quantity name or {name, "
                    "\"max\"|\"min\"} (got %s)", i, luaL_typename(L, idx));
-    int qty = sj_sched_qty_parse(name);
-    if (qty < 0)
+    int qty = sj_summary_find(name);
+    if (!sj_summary_is_quantity(qty))
         luaL_error(L, "optimize: opts.objectives[%d]: '%s' is not a summary quantity (range, Q, "
                    "q_max, heat_rate_max, fuel_used, duration, burn_time, H_min, H_max, V_max, "
                    "mean_speed, ...)", i, name);
@@ -56,7 +56,7 @@ static void parse_ref(lua_State *L, int idx, const SjSchedOptions *o, double *re
         luaL_error(L, "optimize: opts.ref: expected a table of %d values (got %s)", o->nobj,
                    luaL_typename(L, idx));
     for (int k = 0; k < o->nobj; k++) {
-        const char *name = sj_sched_qty_name((SjSchedQty)o->objs[k].qty);
+        const char *name = sj_summary_name(o->objs[k].qty);
         if (lua_getfield(L, idx, name) == LUA_TNIL) {
             lua_pop(L, 1);
             lua_rawgeti(L, idx, k + 1);
@@ -64,7 +64,7 @@ static void parse_ref(lua_State *L, int idx, const SjSchedOptions *o, double *re
         if (!lua_isnumber(L, -1))
             luaL_error(L, "optimize: opts.ref.%s: expected a number (got %s)", name,
                        luaL_typename(L, -1));
-        double scale = sj_sched_qty_is_angle((SjSchedQty)o->objs[k].qty) ? SJ_DEG : 1;
+        double scale = sj_summary_is_angle(o->objs[k].qty) ? SJ_DEG : 1;
         ref[k] = lua_tonumber(L, -1) * scale;
         lua_pop(L, 1);
     }
@@ -102,7 +102,7 @@ void lopt_read_objectives(lua_State *L, int opts, SjSchedOptions *o, double *ref
 
 static double user_scale(const SjSchedFront *f, int k)
 {
-    return sj_sched_qty_is_angle((SjSchedQty)f->obj[k].qty) ? 1 / SJ_DEG : 1;
+    return sj_summary_is_angle(f->obj[k].qty) ? 1 / SJ_DEG : 1;
 }
 
 static void push_values(lua_State *L, const SjSchedFront *f, const double *v)
@@ -110,7 +110,7 @@ static void push_values(lua_State *L, const SjSchedFront *f, const double *v)
     lua_createtable(L, 0, f->nobj);
     for (int k = 0; k < f->nobj; k++) {
         lua_pushnumber(L, v[k] * user_scale(f, k));
-        lua_setfield(L, -2, sj_sched_qty_name((SjSchedQty)f->obj[k].qty));
+        lua_setfield(L, -2, sj_summary_name(f->obj[k].qty));
     }
 }
 
@@ -159,7 +159,7 @@ void lopt_push_front(lua_State *L, int R, int sc_idx, const SjSchedFront *f)
     lua_createtable(L, f->nobj, 0);
     for (int k = 0; k < f->nobj; k++) {
         lua_createtable(L, 0, 2);
-        lua_pushstring(L, sj_sched_qty_name((SjSchedQty)f->obj[k].qty));
+        lua_pushstring(L, sj_summary_name(f->obj[k].qty));
         lua_setfield(L, -2, "name");
         lua_pushstring(L, f->obj[k].maximise ? "max" : "min");
         lua_setfield(L, -2, "sense");

@@ -82,15 +82,15 @@ static void parse_qty_constraint(lua_State *L, const char *name, int idx, SjSche
 {
     idx = lua_absindex(L, idx);
     const char *qname = strcmp(name, "envelope") == 0 ? "envelope_time" : name;
-    int q = sj_sched_qty_parse(qname);
-    if (q < 0)
+    int q = sj_summary_find(qname);
+    if (!sj_summary_is_quantity(q))
         luaL_error(L, "optimize: opts.constraints.%s: unknown quantity (H_min, H_max, "
                    "theta_min, theta_max, Q, q_max, heat_rate_max, envelope, range, duration, "
                    "burns, burn_time, fuel_used, mean_speed, V_max, ...)", name);
-    double scale = sj_sched_qty_is_angle((SjSchedQty)q) ? SJ_DEG : 1;
+    double scale = sj_summary_is_angle(q) ? SJ_DEG : 1;
     int lower_kind = strstr(qname, "_min") != NULL; /* H_min, theta_min, theta_min_basic */
     memset(c, 0, sizeof *c);
-    c->qty = (SjSchedQty)q;
+    c->qty = q;
     if (strcmp(name, "envelope") == 0) {
         if (lua_type(L, idx) != LUA_TBOOLEAN)
             luaL_error(L, "optimize: opts.constraints.envelope: expected true or false (got %s)",

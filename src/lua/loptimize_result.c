@@ -93,8 +93,8 @@ static double push_constraint_bound(lua_State *L, const SjSchedResult *r, const 
     if (j >= o->ncon) return 1;
     static const char *const kind_names[] = {"min", "max", "eq"};
     const SjSchedConstraint *q = &o->con[j];
-    double scale = sj_sched_qty_is_angle(q->qty) ? 1 / SJ_DEG : 1;
-    setstr(L, "quantity", sj_sched_qty_name(q->qty));
+    double scale = sj_summary_is_angle(q->qty) ? 1 / SJ_DEG : 1;
+    setstr(L, "quantity", sj_summary_name(q->qty));
     setnum(L, "bound", q->bound * scale);
     double actual = q->kind == SJ_SCON_MIN ? q->bound - r->con_value[j] : r->con_value[j] + q->bound;
     setnum(L, "actual", actual * scale);

@@ -58,65 +58,55 @@ static int setnum(lua_State *L, const char *k, double v)
     return 0;
 }
 
+static void setstr(lua_State *L, const char *k, const char *v)
+{
+    lua_pushstring(L, v);
+    lua_setfield(L, -2, k);
+}
+
+static void setbool(lua_State *L, const char *k, int v)
+{
+    lua_pushboolean(L, v != 0);
+    lua_setfield(L, -2, k);
+}
+
+/* one quantity in user units: degrees for angles, integers as integers,
+ * enums by name */
+static void push_quantity(lua_State *L, const SjSummary *s, const SjSummaryField *f)
+{
+    const char *p = (const char *)s + f->offset;
+    switch (f->type) {
+    case SJ_SUM_REAL:
+        lua_pushnumber(L, f->flags & SJ_SUMF_ANGLE ? *(const double *)p * (1 / SJ_DEG) : *(const double *)p);
+        break;
+    case SJ_SUM_COUNT: lua_pushinteger(L, *(const int *)p); break;
+    case SJ_SUM_LONG: lua_pushinteger(L, *(const long *)p); break;
+    case SJ_SUM_NAME: lua_pushstring(L, f->names[*(const int *)p]); break;
+    }
+}
+
+/* the summary table: one entry per row of the summary's schema, grouped
+ * ones in their subtable (boost_end only with a boost) */
 void sjl_pushsummary(lua_State *L, const SjTrajectory *tr)
 {
     const SjSummary *s = &tr->sum;
-    const double deg = 1 / SJ_DEG;
+    luaL_checkstack(L, 4, "summary");
     lua_createtable(L, 0, 32);
-    setnum(L, "range", s->range);
-    setnum(L, "range_basic", s->range_basic);
-    setnum(L, "range_descent", s->range_descent);
-    setnum(L, "duration", s->duration);
-    lua_pushinteger(L, s->burns);
-    lua_setfield(L, -2, "burns");
-    setnum(L, "burn_time", s->burn_time);
-    setnum(L, "fuel_used", s->fuel_used);
-    setnum(L, "mean_speed", s->mean_speed);
-    setnum(L, "H_min", s->H_min);
-    setnum(L, "H_max", s->H_max);
-    setnum(L, "V_max", s->V_max);
-    setnum(L, "theta_min", s->theta_min * deg);
-    setnum(L, "theta_max", s->theta_max * deg);
-    setnum(L, "theta_min_basic", s->theta_min_basic * deg);
-    setnum(L, "theta_max_basic", s->theta_max_basic * deg);
-    setnum(L, "Q", s->Q);
-    setnum(L, "q_max", s->q_max);
-    setnum(L, "heat_rate_max", s->heat_rate_max);
-    lua_pushstring(L, sj_end_names[s->end_reason]);
-    lua_setfield(L, -2, "end_reason");
-    lua_pushstring(L, sj_segment_names[s->end_segment]);
-    lua_setfield(L, -2, "end_segment");
-    setnum(L, "t_end", s->t_end);
-    setnum(L, "H_end", s->H_end);
-    setnum(L, "V_end", s->V_end);
-    setnum(L, "m_end", s->m_end);
-    setnum(L, "t_basic", s->t_basic);
-    setnum(L, "t_descent", s->t_descent);
-    if (s->has_boost) {
-        lua_createtable(L, 0, 6);
-        setnum(L, "t", s->boost_end.t);
-        setnum(L, "L", s->boost_end.L);
-        setnum(L, "H", s->boost_end.H);
-        setnum(L, "V", s->boost_end.V);
-        setnum(L, "theta", s->boost_end.theta * deg);
-        setnum(L, "m", s->boost_end.m);
-        lua_setfield(L, -2, "boost_end");
+    for (int q = 0; q < sj_summary_nfields; q++) {
+        const SjSummaryField *f = &sj_summary_fields[q];
+        if ((f->flags & SJ_SUMF_BOOST) && !s->has_boost) continue;
+        if (f->group) {
+            if (lua_getfield(L, -1, f->group) != LUA_TTABLE) {
+                lua_pop(L, 1);
+                lua_createtable(L, 0, 6);
+                lua_pushvalue(L, -1);
+                lua_setfield(L, -3, f->group);
+            }
+        }
+        push_quantity(L, s, f);
+        lua_setfield(L, -2, sj_summary_key(f));
+        if (f->group) lua_pop(L, 1);
     }
-    lua_createtable(L, 0, 6);
-    lua_pushinteger(L, s->envelope_exits);
-    lua_setfield(L, -2, "exits");
-    setnum(L, "time", s->envelope_time);
-    setnum(L, "M_min", s->envelope_M_min);
-    setnum(L, "M_max", s->envelope_M_max);
-    setnum(L, "H_min", s->envelope_H_min);
-    setnum(L, "H_max", s->envelope_H_max);
-    lua_setfield(L, -2, "envelope");
-    setnum(L, "tau_max", s->tau_max);
-    setnum(L, "thrust_short_time", s->thrust_short_time);
-    lua_pushinteger(L, s->steps);
-    lua_setfield(L, -2, "steps");
-    lua_pushinteger(L, s->rhs_evals);
-    lua_setfield(L, -2, "rhs_evals");
 }
 
 static void push_events(lua_State *L, const SjTrajectory *tr)
@@ -387,6 +377,31 @@ static int l_columns(lua_State *L)
     return 1;
 }
 
+/* sj.summary_fields(): the summary's schema, for CSV headers and reports */
+static int l_summary_fields(lua_State *L)
+{
+    static const char *const types[] = {"number", "integer", "integer", "string"};
+    lua_createtable(L, sj_summary_nfields, 0);
+    for (int q = 0; q < sj_summary_nfields; q++) {
+        const SjSummaryField *f = &sj_summary_fields[q];
+        lua_createtable(L, 0, 10);
+        setstr(L, "name", f->name);
+        if (f->group) lua_pushfstring(L, "%s.%s", f->group, sj_summary_key(f));
+        else lua_pushstring(L, f->name);
+        lua_setfield(L, -2, "path");
+        setstr(L, "group", f->group ? f->group : "");
+        setstr(L, "key", sj_summary_key(f));
+        setstr(L, "type", types[f->type]);
+        setstr(L, "unit", f->unit);
+        setstr(L, "doc", f->doc);
+        setbool(L, "main", f->flags & SJ_SUMF_MAIN);
+        setbool(L, "boost", f->flags & SJ_SUMF_BOOST);
+        setbool(L, "quantity", sj_summary_is_quantity(q));
+        lua_rawseti(L, -2, q + 1);
+    }
+    return 1;
+}
+
 void sjl_open_trajectory(lua_State *L)
 {
     if (luaL_newmetatable(L, SJL_TRAJECTORY)) {
@@ -417,4 +432,6 @@ void sjl_open_trajectory(lua_State *L)
     lua_pop(L, 1);
     lua_pushcfunction(L, l_columns);
     lua_setfield(L, -2, "columns");
+    lua_pushcfunction(L, l_summary_fields);
+    lua_setfield(L, -2, "summary_fields");
 }

@@ -127,6 +127,32 @@ for _, k in ipairs { "range", "range_basic", "range_descent", "duration", "burns
   T.ok(s[k] ~= nil, "summary." .. k .. " = " .. tostring(s[k]))
 end
 T.close(s.range, s.range_basic + s.range_descent, 1e-12, "range = basic + descent")
+-- the summary's schema: every entry of the table has a row and every row an entry
+local rows_of, in_table, described = {}, 0, true
+for _, q in ipairs(sj.summary_fields()) do
+  rows_of[q.path] = q
+  if type(q.doc) ~= "string" or #q.doc < 5 or type(q.unit) ~= "string" then described = false end
+end
+local covered = true
+for k, v in pairs(s) do
+  if type(v) == "table" then
+    for kk in pairs(v) do covered = covered and rows_of[k .. "." .. kk] ~= nil; in_table = in_table + 1 end
+  else
+    covered = covered and rows_of[k] ~= nil
+    in_table = in_table + 1
+  end
+end
+local present = true
+for path, q in pairs(rows_of) do
+  local g, key = path:match("^(.-)%.(.+)$")
+  local v = g and (s[g] or {})[key] or s[path]
+  if not q.boost and v == nil then present = false end
+  if v ~= nil and (q.type == "integer") ~= (math.type(v) == "integer") then present = false end
+end
+T.ok(covered and present and described, ("sj.summary_fields() describes the summary's %d entries"):format(in_table))
+T.ok(rows_of["envelope.time"].name == "envelope_time" and rows_of["theta_max"].unit == "deg"
+  and rows_of["boost_end.V"].boost and rows_of["range"].main and rows_of["range"].quantity
+  and not rows_of["end_reason"].quantity, "summary rows carry name, path, unit and flags")
 T.close(s.mean_speed, s.range / s.duration, 1e-12, "mean speed = range / duration")
 T.ok(s.end_reason == "ground" and s.burns == 13, "fig7 preset: ends on the ground after 13 burns")
 do -- a hybrid boost too weak to climb: the summary says the flight ended in it
@@ -226,13 +252,19 @@ local sw = sweep(sj.preset("fig5"), { { "vehicle.K", { 1.5, 3.5 } }, { "start.V"
 T.ok(#sw == 4 and sw[1]["vehicle.K"] == 1.5 and sw[2]["start.V"] == 1500 and sw[4].range > sw[1].range,
   "sweep runs the grid, last axis fastest")
 local fh = io.open(dir .. "/sweep.csv")
-T.ok(fh and fh:read("*l"):find("^vehicle.K,start.V,range,"), "sweep writes CSV")
+local head = fh and fh:read("*l") or ""
+T.ok(head:find("^vehicle.K %[%-%],start.V %[m/s%],range %[m%],range_basic %[m%],") and head:find(",end_reason$"),
+  "sweep writes CSV, each header with its unit: " .. head)
 if fh then fh:close() end
+local main = {}
+for _, q in ipairs(sj.summary_fields()) do if q.main then main[#main + 1] = q.name end end
+T.ok(#main == 17 and select(2, head:gsub(",", "")) == 2 + #main - 1, "the CSV has the axes and the main quantities")
 local buf = {}
 local sink = { write = function(self, ...) for _, x in ipairs { ... } do buf[#buf + 1] = x end return self end }
 sj.report.table(sw, { "vehicle.K", "start.V", "range" }, { out = sink })
 local text = table.concat(buf)
-T.ok(text:find("range %[km%]") and select(2, text:gsub("\n", "")) == 6, "report.table prints aligned rows")
+T.ok(text:find("range %[km%]") and text:find("start.V %[m/s%]") and select(2, text:gsub("\n", "")) == 6,
+  "report.table prints aligned rows, headers with units")
 
 os.execute("rm -rf " .. dir)
 T.done()

@@ -19,22 +19,28 @@ static SjSchedResult run(const SjScenario *sc, SjSchedOptions *o, int *rc, SjErr
 
 static void test_quantities(void)
 {
-    tap_ok(sj_sched_qty_parse("H_min") == SJ_SQ_H_MIN && sj_sched_qty_parse("q_max") == SJ_SQ_Q_MAX &&
-               sj_sched_qty_parse("envelope_time") == SJ_SQ_ENVELOPE_TIME &&
-               sj_sched_qty_parse("nope") == -1,
-           "quantity names parse (H_min, q_max, envelope_time; unknown -> -1)");
-    int names_ok = 1;
-    for (int q = 0; q < SJ_NSQ; q++)
-        if (sj_sched_qty_parse(sj_sched_qty_name((SjSchedQty)q)) != q) names_ok = 0;
-    tap_ok(names_ok, "every quantity's name parses back to it");
+    tap_ok(sj_summary_find("H_min") >= 0 && !strcmp(sj_summary_name(sj_summary_find("q_max")), "q_max") &&
+               sj_summary_find("envelope_time") == sj_summary_find("envelope.time") &&
+               sj_summary_find("nope") == -1 && sj_summary_find("envelope.nope") == -1,
+           "quantity names parse (H_min, q_max, envelope_time or envelope.time; unknown -> -1)");
+    int names_ok = 1, bounded = 0;
+    for (int q = 0; q < sj_summary_nfields; q++) {
+        if (sj_summary_find(sj_summary_name(q)) != q) names_ok = 0;
+        bounded += sj_summary_is_quantity(q);
+    }
+    tap_ok(names_ok && bounded >= 20, "every quantity's name parses back to it (%d can be bounded)", bounded);
     SjSummary s = {0};
     s.H_min = 1234;
     s.theta_max = 0.2;
     s.envelope_time = 3;
-    tap_ok(sj_sched_qty_value(&s, SJ_SQ_H_MIN) == 1234 && sj_sched_qty_value(&s, SJ_SQ_THETA_MAX) == 0.2 &&
-               sj_sched_qty_value(&s, SJ_SQ_ENVELOPE_TIME) == 3 && sj_sched_qty_is_angle(SJ_SQ_THETA_MIN) &&
-               !sj_sched_qty_is_angle(SJ_SQ_H_MIN),
-           "values come from the summary (SI, angles in rad)");
+    s.envelope_exits = 2;
+    tap_ok(sj_summary_value(&s, sj_summary_find("H_min")) == 1234 &&
+               sj_summary_value(&s, sj_summary_find("theta_max")) == 0.2 &&
+               sj_summary_value(&s, sj_summary_find("envelope_time")) == 3 &&
+               sj_summary_value(&s, sj_summary_find("envelope_exits")) == 2 &&
+               sj_summary_is_angle(sj_summary_find("theta_min")) && !sj_summary_is_angle(sj_summary_find("H_min")) &&
+               !sj_summary_is_quantity(sj_summary_find("end_reason")),
+           "values come from the summary (SI, angles in rad); end_reason is not a quantity");
 }
 
 static void test_box(const SjScenario *sc)
@@ -110,8 +116,8 @@ static void test_fuel_and_constraints(const SjScenario *sc)
     sj_sched_result_free(&r);
 
     SjSchedConstraint con[2] = {
-        {SJ_SQ_H_MAX, SJ_SCON_MAX, 60000, 0, 0},
-        {SJ_SQ_H_MIN, SJ_SCON_MIN, 15000, 0, 0},
+        {sj_summary_find("H_max"), SJ_SCON_MAX, 60000, 0, 0},
+        {sj_summary_find("H_min"), SJ_SCON_MIN, 15000, 0, 0},
     };
     sj_sched_options_init(&o);
     o.opt.seed = 3;
@@ -228,9 +234,12 @@ static void test_bad(const SjScenario *sc)
     o.search_rtol = -1;
     expect(sc, &o, "opts.search_rtol", "negative search_rtol");
     sj_sched_options_init(&o);
-    SjSchedConstraint bad = {SJ_SQ_H_MIN, SJ_SCON_MIN, NAN, 0, 0};
+    SjSchedConstraint bad = {sj_summary_find("H_min"), SJ_SCON_MIN, NAN, 0, 0};
     o.ncon = 1, o.con = &bad;
     expect(sc, &o, "opts.constraints[1] (H_min): bound must be finite", "NaN bound");
+    bad = (SjSchedConstraint){sj_summary_find("end_reason"), SJ_SCON_MIN, 0, 0, 0};
+    expect(sc, &o, "opts.constraints[1]: end_reason is not a quantity a constraint can bound",
+           "a constraint on the end reason");
     sj_sched_options_init(&o);
     o.opt.max_evals = -3;
     expect(sc, &o, "opts.evals", "negative budget");

@@ -70,7 +70,7 @@ static int fly(const SjScenario *sc, const SjParam *p, const double *x, SjSchedF
     if (rc == SJ_ENOMEM) return rc;
     f->summary[i] = tr->sum;
     for (int k = 0; k < f->nobj; k++)
-        f->values[i * f->nobj + k] = sj_sched_qty_value(&tr->sum, (SjSchedQty)f->obj[k].qty);
+        f->values[i * f->nobj + k] = sj_summary_value(&tr->sum, f->obj[k].qty);
     return SJ_OK;
 }
 

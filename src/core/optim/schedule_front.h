@@ -8,9 +8,9 @@
 #include "minimize.h"
 #include "param.h"
 
-/* one objective: a summary quantity (SjSchedQty) to maximise or minimise */
+/* one objective: a summary quantity (trajectory.h) to maximise or minimise */
 typedef struct SjSchedObjQty {
-    int qty;      /* SjSchedQty */
+    int qty;      /* the quantity: sj_summary_find("range") */
     int maximise; /* 1: larger is better (range); 0: smaller (Q, q_max, fuel_used) */
 } SjSchedObjQty;
 

@@ -7,80 +7,6 @@
 
 #include "earth.h"
 
-/* {==== summary quantities ====} */
-
-static const struct {
-    const char *name;
-    double floor; /* smallest default eps, SI */
-    int angle;
-} qty_info[SJ_NSQ] = {
-    [SJ_SQ_RANGE] = {"range", 1000, 0},
-    [SJ_SQ_RANGE_BASIC] = {"range_basic", 1000, 0},
-    [SJ_SQ_RANGE_DESCENT] = {"range_descent", 1000, 0},
-    [SJ_SQ_DURATION] = {"duration", 1, 0},
-    [SJ_SQ_BURNS] = {"burns", 0.5, 0},
-    [SJ_SQ_BURN_TIME] = {"burn_time", 1, 0},
-    [SJ_SQ_FUEL_USED] = {"fuel_used", 0.1, 0},
-    [SJ_SQ_MEAN_SPEED] = {"mean_speed", 1, 0},
-    [SJ_SQ_H_MIN] = {"H_min", 10, 0},
-    [SJ_SQ_H_MAX] = {"H_max", 10, 0},
-    [SJ_SQ_V_MAX] = {"V_max", 1, 0},
-    [SJ_SQ_THETA_MIN] = {"theta_min", 0.1 * SJ_DEG, 1},
-    [SJ_SQ_THETA_MAX] = {"theta_max", 0.1 * SJ_DEG, 1},
-    [SJ_SQ_THETA_MIN_BASIC] = {"theta_min_basic", 0.1 * SJ_DEG, 1},
-    [SJ_SQ_THETA_MAX_BASIC] = {"theta_max_basic", 0.1 * SJ_DEG, 1},
-    [SJ_SQ_Q] = {"Q", 1, 0},
-    [SJ_SQ_Q_MAX] = {"q_max", 10, 0},
-    [SJ_SQ_HEAT_RATE_MAX] = {"heat_rate_max", 1, 0},
-    [SJ_SQ_ENVELOPE_TIME] = {"envelope_time", 0.5, 0},
-    [SJ_SQ_ENVELOPE_EXITS] = {"envelope_exits", 0.5, 0},
-};
-
-const char *sj_sched_qty_name(SjSchedQty q)
-{
-    return (unsigned)q < SJ_NSQ ? qty_info[q].name : "?";
-}
-
-int sj_sched_qty_parse(const char *name)
-{
-    for (int q = 0; name && q < SJ_NSQ; q++)
-        if (strcmp(name, qty_info[q].name) == 0) return q;
-    return -1;
-}
-
-int sj_sched_qty_is_angle(SjSchedQty q)
-{
-    return (unsigned)q < SJ_NSQ && qty_info[q].angle;
-}
-
-double sj_sched_qty_value(const SjSummary *s, SjSchedQty q)
-{
-    switch (q) {
-    case SJ_SQ_RANGE: return s->range;
-    case SJ_SQ_RANGE_BASIC: return s->range_basic;
-    case SJ_SQ_RANGE_DESCENT: return s->range_descent;
-    case SJ_SQ_DURATION: return s->duration;
-    case SJ_SQ_BURNS: return s->burns;
-    case SJ_SQ_BURN_TIME: return s->burn_time;
-    case SJ_SQ_FUEL_USED: return s->fuel_used;
-    case SJ_SQ_MEAN_SPEED: return s->mean_speed;
-    case SJ_SQ_H_MIN: return s->H_min;
-    case SJ_SQ_H_MAX: return s->H_max;
-    case SJ_SQ_V_MAX: return s->V_max;
-    case SJ_SQ_THETA_MIN: return s->theta_min;
-    case SJ_SQ_THETA_MAX: return s->theta_max;
-    case SJ_SQ_THETA_MIN_BASIC: return s->theta_min_basic;
-    case SJ_SQ_THETA_MAX_BASIC: return s->theta_max_basic;
-    case SJ_SQ_Q: return s->Q;
-    case SJ_SQ_Q_MAX: return s->q_max;
-    case SJ_SQ_HEAT_RATE_MAX: return s->heat_rate_max;
-    case SJ_SQ_ENVELOPE_TIME: return s->envelope_time;
-    case SJ_SQ_ENVELOPE_EXITS: return s->envelope_exits;
-    case SJ_NSQ: break;
-    }
-    return NAN;
-}
-
 /* {==== options ====} */
 
 void sj_sched_options_init(SjSchedOptions *o)
@@ -215,7 +141,7 @@ static int eval_flight(void *ud, int thread, const double *x, double *phi, doubl
     const SjSchedOptions *o = k->o;
     for (int j = 0; j < o->ncon; j++) {
         const SjSchedConstraint *q = &o->con[j];
-        double v = sj_sched_qty_value(s, q->qty);
+        double v = sj_summary_value(s, q->qty);
         c[j] = q->kind == SJ_SCON_MIN ? q->bound - v : v - q->bound;
     }
     if (k->fuel_con >= 0) c[k->fuel_con] = o->required_range_m - s->range;
@@ -229,7 +155,7 @@ static int eval_flight(void *ud, int thread, const double *x, double *phi, doubl
     if (o->nobj > 1) {
         for (int q = 0; q < o->nobj; q++)
             phi[q] = sj_sched_obj_phi(&o->objs[q],
-                                      sj_sched_qty_value(s, (SjSchedQty)o->objs[q].qty),
+                                      sj_summary_value(s, o->objs[q].qty),
                                       k->obj_scale[q]) + (landed ? 0 : 10);
         return 0;
     }
@@ -262,23 +188,23 @@ static int build_constraints(Ctx *k, SjSchedResult *res, SjConstraint *con, SjEr
                       total);
     for (int j = 0; j < o->ncon; j++) {
         const SjSchedConstraint *q = &o->con[j];
-        if ((unsigned)q->qty >= SJ_NSQ)
-            return sj_err(err, SJ_EINVAL, "opts.constraints[%d]: unknown quantity %d", j + 1,
-                          (int)q->qty);
+        if (!sj_summary_is_quantity(q->qty))
+            return sj_err(err, SJ_EINVAL, "opts.constraints[%d]: %s is not a quantity a constraint can bound",
+                          j + 1, sj_summary_name(q->qty));
         if (q->kind != SJ_SCON_MIN && q->kind != SJ_SCON_MAX && q->kind != SJ_SCON_EQ)
             return sj_err(err, SJ_EINVAL, "opts.constraints[%d]: unknown kind %d", j + 1,
                           (int)q->kind);
         if (!isfinite(q->bound))
             return sj_err(err, SJ_EINVAL, "opts.constraints[%d] (%s): bound must be finite (got %g)",
-                          j + 1, sj_sched_qty_name(q->qty), q->bound);
+                          j + 1, sj_summary_name(q->qty), q->bound);
         if (q->eps < 0 || !isfinite(q->eps))
             return sj_err(err, SJ_EINVAL, "opts.constraints[%d] (%s): eps must be > 0, 0 meaning "
-                          "the default (got %g)", j + 1, sj_sched_qty_name(q->qty), q->eps);
-        double eps = q->eps > 0 ? q->eps : fmax(1e-3 * fabs(q->bound), qty_info[q->qty].floor);
+                          "the default (got %g)", j + 1, sj_summary_name(q->qty), q->eps);
+        double eps = q->eps > 0 ? q->eps : fmax(1e-3 * fabs(q->bound), sj_summary_fields[q->qty].eps);
         con[n] = (SjConstraint){q->kind == SJ_SCON_EQ ? SJ_CON_EQ : SJ_CON_LE, eps, q->k0, NULL};
-        double shown = sj_sched_qty_is_angle(q->qty) ? q->bound / SJ_DEG : q->bound;
+        double shown = sj_summary_is_angle(q->qty) ? q->bound / SJ_DEG : q->bound;
         snprintf(res->con_name[n], sizeof res->con_name[n], "%s %s %g",
-                 sj_sched_qty_name(q->qty),
+                 sj_summary_name(q->qty),
                  q->kind == SJ_SCON_MIN ? ">=" : q->kind == SJ_SCON_MAX ? "<=" : "==", shown);
         n++;
     }
@@ -322,14 +248,14 @@ static int check_objectives(const SjSchedOptions *o, const SjTrajectory *tr0, do
     if (o->objective != SJ_SOBJ_RANGE)
         return sj_err(err, SJ_EINVAL, "opts.objectives: replaces opts.objective (give one of them)");
     for (int q = 0; q < o->nobj; q++) {
-        if ((unsigned)o->objs[q].qty >= SJ_NSQ)
-            return sj_err(err, SJ_EINVAL, "opts.objectives[%d]: unknown quantity %d", q + 1,
-                          o->objs[q].qty);
+        if (!sj_summary_is_quantity(o->objs[q].qty))
+            return sj_err(err, SJ_EINVAL, "opts.objectives[%d]: %s is not a quantity to optimise", q + 1,
+                          sj_summary_name(o->objs[q].qty));
         for (int p = 0; p < q; p++)
             if (o->objs[p].qty == o->objs[q].qty)
                 return sj_err(err, SJ_EINVAL, "opts.objectives[%d]: %s given twice", q + 1,
-                              sj_sched_qty_name((SjSchedQty)o->objs[q].qty));
-        double v = tr0 ? fabs(sj_sched_qty_value(&tr0->sum, (SjSchedQty)o->objs[q].qty)) : 0;
+                              sj_summary_name(o->objs[q].qty));
+        double v = tr0 ? fabs(sj_summary_value(&tr0->sum, o->objs[q].qty)) : 0;
         scale[q] = v > 0 && isfinite(v) ? v : 1;
     }
     return SJ_OK;
@@ -445,7 +371,7 @@ int sj_sched_optimize(const SjScenario *sc, const SjSchedOptions *o, SjSchedResu
         double v = res->opt.constraints[j];
         if (j < o->ncon) {
             const SjSchedConstraint *q = &o->con[j];
-            double qv = sj_sched_qty_value(s, q->qty);
+            double qv = sj_summary_value(s, q->qty);
             v = q->kind == SJ_SCON_MIN ? q->bound - qv : qv - q->bound;
         } else if (j == k.fuel_con) {
             v = o->required_range_m - s->range;

@@ -22,10 +22,11 @@
  * above it and longer failed flights above shorter ones; a user objective
  * is not called for it and the evaluation counts as failed.
  *
- * Constraints are bounds on summary quantities (H_min >= 5 km, theta_max
- * <= 10 deg, Q <= ..., q_max <= ..., envelope_time <= 0 for staying inside
- * the ramjet's Isp table while it runs, ...), each with an accuracy eps in
- * the quantity's own units (SI, angles in rad).
+ * Constraints are bounds on summary quantities, named as in the summary's
+ * schema (sj_summary_fields, trajectory.h): H_min >= 5 km, theta_max <= 10
+ * deg, Q <= ..., q_max <= ..., envelope_time <= 0 for staying inside the
+ * ramjet's Isp table while it runs, ...; each with an accuracy eps in the
+ * quantity's own units (SI, angles in rad).
  *
  * During the search every flight is integrated without output rows, with
  * the scenario's integrator settings unless search_rtol loosens them (a
@@ -49,25 +50,6 @@ typedef enum SjSchedObjective {
     SJ_SOBJ_USER = 2
 } SjSchedObjective;
 
-/* Summary quantities a constraint can bound (names as in the summary). */
-typedef enum SjSchedQty {
-    SJ_SQ_RANGE, SJ_SQ_RANGE_BASIC, SJ_SQ_RANGE_DESCENT, SJ_SQ_DURATION, SJ_SQ_BURNS,
-    SJ_SQ_BURN_TIME, SJ_SQ_FUEL_USED, SJ_SQ_MEAN_SPEED, SJ_SQ_H_MIN, SJ_SQ_H_MAX,
-    SJ_SQ_V_MAX, SJ_SQ_THETA_MIN, SJ_SQ_THETA_MAX, SJ_SQ_THETA_MIN_BASIC,
-    SJ_SQ_THETA_MAX_BASIC, SJ_SQ_Q, SJ_SQ_Q_MAX, SJ_SQ_HEAT_RATE_MAX, SJ_SQ_ENVELOPE_TIME,
-    SJ_SQ_ENVELOPE_EXITS,
-    SJ_NSQ
-} SjSchedQty;
-
-/* "range", "H_min", "theta_max", "Q", "q_max", "envelope_time", ... */
-const char *sj_sched_qty_name(SjSchedQty q);
-/* Index by name, -1 if unknown. */
-int sj_sched_qty_parse(const char *name);
-/* 1 for the angles (rad in the core, deg at the user interface). */
-int sj_sched_qty_is_angle(SjSchedQty q);
-/* The quantity in SI units from a summary. */
-double sj_sched_qty_value(const SjSummary *s, SjSchedQty q);
-
 typedef enum SjSchedConKind {
     SJ_SCON_MIN = 0, /* value >= bound:  psi = bound - value */
     SJ_SCON_MAX = 1, /* value <= bound:  psi = value - bound */
@@ -75,7 +57,7 @@ typedef enum SjSchedConKind {
 } SjSchedConKind;
 
 typedef struct SjSchedConstraint {
-    SjSchedQty qty;
+    int qty;      /* the summary quantity: sj_summary_find("H_min") (trajectory.h) */
     SjSchedConKind kind;
     double bound; /* SI units (rad for angles) */
     double eps;   /* accuracy in the same units; 0: 1e-3 |bound| or the quantity's floor
