@@ -6,11 +6,12 @@
 
 #include <lauxlib.h>
 
+#include "config.h"
 #include "earth.h"
 #include "flight.h"
 #include "lskipjet.h"
 #include "script.h"
-#ifdef SJ_HAVE_TUI
+#if SJ_HAVE_TUI
 #include "tui.h"
 #endif
 
@@ -78,7 +79,7 @@ static int cmd_run(int argc, char **argv)
     return status;
 }
 
-#ifndef SJ_HAVE_TUI
+#if !SJ_HAVE_TUI
 /* without the TUI: run the scenario and print its summary */
 static int cmd_summary(const char *file)
 {
@@ -118,7 +119,7 @@ int main(int argc, char **argv)
         fprintf(stderr, "skipjet: unknown arguments\n%s", usage);
         return 2;
     }
-#ifdef SJ_HAVE_TUI
+#if SJ_HAVE_TUI
     return sj_tui_main(argc > 1 ? argv[1] : NULL);
 #else
     return cmd_summary(argc > 1 ? argv[1] : NULL);

@@ -46,3 +46,14 @@ test('docs', find_program('bash'), args : [src_root / 'tests/lua/test_docs.sh', 
 test('paper_quick', skipjet_exe, args : ['run', src_root / 'tests/paper/test_paper.lua', src_root],
   suite : ['skipjet', 'paper'], protocol : 'tap', timeout : 900, workdir : src_root)
 subdir('tui')
+
+# the build itself: no build path compiled in; a tui-disabled build's program
+test('build_paths', find_program('bash'),
+  args : [src_root / 'tests/build/test_build_paths.sh', src_root, build_root,
+          skipjet_exe.full_path(), skipjet_module.full_path()],
+  depends : [skipjet_exe, skipjet_module], suite : ['skipjet', 'build'], protocol : 'tap')
+if not curses.found()
+  test('no_tui', find_program('bash'),
+    args : [src_root / 'tests/build/test_no_tui.sh', skipjet_exe.full_path()],
+    depends : skipjet_exe, suite : ['skipjet', 'build'], protocol : 'tap', workdir : src_root)
+endif

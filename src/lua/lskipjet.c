@@ -2,107 +2,27 @@
  * sandboxed scenario files, and sj.simulate. */
 #define _GNU_SOURCE
 #include <ctype.h>
-#include <dlfcn.h>
 #include <unistd.h>
 #include <limits.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/stat.h>
 #include <time.h>
 
+#include "config.h"
 #include "atmosphere.h"
 #include "earth.h"
 #include "isp.h"
 #include "lskipjet.h"
 
-#ifndef SKIPJET_VERSION
-#define SKIPJET_VERSION "0.0.0"
-#endif
-
 /* {==== paths ====} */
-
-static int is_file(const char *p)
-{
-    struct stat st;
-    return stat(p, &st) == 0 && S_ISREG(st.st_mode);
-}
-
-static int find_in(const char *env, const char **dirs, const char *rel, char *buf, size_t n)
-{
-    const char *e = getenv(env);
-    if (e && *e) {
-        snprintf(buf, n, "%s/%s", e, rel);
-        if (is_file(buf)) return 0;
-    }
-    for (int i = 0; dirs[i]; i++) {
-        if (!*dirs[i]) continue;
-        snprintf(buf, n, "%s/%s", dirs[i], rel);
-        if (is_file(buf)) return 0;
-    }
-    return -1;
-}
-
-/* Where shipped files are looked for: $SKIPJET_DATA (or $SKIPJET_LUA)
- * first; then, for a program or module that runs from its build folder,
- * the source tree it was built from, else the install prefix. */
-static int in_build_tree(void)
-{
-#ifdef SKIPJET_BUILDDIR
-    Dl_info info;
-    char real[PATH_MAX], build[PATH_MAX];
-    if (!dladdr((void *)luaopen_skipjet, &info) || !info.dli_fname) return 0;
-    const char *self = info.dli_fname;
-    /* the program itself reports its argv[0]-like name: use /proc */
-    if (!strchr(self, '/') || !realpath(self, real)) {
-        ssize_t n = readlink("/proc/self/exe", real, sizeof real - 1);
-        if (n <= 0) return 0;
-        real[n] = 0;
-    }
-    if (!realpath(SKIPJET_BUILDDIR, build)) return 0;
-    size_t bl = strlen(build);
-    return strncmp(real, build, bl) == 0 && real[bl] == '/';
-#else
-    return 0;
-#endif
-}
-
-static void search_dirs(const char *src, const char *inst, const char *dirs[3])
-{
-    int b = in_build_tree();
-    dirs[0] = b ? src : inst;
-    dirs[1] = b ? inst : src;
-    dirs[2] = NULL;
-}
-
-#ifndef SKIPJET_SRCDATA
-#define SKIPJET_SRCDATA ""
-#endif
-#ifndef SKIPJET_DATADIR
-#define SKIPJET_DATADIR ""
-#endif
-#ifndef SKIPJET_SRCLUA
-#define SKIPJET_SRCLUA ""
-#endif
-#ifndef SKIPJET_LUADIR
-#define SKIPJET_LUADIR ""
-#endif
-
-int sjl_find_data(const char *rel, char *buf, size_t n)
-{
-    const char *dirs[3];
-    search_dirs(SKIPJET_SRCDATA, SKIPJET_DATADIR, dirs);
-    return find_in("SKIPJET_DATA", dirs, rel, buf, n);
-}
 
 /* adds the directory holding skipjet/init.lua's siblings to package.path */
 static void add_lua_path(lua_State *L)
 {
     char buf[PATH_MAX];
-    const char *dirs[3];
-    search_dirs(SKIPJET_SRCLUA, SKIPJET_LUADIR, dirs);
-    if (find_in("SKIPJET_LUA", dirs, "skipjet/sweep.lua", buf, sizeof buf)) return;
+    if (sjl_find_lua("skipjet/sweep.lua", buf, sizeof buf)) return;
     buf[strlen(buf) - strlen("skipjet/sweep.lua")] = 0;
     lua_getglobal(L, "package");
     if (!lua_istable(L, -1)) {
@@ -501,12 +421,8 @@ int luaopen_skipjet(lua_State *L)
     lua_setfield(L, -2, "version");
     sjl_open_scenario(L);
     sjl_open_trajectory(L);
-#ifdef SJL_HAVE_PLOT
     sjl_open_plot(L);
-#endif
-#ifdef SJL_HAVE_OPTIMIZE
     sjl_open_optimize(L);
-#endif
     lua_newtable(L);
     lua_pushcfunction(L, mod_index);
     lua_setfield(L, -2, "__index");

@@ -5,8 +5,8 @@
  * Registration convention for the binding's parts: each part is a file
  * src/lua/l<part>.c defining `void sjl_open_<part>(lua_State *L)`, which
  * adds its functions to the module table at the top of the stack (use
- * luaL_setfuncs(L, funcs, 0)). luaopen_skipjet calls every part listed in
- * src/lua/meson.build (SJL_HAVE_<PART> tells it which exist).
+ * luaL_setfuncs(L, funcs, 0)), listed in src/lua/meson.build and called
+ * by luaopen_skipjet.
  *
  * Helpers for the parts (and the TUI) are below: scenarios and
  * trajectories cross the boundary only through them. Angles are degrees on
@@ -71,20 +71,18 @@ typedef void (*SjlConsumeFn)(lua_State *L);
 void sjl_set_consume(lua_State *L, SjlConsumeFn fn);
 int sjl_consume_interrupt(lua_State *L);
 
-/* Directories of shipped data and Lua files (NULL-terminated search list:
- * $SKIPJET_DATA, the source tree the program was built from, the install
- * prefix). Returns the first that holds `rel`, written into buf. */
+/* Shipped files (lpaths.c): the path of `rel` under $SKIPJET_DATA, else
+ * the source tree's share/skipjet when running from a build tree, else the
+ * installed data folder; sjl_find_lua the same for the Lua modules
+ * ($SKIPJET_LUA, lua/, the installed folder). 0 when found (path in buf). */
 int sjl_find_data(const char *rel, char *buf, size_t n);
+int sjl_find_lua(const char *rel, char *buf, size_t n);
 
 /* Parts of the module. */
 void sjl_open_scenario(lua_State *L);
 void sjl_open_trajectory(lua_State *L);
-#ifdef SJL_HAVE_PLOT
 void sjl_open_plot(lua_State *L);
-#endif
-#ifdef SJL_HAVE_OPTIMIZE
 void sjl_open_optimize(lua_State *L);
-#endif
 
 /* Shortest "%.Ng" that reads back to the same double. */
 void sjl_fmt_number(char *buf, size_t n, double v);

@@ -1,8 +1,7 @@
-# gnuplot driver (one process per plot target, over pipes). Uses only
-# libc, libm and pthreads, plus sj_error.c from the core for the error
-# record (plot_sources includes it only through core_sources at link time:
-# link the program and the Lua module with both). plot_internal.h says
-# which file holds which step of a plot.
+# gnuplot driver (one process per plot target, over pipes): the library
+# sjplot, used by sj.plot, the TUI, the plot tests and the plot benchmark.
+# Uses only libc, libm and pthreads, plus the core's error record.
+# plot_internal.h says which file holds which step of a plot.
 plot_sources = files(
   'gp_proc.c',
   'plot.c',
@@ -18,3 +17,9 @@ plot_sources = files(
   'plot_util.c',
 )
 plot_inc = include_directories('.')
+plot_lib = static_library('sjplot', plot_sources,
+  include_directories : plot_inc,
+  dependencies : [core_dep, libm, threads],
+  pic : true)
+plot_dep = declare_dependency(link_with : plot_lib, include_directories : plot_inc,
+  dependencies : [core_dep, libm, threads])

@@ -1,5 +1,5 @@
 # The ncurses shell (ncursesw), linked into the skipjet program by
-# src/meson.build together with the plot library.
+# src/meson.build when the 'tui' feature is on.
 tui_sources = files(
   'tui.c',
   'tui_keys.c',

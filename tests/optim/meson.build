@@ -11,9 +11,6 @@ endforeach
 # sj.optimize through the real program
 test('optim_lua', skipjet_exe, args : ['run', src_root / 'tests/optim/test_optimize.lua'],
   suite : ['skipjet', 'optim'], protocol : 'tap', timeout : 300, workdir : src_root)
-
-# benchmark (not a test): scripts/bench-optim runs it from build-release
-bench_optim = executable('bench_optim', 'bench_optim.c', dependencies : [core_dep])
 test('optim_sigint', find_program('bash'),
   args : [src_root / 'tests/optim/test_optimize_sigint.sh', skipjet_exe.full_path()],
   depends : skipjet_exe, suite : ['skipjet', 'optim'], protocol : 'tap', timeout : 120,

@@ -3,9 +3,8 @@
 plot_tests = ['util', 'text', 'files', 'errors', 'inject']
 foreach t : plot_tests
   test('plot_' + t,
-    executable('test_plot_' + t, 'test_plot_' + t + '.c', plot_sources,
-      include_directories : [test_inc, plot_inc, core_inc],
-      dependencies : [core_dep]),
+    executable('test_plot_' + t, 'test_plot_' + t + '.c',
+      include_directories : test_inc, dependencies : [plot_dep]),
     suite : ['skipjet', 'plot'], protocol : 'tap', timeout : 120,
     workdir : src_root)
 endforeach
@@ -36,7 +35,3 @@ test('plot_signals', find_program('bash'),
   args : [src_root / 'tests/plot/test_plot_signals.sh', skipjet_exe.full_path()],
   depends : skipjet_exe, suite : ['skipjet', 'plot'], protocol : 'tap', timeout : 120,
   workdir : src_root)
-
-# scripts/bench plot runs this (figures, not a test)
-executable('bench_plot', 'bench_plot.c', plot_sources,
-  include_directories : [plot_inc, core_inc], dependencies : [core_dep])

@@ -1,6 +1,6 @@
 # TUI tests: the real program driven through tmux (skipped without tmux),
 # and the key documentation checked against the key table.
-if tui_sources.length() > 0
+if curses.found()
   test('tui', find_program('bash'),
     args : [files('tui_test.sh'), skipjet_exe.full_path()],
     depends : skipjet_exe, suite : ['skipjet', 'tui'], timeout : 300, protocol : 'tap')
