@@ -4,11 +4,12 @@
 #include <lauxlib.h>
 #include <lualib.h>
 #include <signal.h>
+#include <stdatomic.h>
 #include <string.h>
 
 #include "lskipjet.h"
 
-static volatile int cancel_flag;
+static atomic_int cancel_flag;
 static int sigint_armed;
 static lua_State *volatile active_L;
 

@@ -65,7 +65,7 @@ typedef struct Flight {
     int env_out, env_entered;
     double env_t, env_enter_t;
     int error;
-    volatile int *cancel;
+    atomic_int *cancel;
 } Flight;
 
 /* {==== derived quantities and rows ====} */
@@ -594,7 +594,7 @@ static void setup_events(Flight *F)
 /* Prepares F to fly sc into tr: the Isp model in tr's work space, the
  * dynamics, the integrator and the events. On failure, what was made is
  * released by flight_close. */
-static int flight_open(Flight *F, const SjScenario *sc, volatile int *cancel, SjTrajectory *tr, SjErr *err)
+static int flight_open(Flight *F, const SjScenario *sc, atomic_int *cancel, SjTrajectory *tr, SjErr *err)
 {
     memset(F, 0, sizeof *F);
     F->sc = sc;
@@ -758,7 +758,7 @@ static int check_rows(const SjScenario *sc, SjErr *err)
                   sc->output.dt, rows, sc->stop.t_max, sc->output.max_rows, mb);
 }
 
-int sj_simulate(const SjScenario *sc, volatile int *cancel, SjTrajectory *tr, SjErr *err)
+int sj_simulate(const SjScenario *sc, atomic_int *cancel, SjTrajectory *tr, SjErr *err)
 {
     int rc = sj_scenario_check(sc, err);
     if (!rc) rc = check_rows(sc, err);

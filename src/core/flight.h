@@ -7,6 +7,8 @@
 #ifndef SJ_FLIGHT_H
 #define SJ_FLIGHT_H
 
+#include <stdatomic.h>
+
 #include "scenario.h"
 #include "trajectory.h"
 
@@ -15,7 +17,7 @@
  * the flight ended by one of its stop conditions (see the summary's
  * end_reason), or a negative code with err naming the problem; the
  * trajectory then holds what was computed up to that point. */
-int sj_simulate(const SjScenario *sc, volatile int *cancel, SjTrajectory *tr, SjErr *err);
+int sj_simulate(const SjScenario *sc, atomic_int *cancel, SjTrajectory *tr, SjErr *err);
 
 /* Bytes of the work space sj_simulate keeps in tr->work (allocated on the
  * first run when NULL). A caller that makes many trajectories may lend one

@@ -17,7 +17,7 @@ struct SjOde {
     SjEvents *events;
     SjStepHook hook;
     void *hook_ud;
-    volatile int *cancel;
+    atomic_int *cancel;
     SjOdeStats stats;
     /* the current point: its derivative and the events' values and signs */
     double f0[SJ_ODE_MAXDIM];

@@ -16,6 +16,8 @@
 #ifndef SJ_INTEGRATE_H
 #define SJ_INTEGRATE_H
 
+#include <stdatomic.h>
+
 #include "sj_error.h"
 
 #define SJ_ODE_MAXDIM 8
@@ -77,7 +79,7 @@ typedef struct SjOdeSpec {
     SjEvents *events;     /* may be NULL */
     SjStepHook hook;      /* may be NULL */
     void *hook_ud;
-    volatile int *cancel; /* may be NULL; non-zero stops with SJ_EINTR */
+    atomic_int *cancel;   /* may be NULL; non-zero stops with SJ_EINTR */
 } SjOdeSpec;
 
 typedef struct SjOdeStats {

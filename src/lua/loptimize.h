@@ -23,8 +23,8 @@ typedef struct LOpt {
     int progress_ref;
     int errored;
     char errmsg[512];
-    volatile int *host_cancel; /* the host's Ctrl-C flag (may be NULL) */
-    volatile int stop_flag;    /* the run's cancel flag: Ctrl-C or a callback error; written
+    atomic_int *host_cancel;   /* the host's Ctrl-C flag (may be NULL) */
+    atomic_int stop_flag;      /* the run's cancel flag: Ctrl-C or a callback error; written
                                   only by progress_fn, between batches */
     SjSchedObjective objective;
     double unit;

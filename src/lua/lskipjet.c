@@ -42,16 +42,16 @@ static void add_lua_path(lua_State *L)
 
 static const char CANCEL_KEY = 'c';
 
-void sjl_set_cancel(lua_State *L, volatile int *flag)
+void sjl_set_cancel(lua_State *L, atomic_int *flag)
 {
     lua_pushlightuserdata(L, (void *)flag);
     lua_rawsetp(L, LUA_REGISTRYINDEX, &CANCEL_KEY);
 }
 
-volatile int *sjl_get_cancel(lua_State *L)
+atomic_int *sjl_get_cancel(lua_State *L)
 {
     lua_rawgetp(L, LUA_REGISTRYINDEX, &CANCEL_KEY);
-    volatile int *p = lua_touserdata(L, -1);
+    atomic_int *p = lua_touserdata(L, -1);
     lua_pop(L, 1);
     return p;
 }

@@ -16,6 +16,7 @@
 
 #include <lauxlib.h>
 #include <lua.h>
+#include <stdatomic.h>
 
 #include "flight.h"
 #include "scenario.h"
@@ -59,8 +60,8 @@ void sjl_pushsummary(lua_State *L, const SjTrajectory *tr);
 
 /* The cancel flag the binding hands to long runs (set by the host's SIGINT
  * handler or the TUI's Esc); NULL when the host has none. */
-void sjl_set_cancel(lua_State *L, volatile int *flag);
-volatile int *sjl_get_cancel(lua_State *L);
+void sjl_set_cancel(lua_State *L, atomic_int *flag);
+atomic_int *sjl_get_cancel(lua_State *L);
 
 /* A run that stops on Ctrl-C and returns its best so far (sj.optimize)
  * consumes the interrupt: the host's function clears the flag and any

@@ -7,6 +7,7 @@
 #include <lauxlib.h>
 #include <math.h>
 #include <pthread.h>
+#include <stdatomic.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -24,8 +25,8 @@ static struct {
     int state;          /* 0 idle, 1 running, 2 finished */
     int thread_live, joined;
     pthread_t th;
-    volatile int cancel;
-    volatile int stop;
+    atomic_int cancel;
+    atomic_int stop;
     char *src;          /* the scenario to optimise (Lua source) */
     char opts[512];
     /* progress */

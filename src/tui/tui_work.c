@@ -36,7 +36,7 @@ void tui_run_unref(TuiRun *r)
     }
 }
 
-TuiRun *tui_run_simulate(const SjScenario *sc, volatile int *cancel)
+TuiRun *tui_run_simulate(const SjScenario *sc, atomic_int *cancel)
 {
     TuiRun *r = calloc(1, sizeof *r);
     if (!r) return NULL;
@@ -74,7 +74,7 @@ static struct {
     int has_req;
     SjScenario req;
     unsigned long req_gen;
-    volatile int cancel;
+    atomic_int cancel;
     int running;
     TuiRun *done;
 } S = {.mu = PTHREAD_MUTEX_INITIALIZER, .cv = PTHREAD_COND_INITIALIZER};

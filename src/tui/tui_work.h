@@ -24,7 +24,7 @@ typedef struct TuiRun {
 TuiRun *tui_run_ref(TuiRun *r);
 void tui_run_unref(TuiRun *r);
 /* Simulates synchronously (used by the optimiser thread). NULL on ENOMEM. */
-TuiRun *tui_run_simulate(const SjScenario *sc, volatile int *cancel);
+TuiRun *tui_run_simulate(const SjScenario *sc, atomic_int *cancel);
 
 /* The views of the plot pane. */
 enum { TUI_VIEW_HL, TUI_VIEW_VT, TUI_VIEW_THT, TUI_VIEW_MT, TUI_VIEW_QT, TUI_VIEW_FIG8, TUI_NVIEWS };

@@ -2,6 +2,7 @@
  * the ground, fuel used equal to the integral of the fuel flow, boosts,
  * guards, and the envelope report. */
 #include <string.h>
+#include <stdatomic.h>
 
 #include "earth.h"
 #include "flight.h"
@@ -136,7 +137,7 @@ static void guards(void)
     sj_scenario_fig7(&sc);
     sc.integrator.max_steps = 100;
     tap_ok(run(&sc) == 0 && tr.sum.end_reason == SJ_END_MAX_STEPS, "max_steps stops the flight");
-    volatile int cancel = 1;
+    atomic_int cancel = 1;
     SjErr err;
     sj_scenario_fig7(&sc);
     tap_ok(sj_simulate(&sc, &cancel, &tr, &err) == SJ_EINTR && tr.sum.end_reason == SJ_END_INTERRUPTED,

@@ -5,6 +5,7 @@
  * allocation. */
 #define _GNU_SOURCE
 #include <pthread.h>
+#include <stdatomic.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/resource.h>
@@ -128,7 +129,7 @@ static void row_bound(void)
     tap_ok(sj_simulate(&sc, NULL, &tr, &err) == SJ_EINVAL, "and not 1000");
 }
 
-typedef struct { volatile int *flag; long ms; } Canceller;
+typedef struct { atomic_int *flag; long ms; } Canceller;
 
 static void *cancel_later(void *p)
 {
@@ -154,7 +155,7 @@ static void rows_stop_at_cancel(void)
 {
     SjScenario sc;
     dense_rows(&sc);
-    volatile int cancel = 0;
+    atomic_int cancel = 0;
     Canceller c = {&cancel, 20};
     pthread_t th;
     pthread_create(&th, NULL, cancel_later, &c);

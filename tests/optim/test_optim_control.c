@@ -21,7 +21,7 @@ typedef struct Ctx {
     atomic_int bad_thread;
     atomic_long calls;
     long cancel_after;
-    volatile int *cancel;
+    atomic_int *cancel;
     int fail_region;           /* fail when x[0] > 0.5 */
     int fail_all;
     int nan_region;            /* NaN objective when x[1] > 0.5 */
@@ -253,7 +253,7 @@ static void test_stops(void)
         o.method = methods[m];
         o.threads = 2;
         o.max_evals = 100000;
-        volatile int cancel = 0;
+        atomic_int cancel = 0;
         o.cancel = &cancel;
         Ctx k = {.n = N, .cancel = &cancel, .cancel_after = 500};
         int rc = sj_optimize(&o, eval_rosen, &k, &r, &err);

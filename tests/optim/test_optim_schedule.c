@@ -4,6 +4,7 @@
  * the same result with 1 and 2 threads, the fuel objective, constraints,
  * failed flights, a caller's objective, cancel and bad options. */
 #include <math.h>
+#include <stdatomic.h>
 #include <string.h>
 
 #include "schedule_opt.h"
@@ -184,7 +185,7 @@ static void test_user(const SjScenario *sc)
     sj_sched_result_free(&a);
     sj_sched_result_free(&b);
 
-    volatile int cancel = 1;
+    atomic_int cancel = 1;
     sj_sched_options_init(&o);
     o.opt.cancel = &cancel;
     SjSchedResult c = run(sc, &o, &rc, &err);

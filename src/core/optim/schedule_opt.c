@@ -123,7 +123,7 @@ typedef struct Ctx {
     int fuel_con;     /* index of the range constraint of the fuel objective, or -1 */
     int user_con0;    /* first user constraint */
     double unit;
-    volatile int *cancel;
+    atomic_int *cancel;
     double obj_scale[SJ_OPT_MAX_OBJECTIVES]; /* multi-objective: each quantity in the start flight */
 } Ctx;
 
