@@ -11,15 +11,9 @@
 
 #include "flight.h"
 #include "scenario.h"
+#include "sj_clock.h"
 #include "sj_plot.h"
 #include "trajectory.h"
-
-static double now_ms(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return ts.tv_sec * 1e3 + ts.tv_nsec / 1e6;
-}
 
 static int cmp(const void *a, const void *b)
 {
@@ -35,9 +29,9 @@ static double time_plot(SjPlotter *p, const SjPlotSeries *s, const SjPlotSpec *s
     if (n > 64) n = 64;
     if (sj_plot(p, s, 1, sp, NULL, e) < 0) return -1;
     for (int i = 0; i < n; i++) {
-        double t0 = now_ms();
+        double t0 = (1e3 * sj_monotonic_s());
         if (sj_plot(p, s, 1, sp, NULL, e) < 0) return -1;
-        t[i] = now_ms() - t0;
+        t[i] = (1e3 * sj_monotonic_s()) - t0;
     }
     qsort(t, (size_t)n, sizeof *t, cmp);
     return t[n / 2];
@@ -107,14 +101,14 @@ int main(void)
     }
     SjPlotter *p = sj_plotter_new();
     SjErr e = {0};
-    double t0 = now_ms();
+    double t0 = (1e3 * sj_monotonic_s());
     if (sj_plotter_check(p, &e) < 0) {
         printf("case=plot skipped=\"%s\"\n", e.msg);
         sj_plotter_free(p);
         rmdir(dir);
         return 0;
     }
-    printf("case=gnuplot_start ms=%.1f\n", now_ms() - t0);
+    printf("case=gnuplot_start ms=%.1f\n", (1e3 * sj_monotonic_s()) - t0);
     int rc = run(1.0, p, dir);   /* the preset's 1 s rows */
     if (!rc) rc = run(0.1, p, dir); /* 0.1 s rows: ~43 000 */
     sj_plotter_free(p);

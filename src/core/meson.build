@@ -4,6 +4,7 @@ subdir('optim')
 
 core_sources = files(
   'sj_error.c',
+  'sj_clock.c',
   'atmosphere.c',
   'aero.c',
   'isp.c',

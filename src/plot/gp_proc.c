@@ -15,6 +15,7 @@
 #include <time.h>
 #include <unistd.h>
 
+#include "sj_clock.h"
 #include "sj_plot.h"
 
 extern char **environ;
@@ -51,19 +52,12 @@ static void close_fd(int *fd)
     *fd = -1;
 }
 
-static long now_ms(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (long)ts.tv_sec * 1000 + ts.tv_nsec / 1000000;
-}
-
 /* Reaps the child, waiting at most wait_ms before killing it. Returns the
  * wait status, or -1 when it was not ours to reap (ECHILD). */
 static int reap(GpProc *g, int wait_ms)
 {
     int st = 0;
-    long end = now_ms() + wait_ms;
+    double end = sj_monotonic_s() + wait_ms / 1e3;
     for (;;) {
         pid_t r = waitpid(g->pid, &st, WNOHANG);
         if (r == g->pid) break;
@@ -71,7 +65,7 @@ static int reap(GpProc *g, int wait_ms)
             st = -1;
             break;
         }
-        if (r == 0 && now_ms() >= end) {
+        if (r == 0 && sj_monotonic_s() >= end) {
             kill(g->pid, SIGKILL);
             while (waitpid(g->pid, &st, 0) < 0 && errno == EINTR) {}
             break;
@@ -435,14 +429,14 @@ static int death_error(GpProc *g, int st, SjErr *err)
  * error of a child that died without closing its pipes. */
 static int pump_run(GpProc *g, Pump *pu, int *died, SjErr *err)
 {
-    long deadline = now_ms() + g->timeout_ms;
+    double deadline = sj_monotonic_s() + g->timeout_ms / 1e3;
     while (pu->marker < 0 && !pu->dead) {
         struct pollfd pf[3];
         int n = 0, iin = -1, iout = -1, ierr = -1;
         if (pu->sent < pu->in.len && g->fd_in >= 0) pf[iin = n++] = (struct pollfd){g->fd_in, POLLOUT, 0};
         if (g->fd_out >= 0) pf[iout = n++] = (struct pollfd){g->fd_out, POLLIN, 0};
         if (g->fd_err >= 0) pf[ierr = n++] = (struct pollfd){g->fd_err, POLLIN, 0};
-        long left = deadline - now_ms();
+        long left = (long)(1e3 * (deadline - sj_monotonic_s()));
         if (left <= 0) {
             pu->timed_out = 1;
             break;

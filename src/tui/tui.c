@@ -29,6 +29,7 @@
 
 #include "earth.h"
 #include "script.h"
+#include "sj_clock.h"
 #include "tui_app.h"
 #include "tui_optim.h"
 
@@ -1114,9 +1115,7 @@ static void take_results(void)
             tui_plot_out_free(p);
         } else {
             if (p->run_gen == T.gen && T.req_ms > 0) {
-                struct timespec ts;
-                clock_gettime(CLOCK_MONOTONIC, &ts);
-                T.latency_ms = ts.tv_sec * 1e3 + ts.tv_nsec / 1e6 - T.req_ms;
+                T.latency_ms = 1e3 * sj_monotonic_s() - T.req_ms;
                 T.req_ms = 0;
             }
             tui_plot_out_free(T.plot);

@@ -15,6 +15,7 @@
 
 #include "lskipjet.h"
 #include "script.h"
+#include "sj_clock.h"
 #include "tui_app.h"
 #include "tui_model.lua.h"
 
@@ -233,9 +234,7 @@ void tui_model_simulate(Tui *t)
         t->sim_error = 1;
     } else {
         t->sim_error = 0;
-        struct timespec ts;
-        clock_gettime(CLOCK_MONOTONIC, &ts);
-        t->req_ms = ts.tv_sec * 1e3 + ts.tv_nsec / 1e6;
+        t->req_ms = 1e3 * sj_monotonic_s();
         tui_sim_request(sc, ++t->gen);
     }
     lua_pop(L, 1);

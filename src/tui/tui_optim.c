@@ -18,6 +18,7 @@
 #include "param.h"
 #include "schedule_opt.h"
 #include "script.h"
+#include "sj_clock.h"
 
 static struct {
     pthread_mutex_t mu;
@@ -46,13 +47,6 @@ static struct {
     SjParam param;
     SjScenario base;
 } O = {.mu = PTHREAD_MUTEX_INITIALIZER, .wake_fd = -1};
-
-static double now_s(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return ts.tv_sec + ts.tv_nsec / 1e9;
-}
 
 static void wake(void)
 {
@@ -216,7 +210,7 @@ static int l_progress(lua_State *L)
         if (pushed) lua_pop(L, 1);
     }
     pthread_mutex_lock(&O.mu);
-    O.elapsed = now_s() - O.t0;
+    O.elapsed = sj_monotonic_s() - O.t0;
     pthread_mutex_unlock(&O.mu);
     wake();
     lua_pushboolean(L, !O.stop);
@@ -297,7 +291,7 @@ static void *opt_main(void *arg)
     lua_close(L);
     pthread_mutex_lock(&O.mu);
     O.finished = 1;
-    O.elapsed = now_s() - O.t0;
+    O.elapsed = sj_monotonic_s() - O.t0;
     pthread_mutex_unlock(&O.mu);
     wake();
     return NULL;
@@ -315,7 +309,7 @@ int tui_optim_start(Tui *t, const char *opts)
     O.evals = 0;
     O.best_range = NAN;
     O.start_range = t->run ? t->run->tr.sum.range : NAN;
-    O.t0 = now_s();
+    O.t0 = sj_monotonic_s();
     O.elapsed = 0;
     O.err[0] = 0;
     O.finished = 0;
@@ -372,7 +366,7 @@ int tui_optim_status(char *buf, size_t n)
 {
     pthread_mutex_lock(&O.mu);
     int s = O.state;
-    double el = s == 1 ? now_s() - O.t0 : O.elapsed;
+    double el = s == 1 ? sj_monotonic_s() - O.t0 : O.elapsed;
     if (s == 1)
         snprintf(buf, n, "optimising: %ld evaluations, best %.1f km, %.1f s  (Esc stops and keeps the best)", O.evals,
                  isfinite(O.best_range) ? O.best_range / 1e3 : 0.0, el);

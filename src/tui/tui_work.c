@@ -10,17 +10,11 @@
 #include <time.h>
 #include <unistd.h>
 
+#include "sj_clock.h"
 #include "sj_plot.h"
 
 const char *const tui_view_names[TUI_NVIEWS] = {"H-L", "V-t", "theta-t", "m-t", "Q-t", "Fig. 8"};
 const char *const tui_view_files[TUI_NVIEWS] = {"HL", "Vt", "thetat", "mt", "Qt", "fig8"};
-
-static double now_ms(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return ts.tv_sec * 1e3 + ts.tv_nsec / 1e6;
-}
 
 TuiRun *tui_run_ref(TuiRun *r)
 {
@@ -44,9 +38,9 @@ TuiRun *tui_run_simulate(const SjScenario *sc, atomic_int *cancel)
     r->sc = *sc;
     sj_traj_init(&r->tr);
     SjErr err = {0};
-    double t0 = now_ms();
+    double t0 = sj_monotonic_s();
     r->rc = sj_simulate(&r->sc, cancel, &r->tr, &err);
-    r->ms = now_ms() - t0;
+    r->ms = 1e3 * (sj_monotonic_s() - t0);
     if (r->rc < 0) snprintf(r->err, sizeof r->err, "%s", err.msg);
     snprintf(r->label, sizeof r->label, "%s", sc->name[0] ? sc->name : "scenario");
     /* the driver's work space is only needed while running */

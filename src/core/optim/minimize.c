@@ -9,6 +9,7 @@
 
 #include "optim_internal.h"
 #include "pagmo_method.h"
+#include "sj_clock.h"
 
 #define SJ_OPT_MAX_THREADS 256
 #define SJ_OPT_MAX_BATCH 4096
@@ -43,13 +44,6 @@ int sj_opt_default_threads(void)
     long n = sysconf(_SC_NPROCESSORS_ONLN);
     if (n < 1) return 1;
     return n > SJ_OPT_MAX_THREADS ? SJ_OPT_MAX_THREADS : (int)n;
-}
-
-double sj_optrun_now(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
 /* {==== methods by name ====} */
@@ -125,7 +119,7 @@ static void history_add(SjOptRun *r)
         r->caphist = cap;
     }
     r->hist[r->nhist++] =
-        (SjOptHistory){r->evals, r->best.val, r->best.obj, sj_optrun_now() - r->t_start};
+        (SjOptHistory){r->evals, r->best.val, r->best.obj, sj_monotonic_s() - r->t_start};
 }
 
 static void call_progress(SjOptRun *r)
@@ -133,7 +127,7 @@ static void call_progress(SjOptRun *r)
     const SjOptOptions *o = r->o;
     SjOptProgress p = {
         .evals = r->evals,
-        .wall_s = sj_optrun_now() - r->t_start,
+        .wall_s = sj_monotonic_s() - r->t_start,
         .value = r->best.val,
         .objective = r->best.obj,
         .feasible = r->have_best && sj_penalty_feasible(&r->pen, r->best.c),
@@ -194,7 +188,7 @@ SjOptStop sj_optrun_check(SjOptRun *r)
     const SjOptOptions *o = r->o;
     if (o->cancel && *o->cancel) r->stop = SJ_STOP_CANCEL;
     else if (r->made >= r->max_evals) r->stop = SJ_STOP_EVALS;
-    else if (o->max_time_s > 0 && sj_optrun_now() - r->t_start >= o->max_time_s)
+    else if (o->max_time_s > 0 && sj_monotonic_s() - r->t_start >= o->max_time_s)
         r->stop = SJ_STOP_TIME;
     return r->stop;
 }
@@ -365,7 +359,7 @@ static int fill_result(SjOptRun *r, SjOptResult *res, const char *method, const 
     }
     res->evals = r->made;
     res->failed_evals = r->failed;
-    res->wall_s = sj_optrun_now() - r->t_start;
+    res->wall_s = sj_monotonic_s() - r->t_start;
     res->stop = r->stop == SJ_STOP_NONE ? SJ_STOP_EVALS : r->stop;
     res->restarts = r->restarts;
     res->threads = r->threads;
@@ -437,7 +431,7 @@ int sj_optimize(const SjOptOptions *o, SjOptEvalFn eval, void *ud, SjOptResult *
     r.next_progress = r.progress_every;
     r.threads = o->threads > 0 ? o->threads : sj_opt_default_threads();
     r.stall_ref = HUGE_VAL;
-    r.t_start = sj_optrun_now();
+    r.t_start = sj_monotonic_s();
     r.nobj = o->nobj > 1 ? o->nobj : 1;
 
     double *x0 = malloc((size_t)o->dim * sizeof *x0);

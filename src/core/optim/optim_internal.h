@@ -56,7 +56,6 @@ typedef struct SjOptRun {
     double *front_x, *front_obj, *front_c;
 } SjOptRun;
 
-double sj_optrun_now(void);
 
 /* Allocates x (dim) and c (ncon) of a point; 0 or SJ_ENOMEM. */
 int sj_optpoint_alloc(SjOptPoint *pt, int dim, int ncon);

@@ -62,6 +62,7 @@ extern "C" {
 #include "pagmo_method.h"
 #include "pool.h"
 #include "rng.h"
+#include "sj_clock.h"
 }
 
 namespace {
@@ -125,7 +126,7 @@ bool admit(Island &I)
     const SjOptRun *r = I.run->r;
     const SjOptOptions *o = r->o;
     bool stop = I.used >= I.quota || (o->cancel && *o->cancel) ||
-                (o->max_time_s > 0 && sj_optrun_now() - r->t_start >= o->max_time_s);
+                (o->max_time_s > 0 && sj_monotonic_s() - r->t_start >= o->max_time_s);
     if (stop) {
         I.cut = true;
         return false;
