@@ -71,8 +71,8 @@ static void find_source_root(void)
     source_root[0] = 0;
 }
 
-static int find_in(const char *env, const char *src_sub, const char *installed, const char *rel,
-                   char *buf, size_t n)
+static int find_in(const char *env, const char *src_sub, const char *installed, const char *rel, char *buf,
+                   size_t n)
 {
     const char *e = getenv(env);
     if (e && *e) {
