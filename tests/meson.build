@@ -11,6 +11,11 @@ foreach t : core_tests
     workdir : src_root)
 endforeach
 
+# a cancel flag set from another thread (build-tsan runs the 'threads' suite)
+test('cancel', executable('test_cancel', 'core/test_cancel.c',
+    include_directories : test_inc, dependencies : [core_dep, threads]),
+  suite : ['skipjet', 'core', 'threads'], protocol : 'tap', timeout : 300)
+
 subdir('optim')
 subdir('plot')
 

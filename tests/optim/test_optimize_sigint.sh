@@ -6,14 +6,18 @@
 # usage: test_optimize_sigint.sh SKIPJET
 . "$(dirname "$0")/../lib/tap.sh"
 exe=$1
-cat > "$dir/opt.lua" <<'LUA'
+# ThreadSanitizer runs a signal handler only at a call it intercepts, which
+# a pure Lua loop never makes: under TSan the loop calls os.time()
+loop='while true do end'
+[ "${SKIPJET_TSAN:-}" = 1 ] && loop='while true do os.time() end'
+cat > "$dir/opt.lua" <<LUA
 local sj = require "skipjet"
 io.stderr:write("ready\n")
 local r = sj.optimize(sj.preset("fig7"), { evals = 10000000, threads = 2 })
 print("finished", r.stop, r.evals < 10000000, r.summary.range > 5e6, r.best_scenario ~= nil)
 io.stdout:flush()
 io.stderr:write("looping\n")
-while true do end
+$loop
 LUA
 "$exe" run "$dir/opt.lua" 2>"$dir/err" >"$dir/out" &
 pid=$!

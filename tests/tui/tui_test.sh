@@ -111,10 +111,14 @@ check wait_for '^5$'
 lit 'error("boom")'; keys Enter
 DESC="a Lua error shows in the console with a traceback"
 check eval 'wait_for "console:1: boom" && wait_for "stack traceback"'
-lit 'while true do end'; keys Enter
+# ThreadSanitizer runs a signal handler only at a call it intercepts, which
+# a pure Lua loop never makes: under TSan the loop calls os.time()
+loop='while true do end'
+[ "${SKIPJET_TSAN:-}" = 1 ] && loop='while true do os.time() end'
+lit "$loop"; keys Enter
 sleep 0.5
 keys C-c
-DESC="Ctrl-C stops 'while true do end' and the console keeps working"
+DESC="Ctrl-C stops '$loop' and the console keeps working"
 check eval 'wait_for "interrupted!" && lit "print(\"still\" .. \"here\")" && keys Enter && wait_for "^stillhere$"'
 lit 'scenario = scenario:with{["vehicle.mass"] = 650}'; keys Enter
 DESC="assigning scenario in the console updates the editor"
