@@ -3,14 +3,23 @@
 # shellcheck shell=bash
 
 SJ_ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
+# An entry "a|b|c" is satisfied by any one of them (gnuplot-x11 and
+# gnuplot-qt conflict with gnuplot-nox but serve as well); the first is
+# installed when none is.
 SJ_PACKAGES=(meson ninja-build pkg-config gcc libc6-dev liblua5.4-dev lua5.4
-             libncurses-dev gnuplot-nox libnlopt-dev libpagmo-dev g++ tmux python3)
+             libncurses-dev "gnuplot-nox|gnuplot-x11|gnuplot-qt" libnlopt-dev libpagmo-dev g++
+             tmux python3)
+
+sj_installed() {
+    dpkg-query -W -f='${Status}' "$1" 2>/dev/null | grep -q 'install ok installed'
+}
 
 sj_missing_packages() {
-    local p missing=()
-    for p in "${SJ_PACKAGES[@]}"; do
-        dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed' \
-            || missing+=("$p")
+    local entry p have missing=()
+    for entry in "${SJ_PACKAGES[@]}"; do
+        have=0
+        for p in ${entry//|/ }; do sj_installed "$p" && { have=1; break; }; done
+        [ $have = 1 ] || missing+=("${entry%%|*}")
     done
     printf '%s\n' "${missing[@]}"
 }
