@@ -5,6 +5,7 @@ subdir('optim')
 core_sources = files(
   'sj_error.c',
   'sj_clock.c',
+  'sj_cancel.c',
   'atmosphere.c',
   'aero.c',
   'isp.c',

@@ -211,7 +211,7 @@ static int stop_at(void *ud, const SjOptProgress *p)
     return p->evals >= *(long *)ud;
 }
 
-static volatile int cancel_flag;
+static atomic_int cancel_flag;
 static int cancel_at(void *ud, const SjOptProgress *p)
 {
     if (p->evals >= *(long *)ud) cancel_flag = 1;

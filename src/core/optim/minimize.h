@@ -34,9 +34,9 @@
 #define SJ_MINIMIZE_H
 
 #include <stdint.h>
-#include <stdatomic.h>
 
 #include "penalty.h"
+#include "sj_cancel.h"
 #include "sj_error.h"
 
 /* Evaluates the objective Phi(x) and the constraint values (phi_j or
@@ -97,7 +97,7 @@ typedef struct SjOptOptions {
     SjOptProgressFn progress; /* may be NULL */
     void *progress_ud;
     long progress_every;      /* evaluations between progress calls; 0: 100 */
-    atomic_int *cancel;       /* polled between evaluations; may be NULL */
+    SjCancelFlag *cancel;     /* polled between evaluations; may be NULL */
     double penalty_raise;     /* factor for raising penalty coefficients; 0: 10 */
     int islands;              /* pagmo: populations (0: 1) */
     int population;           /* pagmo: individuals per island (0: the algorithm's default) */

@@ -125,7 +125,7 @@ bool admit(Island &I)
 {
     const SjOptRun *r = I.run->r;
     const SjOptOptions *o = r->o;
-    bool stop = I.used >= I.quota || (o->cancel && *o->cancel) ||
+    bool stop = I.used >= I.quota || sj_cancel_requested(o->cancel) ||
                 (o->max_time_s > 0 && sj_monotonic_s() - r->t_start >= o->max_time_s);
     if (stop) {
         I.cut = true;

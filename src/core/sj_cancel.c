@@ -1,0 +1,6 @@
+#include "sj_cancel.h"
+
+int sj_cancel_requested(SjCancelFlag *flag)
+{
+    return flag && atomic_load(flag) != 0;
+}
