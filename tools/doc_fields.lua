@@ -19,8 +19,10 @@ end
 
 local function num(v)
   if v == math.huge then return "∞" elseif v == -math.huge then return "-∞" end
-  if math.type(v) == "integer" then return tostring(v) end
-  return ("%.14g"):format(v)
+  local s = math.type(v) == "integer" and tostring(v) or ("%.14g"):format(v)
+  if #s > 6 then s = ("%.6g"):format(v) end
+  return (s:gsub("e%+0*(%d)", "e%1"):gsub("e%-0*(%d)", "e-%1")) -- 1e7, 1e-8
+
 end
 
 local function default(f)
@@ -34,7 +36,8 @@ end
 
 local function range(f)
   if f.min == nil then return "" end
-  return ("%s%s, %s%s"):format(f.min_open and "(" or "[", num(f.min), num(f.max), f.max_open and ")" or "]")
+  return ("%s%s%s, %s%s"):format(f.zero and "0 or " or "", f.min_open and "(" or "[", num(f.min), num(f.max),
+    f.max_open and ")" or "]")
 end
 
 local function cell(text) return (text:gsub("|", "\\|")) end

@@ -27,18 +27,18 @@ int sj_isp_table_check(const SjIspTable *t, SjErr *err)
         return sj_err(err, SJ_EINVAL, "engine.isp_table: needs 2 to %d rows and columns (got %d x %d)",
                       SJ_ISP_MAXN, t->nM, t->nH);
     for (int i = 0; i < t->nM; i++)
-        if (!isfinite(t->M[i]) || (i && t->M[i] <= t->M[i - 1]))
-            return sj_err(err, SJ_EINVAL, "engine.isp_table.M[%d]: must be finite and increasing (got %g)",
-                          i + 1, t->M[i]);
+        if (!(t->M[i] >= 0 && t->M[i] <= SJ_ISP_M_MAX) || (i && t->M[i] <= t->M[i - 1]))
+            return sj_err(err, SJ_EINVAL, "engine.isp_table.M[%d]: must be in [0, %g] and increasing (got %g)",
+                          i + 1, SJ_ISP_M_MAX, sj_printable(t->M[i]));
     for (int j = 0; j < t->nH; j++)
-        if (!isfinite(t->H_m[j]) || (j && t->H_m[j] <= t->H_m[j - 1]))
-            return sj_err(err, SJ_EINVAL, "engine.isp_table.H[%d]: must be finite and increasing (got %g)",
-                          j + 1, t->H_m[j]);
+        if (!(t->H_m[j] >= 0 && t->H_m[j] <= SJ_ISP_H_MAX) || (j && t->H_m[j] <= t->H_m[j - 1]))
+            return sj_err(err, SJ_EINVAL, "engine.isp_table.H[%d]: must be in [0, %g] m and increasing (got %g)",
+                          j + 1, SJ_ISP_H_MAX, sj_printable(t->H_m[j]));
     for (int i = 0; i < t->nM; i++)
         for (int j = 0; j < t->nH; j++)
-            if (!isfinite(t->isp[i][j]) || t->isp[i][j] <= 0)
-                return sj_err(err, SJ_EINVAL, "engine.isp_table.isp[%d][%d]: must be > 0 (got %g)",
-                              i + 1, j + 1, t->isp[i][j]);
+            if (!(t->isp[i][j] > 0 && t->isp[i][j] <= SJ_ISP_MAX))
+                return sj_err(err, SJ_EINVAL, "engine.isp_table.isp[%d][%d]: must be in (0, %g] m/s (got %g)",
+                              i + 1, j + 1, SJ_ISP_MAX, sj_printable(t->isp[i][j]));
     return SJ_OK;
 }
 

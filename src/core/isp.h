@@ -14,6 +14,13 @@
 
 #define SJ_ISP_MAXN 16
 
+/* Physical bounds of a table and of a constant Isp: any air-breathing
+ * engine's Isp (m/s) is below SJ_ISP_MAX; the axes are M in [0, 100], H in
+ * [0, 1000 km]. */
+#define SJ_ISP_MAX 1e5
+#define SJ_ISP_M_MAX 100.0
+#define SJ_ISP_H_MAX 1e6
+
 typedef enum { SJ_ISP_TABLE, SJ_ISP_FIT, SJ_ISP_CONST } SjIspSource;
 typedef enum { SJ_INTERP_CUBIC, SJ_INTERP_LINEAR } SjInterp;
 typedef enum { SJ_ENV_EXTRAPOLATE, SJ_ENV_CLAMP, SJ_ENV_CUTOFF } SjEnvelope;

@@ -96,9 +96,11 @@ enum { /* SjField.flags */
     SJ_FF_MIN_OPEN = 1 << 0, /* min itself is out of range */
     SJ_FF_MAX_OPEN = 1 << 1, /* max itself is out of range */
     SJ_FF_INTERVAL = 1 << 2, /* messages state the whole interval, not the bound crossed */
-    SJ_FF_SWITCH = 1 << 3    /* an enum whose first name means "the group is absent"
+    SJ_FF_SWITCH = 1 << 3,   /* an enum whose first name means "the group is absent"
                                 (boost.kind: no boost); the group's other fields are
                                 checked only when it is present */
+    SJ_FF_ZERO = 1 << 4      /* 0 is allowed besides [min, max]: it means what the hint
+                                says (integrator.dt_max: 0, no limit) */
 };
 
 typedef struct SjField {

@@ -16,7 +16,12 @@
  * between fields (fuel below the mass, ...) are written out in scenario.c.
  *
  * Bounds are in user units (degrees for angles); min and max are closed
- * unless SJ_FF_MIN_OPEN / SJ_FF_MAX_OPEN says otherwise. */
+ * unless SJ_FF_MIN_OPEN / SJ_FF_MAX_OPEN says otherwise. They are the
+ * physical range of each field, wide enough for any vehicle the model can
+ * stand for and narrow enough that each field alone, anywhere in its range,
+ * gives a flight or a message naming it (tests/lua/test_scenario_input.lua
+ * flies every number at both ends); a combination of extremes can still
+ * fail numerically, with the time and the state in the message. */
 #include <math.h>
 #include <stddef.h>
 #include <stdio.h>
@@ -54,16 +59,16 @@ const SjField sj_fields[] = {
     ENUM("mode", mode, mode_names, "skip", 0,
          "`\"skip\"` (engine schedule), `\"cruise\"` (constant H and V), `\"glide\"` (engine off)"),
 
-    NUM("vehicle.mass", vehicle.mass, 600, 0, INFINITY, SJ_FF_MIN_OPEN, "kg", NULL,
+    NUM("vehicle.mass", vehicle.mass, 600, 0, 1e7, SJ_FF_MIN_OPEN, "kg", NULL,
         "mass at the start of the flight (the launch mass when there is a boost)"),
-    NUM("vehicle.fuel", vehicle.fuel, 360, 0, INFINITY, 0, "kg", NULL, "ramjet fuel for the basic segment"),
-    NUM("vehicle.diameter", vehicle.diameter, 0.5, 0, INFINITY, SJ_FF_MIN_OPEN, "m", NULL,
+    NUM("vehicle.fuel", vehicle.fuel, 360, 0, 1e7, 0, "kg", NULL, "ramjet fuel for the basic segment"),
+    NUM("vehicle.diameter", vehicle.diameter, 0.5, 0, 100, SJ_FF_MIN_OPEN, "m", NULL,
         "mid-section diameter; S = π d²/4"),
-    NUM("vehicle.cx", vehicle.cx, 0.3, 0, INFINITY, 0, "-", NULL, "drag coefficient on S"),
-    NUM("vehicle.K", vehicle.K, 3.5, 0, INFINITY, 0, "-", NULL, "lift-to-drag ratio Y/X"),
+    NUM("vehicle.cx", vehicle.cx, 0.3, 0, 10, 0, "-", NULL, "drag coefficient on S"),
+    NUM("vehicle.K", vehicle.K, 3.5, 0, 100, 0, "-", NULL, "lift-to-drag ratio Y/X"),
 
     {.path = "engine.isp", .type = SJ_FT_ISP, MEMBER(engine.isp), .aux = offsetof(SjScenario, engine.isp_const),
-     .def = 10000, .sdef = "table", .min = 0, .max = INFINITY, .flags = SJ_FF_MIN_OPEN, .scale = 1,
+     .def = 10000, .sdef = "table", .min = 0, .max = SJ_ISP_MAX, .flags = SJ_FF_MIN_OPEN, .scale = 1,
      .unit = "m/s", .names = source_names,
      .doc = "`\"table\"` (Table 1 interpolated), `\"fit\"` (polynomial fit), or a constant in m/s"},
     ENUM("engine.interp", engine.interp, interp_names, "cubic", 0,
@@ -71,10 +76,10 @@ const SjField sj_fields[] = {
     ENUM("engine.envelope", engine.envelope, env_names, "extrapolate", 0,
          "outside the table: `\"extrapolate\"` (linear continuation, floored at 0), `\"clamp\"` (edge value), "
          "`\"cutoff\"` (no thrust)"),
-    NUM("engine.L0", engine.L0, 14.7, 0, INFINITY, SJ_FF_MIN_OPEN, "-", NULL,
+    NUM("engine.L0", engine.L0, 14.7, 1, 100, 0, "-", NULL,
         "stoichiometric air/fuel ratio (kerosene)"),
-    NUM("engine.alpha", engine.alpha, 1, 0, INFINITY, SJ_FF_MIN_OPEN, "-", NULL, "excess-air coefficient"),
-    NUM("engine.capture", engine.capture, 0, 0, INFINITY, 0, "m^2", "0: the mid-section area",
+    NUM("engine.alpha", engine.alpha, 1, 0.1, 100, 0, "-", NULL, "excess-air coefficient"),
+    NUM("engine.capture", engine.capture, 0, 0, 1e4, 0, "m^2", "0: the mid-section area",
         "intake capture area; 0 means the mid-section area S"),
     {.path = "engine.isp_table", .type = SJ_FT_ISP_TABLE, MEMBER(engine.table),
      .aux = offsetof(SjScenario, engine.has_table), .scale = 1, .unit = "",
@@ -83,25 +88,25 @@ const SjField sj_fields[] = {
     ENUM("boost.kind", boost.kind, boost_names, "none", SJ_FF_SWITCH,
          "no `boost` table: start at `start`; a table adds a boost from the ground, `\"solid\"` (the "
          "booster alone, the default) or `\"hybrid\"` (booster, then the ramjet)"),
-    NUM("boost.fuel", boost.fuel, 400, 0, INFINITY, SJ_FF_MIN_OPEN, "kg", NULL, "booster propellant"),
+    NUM("boost.fuel", boost.fuel, 400, 0, 1e7, SJ_FF_MIN_OPEN, "kg", NULL, "booster propellant"),
     DEG("boost.theta0", boost.theta0, 60, 0, 90, SJ_FF_MIN_OPEN, "launch angle"),
-    NUM("boost.thrust_ratio", boost.thrust_ratio, 10, 1, INFINITY, SJ_FF_MIN_OPEN, "-",
+    NUM("boost.thrust_ratio", boost.thrust_ratio, 10, 1, 1000, SJ_FF_MIN_OPEN, "-",
         "thrust must exceed the weight", "booster thrust / launch weight"),
-    NUM("boost.isp", boost.isp, 2200, 0, INFINITY, SJ_FF_MIN_OPEN, "m/s", NULL, "booster specific impulse"),
-    NUM("boost.delay", boost.delay, 1, 0, INFINITY, 0, "s", NULL, "hybrid: burn-out to intake opening"),
-    NUM("boost.ramjet_fuel", boost.ramjet_fuel, 0, 0, INFINITY, 0, "kg", NULL,
+    NUM("boost.isp", boost.isp, 2200, 1, SJ_ISP_MAX, 0, "m/s", NULL, "booster specific impulse"),
+    NUM("boost.delay", boost.delay, 1, 0, 1e4, 0, "s", NULL, "hybrid: burn-out to intake opening"),
+    NUM("boost.ramjet_fuel", boost.ramjet_fuel, 0, 0, 1e7, 0, "kg", NULL,
         "hybrid: ramjet fuel burnt during the boost (> 0 for a hybrid)"),
-    NUM("boost.guide_speed", boost.guide_speed, 10, 0, INFINITY, SJ_FF_MIN_OPEN, "m/s", NULL,
+    NUM("boost.guide_speed", boost.guide_speed, 10, 0, 1e4, SJ_FF_MIN_OPEN, "m/s", NULL,
         "theta is held at theta0 below this speed (the launch guide)"),
-    NUM("boost.dry_mass", boost.dry_mass, 0, 0, INFINITY, 0, "kg", NULL, "booster case dropped at burn-out"),
+    NUM("boost.dry_mass", boost.dry_mass, 0, 0, 1e7, 0, "kg", NULL, "booster case dropped at burn-out"),
     BOOL("boost.lift", boost.lift, 0, "lift during the boost (default: a gravity turn)"),
 
-    NUM("start.H", start.H, 20000, 0, INFINITY, 0, "m", NULL,
+    NUM("start.H", start.H, 20000, 0, 1e6, 0, "m", NULL,
         "altitude at the start of the basic segment (no boost)"),
-    NUM("start.V", start.V, 1000, -INFINITY, INFINITY, 0, "m/s", NULL, "speed (> 0 without a boost)"),
+    NUM("start.V", start.V, 1000, 0, 2e4, 0, "m/s", NULL, "speed (> 0 without a boost)"),
     DEG("start.theta", start.theta, 0, -90, 90, SJ_FF_MIN_OPEN | SJ_FF_MAX_OPEN, "flight-path angle"),
-    NUM("start.L", start.L, 0, -INFINITY, INFINITY, 0, "m", NULL, "range at the start"),
-    NUM("start.t", start.t, 0, -INFINITY, INFINITY, 0, "s", NULL, "time at the start"),
+    NUM("start.L", start.L, 0, -1e9, 1e9, 0, "m", NULL, "range at the start"),
+    NUM("start.t", start.t, 0, -1e7, 1e7, 0, "s", NULL, "time at the start"),
 
     {.path = "schedule", .type = SJ_FT_SCHEDULE, MEMBER(schedule), .scale = 1, .unit = "s",
      .doc = "engine-on intervals `{ {on, off}, ... }` from the start of the basic segment; sorted, not overlapping"},
@@ -109,25 +114,25 @@ const SjField sj_fields[] = {
     ENUM("integrator.method", integrator.method, method_names, "dopri5", 0,
          "`\"rk2\"` (Heun, constant step: the paper's method), `\"rk4\"` (constant step), `\"dopri5\"` "
          "(adaptive Dormand–Prince 5(4))"),
-    NUM("integrator.dt", integrator.dt, 0.1, 0, INFINITY, 0, "s", "0: automatic first step",
+    NUM("integrator.dt", integrator.dt, 0.1, 0, 10, 0, "s", "0: automatic first step",
         "the constant step (rk2, rk4; > 0), or dopri5's first step (0: automatic)"),
-    NUM("integrator.rtol", integrator.rtol, 1e-8, 0, 1, SJ_FF_MIN_OPEN | SJ_FF_MAX_OPEN | SJ_FF_INTERVAL, "-",
+    NUM("integrator.rtol", integrator.rtol, 1e-8, 1e-13, 1e-2, SJ_FF_INTERVAL, "-",
         NULL, "dopri5's relative tolerance"),
-    NUM("integrator.atol", integrator.atol, 1e-8, 0, INFINITY, SJ_FF_MIN_OPEN, "-", NULL,
+    NUM("integrator.atol", integrator.atol, 1e-8, 1e-15, 1, 0, "-", NULL,
         "dopri5's absolute tolerance; component i is held to `atol·scale_i + rtol·|y_i|` with scales L 10 km, "
         "H 1 km, V 100 m/s, θ 1 rad, m 100 kg, Q 1e8 J/m²"),
-    NUM("integrator.dt_max", integrator.dt_max, 0, 0, INFINITY, 0, "s", "0: no limit",
+    NUM("integrator.dt_max", integrator.dt_max, 0, 1e-6, 1e4, SJ_FF_ZERO, "s", "no limit",
         "dopri5's largest step (0: none)"),
-    INT("integrator.max_steps", integrator.max_steps, 5000000, 1, 9e15, "step budget (a run never hangs)"),
+    INT("integrator.max_steps", integrator.max_steps, 5000000, 1, 1e9, "step budget (a run never hangs)"),
 
-    NUM("stop.t_max", stop.t_max, 30000, 0, INFINITY, SJ_FF_MIN_OPEN, "s", NULL, "flight-time limit"),
-    NUM("stop.V_min", stop.V_min, 50, 0, INFINITY, 0, "m/s", NULL, "after the boost the flight ends below this speed"),
+    NUM("stop.t_max", stop.t_max, 30000, 0, 1e7, SJ_FF_MIN_OPEN, "s", NULL, "flight-time limit"),
+    NUM("stop.V_min", stop.V_min, 50, 0, 1e4, 0, "m/s", NULL, "after the boost the flight ends below this speed"),
     DEG("stop.theta_max", stop.theta_max, 85, 0, 90, SJ_FF_MIN_OPEN,
         "after the boost the flight ends beyond this |θ|"),
 
-    NUM("output.dt", output.dt, 1, 0, INFINITY, 0, "s", "0: no rows",
+    NUM("output.dt", output.dt, 1, 0, 1e6, 0, "s", "0: no rows",
         "seconds between trajectory rows; 0: no rows (summary and events only, fastest)"),
-    INT("output.max_rows", output.max_rows, 500000, 1, 9e15,
+    INT("output.max_rows", output.max_rows, 500000, 1, 1e12,
         "the most rows `output.dt` may give over `stop.t_max` (128 bytes each: 64 MB); a scenario asking for more "
         "is refused"),
 };
@@ -238,10 +243,12 @@ static int range_error(const SjField *f, double v, SjErr *err)
     const char *unit = unit_suffix(f, u, sizeof u);
     shown(f, v, got, sizeof got), shown(f, f->min, lo, sizeof lo), shown(f, f->max, hi, sizeof hi);
     if (!isfinite(v)) return sj_err(err, SJ_EINVAL, "%s: must be a finite number (got %s)", f->path, got);
-    if (f->flags & SJ_FF_INTERVAL)
-        return sj_err(err, SJ_EINVAL, "%s: must be in %c%s, %s%c%s (got %s)", f->path,
+    if (f->flags & (SJ_FF_INTERVAL | SJ_FF_ZERO)) {
+        if (f->flags & SJ_FF_ZERO) snprintf(hint, sizeof hint, "0 (%s) or ", f->hint ? f->hint : "none");
+        return sj_err(err, SJ_EINVAL, "%s: must be %sin %c%s, %s%c%s (got %s)", f->path, hint,
                       f->flags & SJ_FF_MIN_OPEN ? '(' : '[', lo, hi, f->flags & SJ_FF_MAX_OPEN ? ')' : ']',
                       unit, got);
+    }
     if (f->hint) snprintf(hint, sizeof hint, " (%s)", f->hint);
     if (v <= f->min)
         return sj_err(err, SJ_EINVAL, "%s: must be %s %s%s (got %s)", f->path,
@@ -258,6 +265,7 @@ static int in_range(const SjField *f, double x)
     double slack = f->scale != 1 ? 1e-12 : 0;
     double lo = f->min * f->scale, hi = f->max * f->scale;
     if (!isfinite(x)) return 0;
+    if ((f->flags & SJ_FF_ZERO) && x == 0) return 1;
     if (f->flags & SJ_FF_MIN_OPEN ? !(x > lo) : !(x >= lo - slack)) return 0;
     if (f->flags & SJ_FF_MAX_OPEN ? !(x < hi) : !(x <= hi + slack)) return 0;
     return 1;

@@ -173,6 +173,8 @@ static void push_field_info(lua_State *L, const SjField *f)
         lua_setfield(L, -2, "min_open");
         lua_pushboolean(L, (f->flags & SJ_FF_MAX_OPEN) != 0);
         lua_setfield(L, -2, "max_open");
+        lua_pushboolean(L, (f->flags & SJ_FF_ZERO) != 0);
+        lua_setfield(L, -2, "zero"); /* 0 is allowed besides [min, max] */
     }
 }
 

@@ -57,9 +57,11 @@ static void defaults(void)
     int within = 1;
     for (int i = 0; i < sj_nfields; i++) {
         const SjField *f = &sj_fields[i];
-        if (f->type == SJ_FT_NUMBER && !(f->def >= f->min && f->def <= f->max)) within = 0;
+        if (f->type == SJ_FT_NUMBER && !(f->def >= f->min && f->def <= f->max) &&
+            !((f->flags & SJ_FF_ZERO) && f->def == 0))
+            within = 0;
     }
-    tap_ok(within, "every number's default lies within its bounds");
+    tap_ok(within, "every number's default lies within its bounds (or is an allowed 0)");
     sj_scenario_fig7(&sc);
     tap_ok(sj_scenario_check(&sc, &err) == 0 && sc.schedule.n == 15 && sc.schedule.burn[14].off_s == 280 * 14 + 85 &&
                !strcmp(sc.name, "fig7"),
@@ -99,8 +101,11 @@ static void bounds(void)
         if (!x) continue;
         double bad[4] = {NAN, -NAN, NAN, NAN};
         int nb = 2;
-        if (isfinite(f->min)) bad[nb++] = f->flags & SJ_FF_MIN_OPEN ? f->min : f->min - 1e-6 * fmax(1, fabs(f->min));
-        if (isfinite(f->max)) bad[nb++] = f->flags & SJ_FF_MAX_OPEN ? f->max : f->max + 1e-6 * fmax(1, fabs(f->max));
+        /* just below min and just above max (by 1e-6 relative, or absolute around 0) */
+        double below = f->min > 0 ? f->min * (1 - 1e-6) : f->min - 1e-6 * fmax(1, fabs(f->min));
+        double above = f->max > 0 ? f->max * (1 + 1e-6) : f->max + 1e-6 * fmax(1, fabs(f->max));
+        if (isfinite(f->min)) bad[nb++] = f->flags & SJ_FF_MIN_OPEN ? f->min : below;
+        if (isfinite(f->max)) bad[nb++] = f->flags & SJ_FF_MAX_OPEN ? f->max : above;
         for (int k = 0; k < nb; k++) {
             *x = bad[k] * f->scale;
             memset(&err, 0, sizeof err);

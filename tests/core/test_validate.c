@@ -97,19 +97,49 @@ int main(void)
         int named = strstr(err.msg, cases[i].field) != NULL && strstr(err.msg, cases[i].value) != NULL;
         tap_ok(rc == SJ_EINVAL && named && tr.n == 0, "%s: \"%s\"", cases[i].what, err.msg);
     }
-    /* a run that blows up stops with the time and the state in the message */
+    /* a run that blows up stops with the time and the state in the message:
+     * every field within its bounds, but 1 kg behind a 100 m diameter at a
+     * fixed step of 10 s is beyond any step */
     SjScenario boom = ok;
-    boom.vehicle.K = 1e308; /* lift overflows */
+    boom.vehicle.mass = 1;
+    boom.vehicle.fuel = 0;
+    boom.vehicle.diameter = 100;
     boom.integrator.method = SJ_METHOD_RK2;
+    boom.integrator.dt = 10;
     memset(&err, 0, sizeof err);
     int rc = sj_simulate(&boom, NULL, &tr, &err);
     tap_ok(rc == SJ_ENONFINITE && strstr(err.msg, "non-finite state at t = ") && strstr(err.msg, "H = ") &&
                tr.sum.end_reason == SJ_END_ERROR,
            "a non-finite state stops the run: \"%s\"", err.msg);
-    boom.integrator.method = SJ_METHOD_DOPRI5;
-    rc = sj_simulate(&boom, NULL, &tr, &err);
-    tap_ok(rc < 0 && strstr(err.msg, "at t = ") && tr.sum.end_reason == SJ_END_ERROR,
-           "dopri5 stops too: \"%s\"", err.msg);
+    /* a single field at an extreme is refused, naming it, before it can make
+     * dopri5's step underflow (the values that did: "step size underflow at t = 0 s") */
+    static const struct { const char *field; double v; } far[] = {
+        {"vehicle.diameter", 1e12}, {"vehicle.cx", 1e12}, {"vehicle.K", 1e12}, {"engine.isp", 1e12},
+        {"engine.L0", 1e-12}, {"start.t", 1e12}, {"start.V", 1e308}, {"integrator.dt_max", 1e-300},
+    };
+    int named = 1;
+    for (size_t i = 0; i < sizeof far / sizeof far[0]; i++) {
+        SjScenario sc = ok;
+        const SjField *f = sj_field_find(far[i].field);
+        if (f->type == SJ_FT_ISP) {
+            sc.engine.isp = SJ_ISP_CONST;
+            sc.engine.isp_const = far[i].v;
+        } else {
+            *(double *)sj_field_ptr(f, &sc) = far[i].v;
+        }
+        memset(&err, 0, sizeof err);
+        rc = sj_simulate(&sc, NULL, &tr, &err);
+        if (rc != SJ_EINVAL || strncmp(err.msg, far[i].field, strlen(far[i].field))) named = 0;
+        tap_diag("%s = %g: %s", far[i].field, far[i].v, err.msg);
+    }
+    tap_ok(named, "fields at values that made dopri5 underflow are refused, each naming its field");
+    SjScenario tab = ok;
+    tab.engine.has_table = 1;
+    tab.engine.table = *sj_isp_table1();
+    tab.engine.table.isp[1][2] = 1e300;
+    rc = sj_simulate(&tab, NULL, &tr, &err);
+    tap_ok(rc == SJ_EINVAL && strstr(err.msg, "engine.isp_table.isp[2][3]: must be in (0, 100000] m/s (got 1e+300)"),
+           "an Isp of 1e300 in a table is refused: \"%s\"", err.msg);
     sj_traj_free(&tr);
     return tap_done();
 }

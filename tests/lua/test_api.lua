@@ -38,7 +38,8 @@ for _, f in ipairs(sj.fields()) do
     T.diag(f.path, tostring(v), tostring(f.default))
   end
   if type(f.doc) ~= "string" or #f.doc < 8 or type(f.unit) ~= "string" then described = false end
-  if (f.type == "number" or f.type == "integer") and not (f.min <= f.default and f.default <= f.max) then
+  if (f.type == "number" or f.type == "integer") and not (f.min <= f.default and f.default <= f.max)
+    and not (f.zero and f.default == 0) then
     described = false
   end
 end

@@ -116,6 +116,30 @@ T.raises(function() sj.scenario { vehicle = { K = ("x"):rep(100) } } end,
 T.raises(function() sj.scenario { vehicle = { ["K\27[2J"] = 1 } } end, "vehicle.K?[2J: unknown field",
   "control characters of a key are not echoed")
 
+-- every number of the schema at both ends of its range, the others as in
+-- Fig. 7 (the boost's in a hybrid boost): a flight, or a message naming a
+-- field; never an error without one ("step size underflow at t = 0 s")
+local paths = {}
+for _, f in ipairs(sj.fields()) do paths[f.path] = true end
+local skip = sj.preset("fig7"):with { output = { dt = 0 } }
+local hybrid = skip:with { vehicle = { mass = 2000, fuel = 300 }, boost = { kind = "hybrid", fuel = 400, ramjet_fuel = 100 } }
+local flown, refused, unnamed = 0, 0, {}
+for _, f in ipairs(sj.fields()) do
+  if f.min ~= nil then
+    local near = function(b, open, dir) return open and b + dir * 1e-9 * math.max(1, math.abs(b)) or b end
+    for _, v in ipairs { near(f.min, f.min_open, 1), near(f.max, f.max_open, -1) } do
+      if f.type == "integer" then v = math.tointeger(v) end
+      local ok, r = pcall(function() return sj.simulate((f.group == "boost" and hybrid or skip):with { [f.path] = v }) end)
+      local field = not ok and tostring(r):gsub("^simulate: ", ""):match("^([%w_.]+)")
+      if ok then flown = flown + 1
+      elseif paths[field] then refused = refused + 1
+      else unnamed[#unnamed + 1] = ("%s = %s: %s"):format(f.path, v, r) end
+    end
+  end
+end
+T.ok(#unnamed == 0 and flown > 50, ("every number at both ends: %d flights, %d refused naming a field%s"):format(
+  flown, refused, #unnamed > 0 and (", unnamed: " .. table.concat(unnamed, "; ")) or ""))
+
 -- a file named after itself: a long stem is cut to a valid name
 local stem = ("n"):rep(70)
 local long = sj.load(write(stem .. ".lua", "return { mode = 'glide', vehicle = { fuel = 0 } }"))

@@ -234,6 +234,9 @@ static void test_bad(const SjScenario *sc)
     sj_sched_options_init(&o);
     o.search_rtol = -1;
     expect(sc, &o, "opts.search_rtol", "negative search_rtol");
+    o.search_rtol = 0.5;
+    expect(sc, &o, "opts.search_rtol: must be in [0, 0.01] (integrator.rtol's bound)",
+           "a search_rtol beyond the scenario's bound");
     sj_sched_options_init(&o);
     SjSchedConstraint bad = {sj_summary_find("H_min"), SJ_SCON_MIN, NAN, 0, 0};
     o.ncon = 1, o.con = &bad;

@@ -281,9 +281,10 @@ int sj_sched_optimize(const SjScenario *sc, const SjSchedOptions *o, SjSchedResu
     if (o->objective != SJ_SOBJ_RANGE && o->objective != SJ_SOBJ_FUEL &&
         o->objective != SJ_SOBJ_USER)
         return sj_err(err, SJ_EINVAL, "opts.objective: unknown objective %d", (int)o->objective);
-    if (o->search_rtol < 0 || !isfinite(o->search_rtol))
-        return sj_err(err, SJ_EINVAL, "opts.search_rtol: must be >= 0, 0 meaning the scenario's "
-                      "(got %g)", o->search_rtol);
+    double rtol_max = sj_field_find("integrator.rtol")->max;
+    if (o->search_rtol < 0 || !(o->search_rtol <= rtol_max))
+        return sj_err(err, SJ_EINVAL, "opts.search_rtol: must be in [0, %g] (integrator.rtol's bound), 0 meaning "
+                      "the scenario's (got %g)", rtol_max, sj_printable(o->search_rtol));
     if (o->range_unit_m < 0 || !isfinite(o->range_unit_m))
         return sj_err(err, SJ_EINVAL, "opts.range_unit: must be > 0 m (got %g)", o->range_unit_m);
 
