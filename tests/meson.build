@@ -47,9 +47,13 @@ test('cli', find_program('bash'), args : [src_root / 'tests/lua/test_cli.sh', sk
 test('docs', find_program('bash'), args : [src_root / 'tests/lua/test_docs.sh', skipjet_exe.full_path(), src_root],
   depends : skipjet_exe, suite : ['skipjet', 'lua'], protocol : 'tap', timeout : 600)
 
-# the paper's figures in quick mode: every PNG and CSV, plausible key numbers
+# the paper's figures in quick mode: every PNG and CSV, every key number
+# against its bound (tests/paper/expect_quick.lua); the presets' summaries
+# against golden values (tests/paper/golden_presets.lua)
 test('paper_quick', skipjet_exe, args : ['run', src_root / 'tests/paper/test_paper.lua', src_root],
   suite : ['skipjet', 'paper'], protocol : 'tap', timeout : 900, workdir : src_root)
+test('golden', skipjet_exe, args : ['run', src_root / 'tests/paper/test_golden.lua'],
+  suite : ['skipjet', 'paper'], protocol : 'tap', timeout : 300, workdir : src_root)
 subdir('tui')
 
 # the build itself: no build path compiled in; a tui-disabled build's program

@@ -1,6 +1,7 @@
 /* A minimal TAP producer for skipjet's C tests: each check prints one
  * "ok N - name" or "not ok N - name" line; tap_done() prints the plan and
- * returns the exit status. meson runs these with protocol 'tap'. */
+ * returns the exit status; tap_skip() marks a check that does not apply,
+ * tap_skip_all() a whole test. meson runs these with protocol 'tap'. */
 #ifndef SJ_TAP_H
 #define SJ_TAP_H
 
@@ -44,6 +45,22 @@ static inline void tap_diag(const char *fmt, ...)
     vprintf(fmt, ap);
     printf("\n");
     va_end(ap);
+}
+
+/* A check that does not apply here: "ok N - what # SKIP why" (counted as
+ * skipped, never as passed). */
+static inline void tap_skip(const char *what, const char *why)
+{
+    printf("ok %d - %s # SKIP %s\n", ++tap_n, what, why);
+    fflush(stdout);
+}
+
+/* The whole test does not apply here: the plan "1..0 # SKIP why", before
+ * any check; main returns its value. */
+static inline int tap_skip_all(const char *why)
+{
+    printf("1..0 # SKIP %s\n", why);
+    return 0;
 }
 
 static inline int tap_done(void)

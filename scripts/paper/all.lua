@@ -1,5 +1,7 @@
 -- Runs every script that reproduces a figure of the paper and writes
 -- summary.md (the key numbers, paper against skipjet) into the output folder.
+-- Returns the key numbers (a list of {figure=, script=, rows=}; the tests
+-- check them).
 --   skipjet run scripts/paper/all.lua [OUTDIR] [--quick]
 package.path = (arg and arg[0] and arg[0]:match("^(.*)/") or "scripts/paper") .. "/?.lua;" .. package.path
 local P = require "paper"
@@ -54,3 +56,4 @@ assert(f:close())
 assert(os.rename(path .. ".tmp", path))
 print("wrote " .. path)
 if #failed > 0 then error("scripts failed: " .. table.concat(failed, ", "), 0) end
+return results

@@ -1,8 +1,10 @@
 -- The paper scripts in quick mode (reduced grids and budgets, the same code
 -- paths as the full runs): every PNG and CSV is written, and every key
--- number is finite and in a plausible range. The full-budget numbers are in
--- share/doc/paper.md, not here.
-package.path = (arg[0]:match("^(.*)/") or ".") .. "/../lua/?.lua;" .. package.path
+-- number meets its own bound in tests/paper/expect_quick.lua (a golden
+-- value; where skipjet agrees with the paper, also the paper's band). The
+-- full-budget numbers are in share/doc/paper.md.
+local here = arg[0]:match("^(.*)/") or "."
+package.path = here .. "/../lua/?.lua;" .. package.path
 local T = require "tap"
 -- the scripts' own reports become TAP comments
 local raw_print = print
@@ -26,8 +28,9 @@ os.remove(dir)
 assert(os.execute("mkdir -p " .. dir))
 arg = { [0] = root .. "/scripts/paper/all.lua", dir, "--quick" }
 local chunk = assert(loadfile(root .. "/scripts/paper/all.lua"))
-local ok, err = pcall(chunk, dir, "--quick")
-T.ok(ok, "all.lua --quick runs: " .. tostring(err or "ok"))
+local ok, results = pcall(chunk, dir, "--quick")
+T.ok(ok and type(results) == "table", "all.lua --quick runs: " .. (ok and "ok" or tostring(results)))
+if not ok then results = {} end
 
 local function file(name)
   local f = io.open(dir .. "/" .. name, "rb")
@@ -50,20 +53,43 @@ end
 local summary = file("summary.md") or ""
 T.ok(summary:find("| figure | quantity | paper | skipjet |", 1, true), "summary.md has the comparison table")
 
--- the key numbers: finite, and in the range the physics allows
-local P = dofile(root .. "/scripts/paper/paper.lua")
-local bounds = {
-  ["Fig. 4"] = { 10, 100 }, ["Fig. 5"] = { 100, 1000 }, ["Fig. 6"] = { 1, 20000 },
-  ["Fig. 9"] = { 0, 20000 }, ["Fig. 10"] = { 0.5, 100 }, ["Burya"] = { 0.1, 15000 },
-}
-for _, name in ipairs { "fig4", "fig5", "fig6", "fig9", "fig10", "burya" } do
-  arg[0] = root .. "/scripts/paper/" .. name .. ".lua"
-  local r = P.run(name, dir, "--quick")
-  local b = bounds[r.figure]
+-- every key number against its bound; every bound has its number
+local RTOL = 1e-9
+local expect = dofile(here .. "/expect_quick.lua")
+local seen = {}
+local function full(v) return type(v) == "number" and ("%.17g"):format(v) or tostring(v) end
+for _, r in ipairs(results) do
+  local fe = expect[r.figure] or {}
   for _, k in ipairs(r.rows) do
-    local v = k.skipjet
-    local finite = type(v) == "number" and v == v and v > -math.huge and v < math.huge
-    T.ok(finite and (not b or (v >= b[1] and v <= b[2])), ("%s %s = %s %s"):format(r.figure, k.what, tostring(v), k.unit or ""))
+    local id, v, e = r.figure .. ": " .. k.what, k.skipjet, fe[k.what]
+    seen[id] = true
+    local num = type(v) == "number" and v == v
+    if not e then
+      T.ok(false, ("%s = %s %s has a bound in expect_quick.lua"):format(id, full(v), k.unit or ""))
+    elseif e.timing then
+      T.ok(num and v >= 0, ("%s = %s %s (a timing: reported, never bounded)"):format(id, full(v), k.unit or ""))
+    else
+      local g = e.golden
+      T.ok(num and math.abs(v - g) <= RTOL * math.abs(g),
+        ("%s = %s %s, golden %s (rtol %g)"):format(id, full(v), k.unit or "", full(g), RTOL))
+      if e.paper then
+        local lo, hi, says = table.unpack(e.paper)
+        T.ok(num and v >= lo and v <= hi, ("%s = %.4g %s within the paper's %s [%g, %g]"):format(id, v, k.unit or "",
+          says, lo, hi))
+      end
+    end
+  end
+end
+local figures = {}
+for fig in pairs(expect) do figures[#figures + 1] = fig end
+table.sort(figures)
+for _, fig in ipairs(figures) do
+  local whats = {}
+  for what in pairs(expect[fig]) do whats[#whats + 1] = what end
+  table.sort(whats)
+  for _, what in ipairs(whats) do
+    local id = fig .. ": " .. what
+    if not seen[id] then T.ok(false, id .. ": the scripts report this key number") end
   end
 end
 os.execute("rm -rf " .. dir)

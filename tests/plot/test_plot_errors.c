@@ -291,7 +291,7 @@ int main(void)
     test_traj_make(&tr, 2001, 0, "skip");
     test_missing(&tr); /* needs no gnuplot */
     if (!have_gnuplot()) {
-        tap_ok(1, "# SKIP no gnuplot");
+        tap_skip("the tests that drive gnuplot", "no gnuplot");
     } else {
         test_sigpipe(&tr); /* first: before any plotter has run */
         test_gnuplot_errors(&tr);

@@ -35,8 +35,7 @@ static int file_has(const char *path, const char *needle)
 int main(void)
 {
     if (!have_gnuplot()) {
-        printf("1..0 # SKIP no gnuplot\n");
-        return 0;
+        return tap_skip_all("no gnuplot");
     }
     char dir[512], path[1024];
     test_outdir(dir, sizeof dir, "files");

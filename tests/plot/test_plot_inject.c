@@ -16,8 +16,7 @@ static int text_has(const SjPlotResult *r, const char *needle)
 int main(void)
 {
     if (!have_gnuplot()) {
-        printf("1..0 # SKIP no gnuplot\n");
-        return 0;
+        return tap_skip_all("no gnuplot");
     }
     test_outdir(dir, sizeof dir, "inject");
     char pwned[600];

@@ -6,10 +6,7 @@
 # usage: test_plot_signals.sh SKIPJET
 . "$(dirname "$0")/../lib/tap.sh"
 exe=$1
-if ! command -v gnuplot >/dev/null 2>&1; then
-    echo "1..0 # SKIP no gnuplot"
-    exit 0
-fi
+command -v gnuplot >/dev/null 2>&1 || tap_skip_all "no gnuplot"
 export TMPDIR="$dir/tmp"
 mkdir -p "$TMPDIR"
 

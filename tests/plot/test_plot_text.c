@@ -45,8 +45,7 @@ static int text_has(const SjPlotResult *r, const char *needle)
 int main(void)
 {
     if (!have_gnuplot()) {
-        printf("1..0 # SKIP no gnuplot\n");
-        return 0;
+        return tap_skip_all("no gnuplot");
     }
     SjPlotter *p = sj_plotter_new();
     SjErr e = {0};
@@ -186,7 +185,7 @@ int main(void)
             tap_ok(rc == SJ_OK && r.term == SJ_PLOT_TEXT && exact_size(&r, 70, 20),
                    "no window terminal: falls back to text");
         } else {
-            tap_ok(1, "# SKIP gnuplot has a window terminal here");
+            tap_skip("no window terminal: falls back to text", "gnuplot has a window terminal here");
         }
         unsetenv("DISPLAY");
         rc = sj_plot(w, &tr.s, 1, &(SjPlotSpec){.width = 70, .height = 20}, &r, &e);

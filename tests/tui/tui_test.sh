@@ -1,12 +1,12 @@
 #!/usr/bin/env bash
 # TUI tests: drive the real skipjet program in tmux (a private server per
 # test, fixed size, LANG=C.UTF-8), send keys, poll capture-pane as a user
-# would look at the screen. TAP output. Skips (77) without tmux.
+# would look at the screen. TAP output (tests/lib/tap.sh); skipped without tmux.
 # Usage: tui_test.sh SKIPJET_EXE
-set -u
+. "$(dirname "$0")/../lib/tap.sh"
 EXE=${1:?usage: tui_test.sh SKIPJET_EXE}
 case $EXE in /*) ;; *) EXE=$PWD/$EXE ;; esac
-command -v tmux >/dev/null 2>&1 || { echo "1..0 # SKIP tmux is not installed"; exit 77; }
+command -v tmux >/dev/null 2>&1 || tap_skip_all "tmux is not installed"
 
 export LANG=C.UTF-8 LC_ALL=C.UTF-8
 unset NO_COLOR
@@ -17,22 +17,24 @@ cd "$WORK" || exit 1
 SOCKS=()
 cleanup() {
     for s in "${SOCKS[@]}"; do tmux -L "$s" kill-server >/dev/null 2>&1; done
-    rm -rf "$WORK"
+    rm -rf "$WORK" "$dir"
 }
 trap cleanup EXIT
 
-N=0 FAILED=0
-ok() { N=$((N + 1)); echo "ok $N - $1"; }
-not_ok() {
-    N=$((N + 1)); FAILED=$((FAILED + 1)); echo "not ok $N - $1"
-    if [ -n "${S:-}" ]; then tmux -L "$S" capture-pane -p -t "$S" 2>/dev/null | sed 's/^/# /'; fi
+# check CMD...: one check named $DESC; a failure shows the screen
+check() {
+    if "$@"; then
+        ok 0 "$DESC"
+    else
+        ok 1 "$DESC"
+        if [ -n "${S:-}" ]; then tmux -L "$S" capture-pane -p -t "$S" 2>/dev/null | sed 's/^/# /'; fi
+    fi
 }
-check() { if "$@"; then ok "$DESC"; else not_ok "$DESC"; fi; }
 
 # start [ENV=VALUE ...] [-- ARGS]: a new private server running skipjet,
 # wrapped so that its exit status shows on the screen afterwards
 start() {
-    S=sjtui$$-${N}-$RANDOM
+    S=sjtui$$-${n}-$RANDOM
     SOCKS+=("$S")
     local envs=() args=()
     while [ $# -gt 0 ]; do
@@ -73,7 +75,6 @@ edit_K() { goto_K; keys Enter; wait_for 'vehicle.K = ' && keys C-u && lit "$1" &
 # mass is the 3rd row
 edit_mass() { keys g j j; keys Enter; wait_for 'vehicle.mass \[kg\] = ' && keys C-u && lit "$1" && keys Enter; }
 
-echo "1..30"
 
 # 1
 DESC="opens on the fig7 preset with its results and a plot"
@@ -233,4 +234,4 @@ stop
 DESC="without a terminal it says so, points to 'skipjet run' and exits 2"
 check eval '"$EXE" </dev/null >"$WORK/out" 2>&1; rc=$?; [ $rc = 2 ] && grep -q "skipjet run" "$WORK/out"'
 
-[ $FAILED = 0 ]
+tap_done
