@@ -128,7 +128,7 @@ static int l_optimize(lua_State *L)
     }
     lua_settop(L, 2);
     SjScenario sc;
-    sjl_toscenario(L, 1, &sc);
+    sjl_checkscenario(L, 1, &sc);
 
     Held *h = push_held(L);
     LOpt *lo = h->lo;

@@ -204,7 +204,7 @@ void sjl_pushscenario_from(lua_State *L, int idx)
     SjScenario c, *sc = &c;
     idx = lua_absindex(L, idx);
     luaL_checkstack(L, 8, "scenario");
-    sjl_toscenario(L, idx, sc);
+    sjl_checkscenario(L, idx, sc);
     lua_createtable(L, 0, 10);
     int R = lua_gettop(L);
     for (size_t i = 0; i < (size_t)sj_nfields;) {

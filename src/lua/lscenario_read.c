@@ -406,7 +406,7 @@ fail:
     return -1;
 }
 
-void sjl_toscenario(lua_State *L, int idx, SjScenario *out)
+void sjl_checkscenario(lua_State *L, int idx, SjScenario *out)
 {
     if (sjl_toscenario_msg(L, idx, out)) lua_error(L);
 }

@@ -129,7 +129,7 @@ static int l_isp(lua_State *L)
         lua_pushvalue(L, 3);
         lua_setfield(L, -2, "engine");
         SjScenario sc;
-        sjl_toscenario(L, -1, &sc);
+        sjl_checkscenario(L, -1, &sc);
         src = sc.engine.isp;
         interp = sc.engine.interp;
         env = sc.engine.envelope;
@@ -162,7 +162,7 @@ static int l_simulate(lua_State *L)
 {
     luaL_checktype(L, 1, LUA_TTABLE);
     SjScenario sc;
-    sjl_toscenario(L, 1, &sc);
+    sjl_checkscenario(L, 1, &sc);
     SjTrajectory tr;
     sj_traj_init(&tr);
     /* lend the run a work space kept in the registry: trajectories made in
@@ -197,7 +197,7 @@ static int l_simulate(lua_State *L)
 static int l_time_core(lua_State *L)
 {
     SjScenario sc;
-    sjl_toscenario(L, 1, &sc);
+    sjl_checkscenario(L, 1, &sc);
     double budget = luaL_optnumber(L, 2, 1.0);
     SjTrajectory tr;
     sj_traj_init(&tr);

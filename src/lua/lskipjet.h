@@ -29,8 +29,9 @@
 int luaopen_skipjet(lua_State *L);
 
 /* Converts the scenario (a scenario object or a plain table) at idx into
- * *out, validating every field; raises a Lua error naming the field. */
-void sjl_toscenario(lua_State *L, int idx, SjScenario *out);
+ * *out, validating every field; raises a Lua error naming the field (like
+ * luaL_check*; sjl_toscenario_msg below, like lua_to*, never raises). */
+void sjl_checkscenario(lua_State *L, int idx, SjScenario *out);
 
 /* Same, but returns 0 and pushes nothing on success, or pushes the error
  * message and returns -1 (never raises for bad input). */

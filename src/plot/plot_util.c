@@ -15,7 +15,7 @@ typedef struct ColInfo {
     const char *ascii;   /* axis label for the text terminal */
 } ColInfo;
 
-#define DEG (180.0 / 3.14159265358979323846)
+#define RAD_TO_DEG (180.0 / 3.14159265358979323846)
 
 static const ColInfo col_info[] = {
     /* trajectory columns */
@@ -23,7 +23,7 @@ static const ColInfo col_info[] = {
     {"L", 1e-3, "range L [km]", "L [km]"},
     {"H", 1e-3, "altitude H [km]", "H [km]"},
     {"V", 1, "speed V [m/s]", "V [m/s]"},
-    {"theta", DEG, "path angle θ [deg]", "theta [deg]"},
+    {"theta", RAD_TO_DEG, "path angle θ [deg]", "theta [deg]"},
     {"m", 1, "mass m [kg]", "m [kg]"},
     {"M", 1, "Mach number M", "Mach M"},
     {"q", 1e-3, "dynamic pressure q [kPa]", "q [kPa]"},
@@ -48,9 +48,9 @@ static const ColInfo col_info[] = {
     {"H_min", 1e-3, "minimum altitude [km]", "H min [km]"},
     {"H_max", 1e-3, "maximum altitude [km]", "H max [km]"},
     {"V_max", 1, "maximum speed [m/s]", "V max [m/s]"},
-    {"theta_min", DEG, "minimum path angle [deg]", "theta min [deg]"},
-    {"theta_max", DEG, "maximum path angle [deg]", "theta max [deg]"},
-    {"theta0", DEG, "launch angle θ₀ [deg]", "theta0 [deg]"},
+    {"theta_min", RAD_TO_DEG, "minimum path angle [deg]", "theta min [deg]"},
+    {"theta_max", RAD_TO_DEG, "maximum path angle [deg]", "theta max [deg]"},
+    {"theta0", RAD_TO_DEG, "launch angle θ₀ [deg]", "theta0 [deg]"},
     {"q_max", 1e-3, "maximum dynamic pressure [kPa]", "q max [kPa]"},
     {"heat_rate_max", 1e-6, "maximum heat rate [MW/m²]", "heat rate max [MW/m^2]"},
     {"K", 1, "lift-to-drag ratio K", "K"},
@@ -59,11 +59,11 @@ static const ColInfo col_info[] = {
     /* scenario paths (the axes of sweeps) */
     {"start.V", 1, "initial speed V₀ [m/s]", "V0 [m/s]"},
     {"start.H", 1e-3, "initial altitude H₀ [km]", "H0 [km]"},
-    {"start.theta", DEG, "initial path angle θ₀ [deg]", "theta0 [deg]"},
+    {"start.theta", RAD_TO_DEG, "initial path angle θ₀ [deg]", "theta0 [deg]"},
     {"vehicle.K", 1, "lift-to-drag ratio K", "K"},
     {"vehicle.mass", 1, "initial mass [kg]", "mass [kg]"},
     {"vehicle.fuel", 1, "ramjet fuel [kg]", "fuel [kg]"},
-    {"boost.theta0", DEG, "launch angle θ₀ [deg]", "theta0 [deg]"},
+    {"boost.theta0", RAD_TO_DEG, "launch angle θ₀ [deg]", "theta0 [deg]"},
     {"boost.fuel", 1, "booster fuel [kg]", "booster fuel [kg]"},
 };
 

@@ -1,4 +1,4 @@
-/* Engine-schedule optimisation of a skip flight (DESIGN §1, the paper's
+/* Engine-schedule optimisation of a skip flight (the paper's
  * formulation): the schedule of a scenario is parameterised (param.h),
  * each candidate is flown (sj_simulate), and the paper's composite
  * functional of an objective and constraints on the flight's summary is
