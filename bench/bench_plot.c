@@ -1,5 +1,6 @@
 /* Benchmark of the plot module (run by scripts/bench plot): the Fig. 7
- * trajectory (the default scenario) as a live text frame and as a full-data
+ * trajectory (the default scenario) as a live text frame (gnuplot's dumb
+ * terminal and braille, at the TUI's 120 x 40 pane), and as a full-data
  * PNG. Prints key=value lines; figures, never pass/fail. Wall-clock times,
  * the median of several runs. */
 #define _GNU_SOURCE
@@ -60,6 +61,11 @@ static int run(double out_dt, SjPlotter *p, const char *dir)
 
     SjPlotSpec text1 = {.term = SJ_PLOT_TEXT, .width = 100, .height = 30, .npanels = 1, .panels = lh};
     SjPlotSpec text3 = {.term = SJ_PLOT_TEXT, .width = 120, .height = 45, .npanels = 3, .panels = f8};
+    /* the TUI's pane at 120 x 40: dumb and braille, H-L and Fig. 8 */
+    SjPlotSpec dumb120 = {.term = SJ_PLOT_TEXT, .width = 120, .height = 40, .npanels = 1, .panels = lh};
+    SjPlotSpec dumb120f8 = {.term = SJ_PLOT_TEXT, .width = 120, .height = 40, .npanels = 3, .panels = f8};
+    SjPlotSpec br120 = {.term = SJ_PLOT_BRAILLE, .width = 120, .height = 40, .npanels = 1, .panels = lh};
+    SjPlotSpec br120f8 = {.term = SJ_PLOT_BRAILLE, .width = 120, .height = 40, .npanels = 3, .panels = f8};
     SjPlotSpec png1 = {.path = png, .npanels = 1, .panels = lh};
     SjPlotSpec png3 = {.path = png, .npanels = 3, .panels = f8};
     struct {
@@ -70,6 +76,10 @@ static int run(double out_dt, SjPlotter *p, const char *dir)
     } cases[] = {
         {"text_100x30_LH", &text1, 30, 50},
         {"text_120x45_fig8", &text3, 30, 50},
+        {"dumb_120x40_LH", &dumb120, 30, 15},
+        {"dumb_120x40_fig8", &dumb120f8, 30, 30},
+        {"braille_120x40_LH", &br120, 30, 15},
+        {"braille_120x40_fig8", &br120f8, 30, 30},
         {"png_1200x800_LH", &png1, 7, 500},
         {"png_1200x800_fig8", &png3, 7, 500},
     };
@@ -79,7 +89,7 @@ static int run(double out_dt, SjPlotter *p, const char *dir)
             printf("case=%s rows=%zu error=\"%s\"\n", cases[i].name, tr.n, e.msg);
             continue;
         }
-        int text = cases[i].sp->term == SJ_PLOT_TEXT;
+        int text = cases[i].sp->term == SJ_PLOT_TEXT || cases[i].sp->term == SJ_PLOT_BRAILLE;
         printf("case=%s rows=%zu points_per_series=%zu ms_per_frame=%.1f target_ms=%.0f\n",
                cases[i].name, tr.n, text && tr.n > 2000 ? (size_t)2000 : tr.n, ms,
                cases[i].target);

@@ -294,7 +294,7 @@ static void read_data(Data *d, int idx, const char *group)
 
 static int push_result(lua_State *L, const SjPlotResult *r)
 {
-    if (r->term == SJ_PLOT_TEXT) {
+    if (r->term == SJ_PLOT_TEXT || r->term == SJ_PLOT_BRAILLE) {
         lua_createtable(L, r->nlines, 0);
         for (int i = 0; i < r->nlines; i++) {
             lua_pushstring(L, r->lines[i]);
@@ -388,8 +388,9 @@ static int draw(SjPlotter *p, const Data *d, const SjlPlotSpec *sp, SjPlotResult
  *   title      the page title
  *   png, svg, pdf  write that file (whole or not at all); path: by extension
  *   size       {width, height} in pixels (default 1200 x 800)
- *   text       true or {w = columns, h = lines, color = "ansi"|"ansi256"|"ansirgb"}:
- *              returns the plot as a list of h strings of w characters
+ *   text       true or {w = columns, h = lines, color = "ansi"|"ansi256"|"ansirgb",
+ *              braille = false}: returns the plot as a list of h strings of
+ *              w characters (braille dots in a UTF-8 locale without NO_COLOR)
  *   window     true: a gnuplot window when $DISPLAY is set (else text)
  *   labels     legend entries, one per series (default: scenario names
  *              when there are several trajectories)

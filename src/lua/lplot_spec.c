@@ -217,7 +217,7 @@ static void read_text_window(lua_State *L, int idx, SjlPlotSpec *sp, int nfiles)
     if (t == LUA_TTABLE || (t == LUA_TBOOLEAN && lua_toboolean(L, -1))) {
         if (nfiles) luaL_error(L, "plot.text: a text plot writes no file (drop png/svg/pdf/path)");
         sp->text = 1;
-        s->term = SJ_PLOT_TEXT;
+        s->term = sj_plot_braille_ok() ? SJ_PLOT_BRAILLE : SJ_PLOT_TEXT;
         s->width = 80;
         s->height = 24;
         if (t == LUA_TTABLE) {
@@ -229,9 +229,13 @@ static void read_text_window(lua_State *L, int idx, SjlPlotSpec *sp, int nfiles)
             lua_pop(L, 2);
             if (pos || named) read_size(L, "text", &s->width, &s->height);
             s->color = read_text_color(L);
+            int bt = lua_getfield(L, -1, "braille");
+            if (bt == LUA_TBOOLEAN) s->term = lua_toboolean(L, -1) ? SJ_PLOT_BRAILLE : SJ_PLOT_TEXT;
+            else if (bt != LUA_TNIL) luaL_error(L, "plot.text.braille: expected a boolean (got %s)", luaL_typename(L, -1));
+            lua_pop(L, 1);
         }
     } else if (t != LUA_TNIL && t != LUA_TBOOLEAN) {
-        luaL_error(L, "plot.text: expected true or {w = columns, h = lines} (got %s)", luaL_typename(L, -1));
+        luaL_error(L, "plot.text: expected true or {w = columns, h = lines, color = ..., braille = false} (got %s)", luaL_typename(L, -1));
     }
     lua_pop(L, 1);
     if (lua_getfield(L, idx, "window"), lua_toboolean(L, -1)) {

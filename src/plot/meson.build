@@ -6,6 +6,7 @@ plot_sources = files(
   'gp_proc.c',
   'plot.c',
   'plot_axes.c',
+  'plot_braille.c',
   'plot_buf.c',
   'plot_datafile.c',
   'plot_layout.c',

@@ -28,6 +28,9 @@ static void free_result(SjPlotter *p)
     }
     p->lines = NULL;
     p->nlines = 0;
+    free(p->cells);
+    p->cells = NULL;
+    p->ncols = 0;
     free(p->path);
     p->path = NULL;
 }
@@ -110,6 +113,9 @@ static int prepare(Build *B, Target *tg, SjPlotStyle def_style, SjErr *err)
     if (rc == SJ_OK) rc = plot_choose_target(&p->gp, sp, tg, err);
     if (rc == SJ_OK)
         rc = plot_parse_panels(sp, B->s, B->ns, tg->term == SJ_PLOT_TEXT, B->pan, &B->npan, err);
+    /* braille needs the pbm terminal: without it, gnuplot's dumb one */
+    if (rc == SJ_OK && tg->term == SJ_PLOT_BRAILLE && !gp_has_terminal(&p->gp, "pbm"))
+        tg->term = SJ_PLOT_TEXT;
     if (rc < 0) return rc;
     B->style = sp->style != SJ_PLOT_STYLE_AUTO ? sp->style : def_style;
     B->max_points = sp->max_points > 0 ? sp->max_points
@@ -128,6 +134,8 @@ static void fill_result(const SjPlotter *p, SjPlotTerm term, SjPlotResult *res)
     if (!res) return;
     res->term = term;
     res->nlines = p->nlines;
+    res->ncols = p->ncols;
+    res->cells = p->cells;
     res->lines = (const char *const *)p->lines;
     res->path = p->path;
     res->output = "";
@@ -144,13 +152,15 @@ int plot_draw(SjPlotter *p, const SjPlotSeries *s, int ns, const SjPlotSpec *spe
     plot_buf_reset(&p->cmds);
     int rc = check_args(s, ns, sp, err);
     if (rc < 0) return rc;
-    Target tg;
+    Target tg = {0};
     Build B = {.p = p, .s = s, .ns = ns, .sp = sp, .tg = &tg};
     rc = prepare(&B, &tg, def_style, err);
-    if (rc == SJ_OK) rc = plot_build(&B, err);
+    int braille = tg.term == SJ_PLOT_BRAILLE;
+    if (rc == SJ_OK) rc = braille ? plot_braille_build(&B, err) : plot_build(&B, err);
     if (rc == SJ_OK && plot_is_file_term(tg.term)) plot_buf_puts(&p->cmds, "set output\n");
     if (rc == SJ_OK && p->cmds.oom) rc = sj_err(err, SJ_ENOMEM, "plot: out of memory");
     if (rc == SJ_OK) rc = run_batch(p, 1, err);
+    if (rc == SJ_OK && braille) rc = plot_braille_take(&B, p->gp.out.len ? p->gp.out.s : "", err);
     if (rc == SJ_OK && tg.term == SJ_PLOT_TEXT) {
         rc = plot_take_text(p->gp.out.len ? p->gp.out.s : "", tg.w, tg.h,
                             sp->color != SJ_PLOT_MONO, &p->lines, err);

@@ -8,6 +8,8 @@
  *   plot_panel.c     the commands of one panel
  *   plot_layout.c    the page: one panel, or a multiplot grid with margins
  *   plot_textframe.c gnuplot's dumb output cut into lines of exact width
+ *   plot_braille.c   braille plots: a pbm image per panel mapped to dots,
+ *                    with the axes' labels drawn as text around it
  *   plot_table.c     tables split into one series per group
  *   plot.c           the plotter: lifecycle, running a batch, results */
 #ifndef SJ_PLOT_INTERNAL_H
@@ -63,6 +65,8 @@ struct SjPlotter {
     PlotTmp tmp;
     char **lines;        /* text result */
     int nlines;
+    SjPlotCell *cells;   /* braille result: nlines x ncols */
+    int ncols;
     char *path;          /* file result */
 };
 
@@ -70,6 +74,7 @@ struct SjPlotter {
 
 typedef struct Target {
     SjPlotTerm term;
+    int chars;          /* a character grid: text or braille */
     const char *win;    /* window terminal name */
     int w, h;           /* pixels or characters */
     double fs;          /* font size, points */
@@ -101,6 +106,19 @@ const SjPlotColumn *plot_find_col(const SjPlotSeries *s, const char *name);
 int plot_parse_panels(const SjPlotSpec *sp, const SjPlotSeries *s, int ns, int ascii,
                       Panel *pan, int *npan, SjErr *err);
 
+/* A braille panel: where it sits in the character grid and what its
+ * image turned out to show. */
+typedef struct BraillePanel {
+    int x0, y0, pw, ph;       /* the plot area, in cells */
+    int box_x, box_w;         /* the panel's column band */
+    int label_row;            /* the y label */
+    int xtic_row, xlabel_row; /* -1: none (a shared x axis shows them once) */
+    double xstep, ystep;      /* the tic steps sent (0: gnuplot's own) */
+    double xmin, xmax, ymin, ymax; /* the ranges gnuplot used (read back) */
+    int nclauses;
+    unsigned char sem[16];    /* cell colour of each plot clause, in order */
+} BraillePanel;
+
 /* Everything one plot's commands are built from. */
 typedef struct Build {
     SjPlotter *p;
@@ -115,6 +133,7 @@ typedef struct Build {
     int key_top;        /* graphic multi-panel: legend in the top margin */
     double pw, ph;      /* plot area of one panel, in character cells */
     double key_y;       /* its centre, screen coordinates */
+    BraillePanel bp[MAX_PANELS]; /* braille only */
 } Build;
 
 /* The data range of panel k in display units over every series and the
@@ -153,6 +172,14 @@ int plot_build(Build *B, SjErr *err);
 /* Cuts the last page of gnuplot's dumb output into exactly h lines of w
  * cells (malloc'd, h + 1 pointers, NULL-terminated). */
 int plot_take_text(const char *out, int w, int h, int color, char ***lines, SjErr *err);
+
+/* {==== Braille (plot_braille.c) ====} */
+
+/* The batch: one pbm image per panel into the data folder, each followed
+ * by the ranges gnuplot used. */
+int plot_braille_build(Build *B, SjErr *err);
+/* Reads the images back into B->p->cells and lines. */
+int plot_braille_take(Build *B, const char *out, SjErr *err);
 
 /* {==== Shared by sj_plot and sj_plot_table (plot.c) ====} */
 

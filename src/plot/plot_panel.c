@@ -25,8 +25,13 @@ typedef struct Clauses {
     double bottom_room; /* fraction of the panel under the data (engine bars) */
 } Clauses;
 
-static void add_clause(Clauses *c)
+/* A new plot clause. `sem` is what it draws (SJ_PLOT_CELL_*): gnuplot's pbm
+ * terminal colours clauses by their order, so braille panels map colours
+ * back to clauses. */
+static void add_clause(Build *B, int k, Clauses *c, int sem)
 {
+    BraillePanel *bp = &B->bp[k];
+    if (bp->nclauses < (int)sizeof bp->sem) bp->sem[bp->nclauses++] = (unsigned char)sem;
     plot_buf_puts(&c->cl, c->n++ ? ", \\\n  " : "plot ");
 }
 
@@ -51,6 +56,12 @@ static void emit_style(PlotBuf *b, SjPlotStyle st, int i, int text)
 static void emit_axis_labels(Build *B, const Panel *pa, int show_xlabel)
 {
     PlotBuf *b = &B->p->cmds;
+    if (B->tg->term == SJ_PLOT_BRAILLE) {
+        /* labels and tic labels are drawn as text around the image */
+        plot_buf_puts(b, "unset arrow\nunset label\nunset object\nunset xlabel\nunset ylabel\n"
+                         "set format x ''\nset format y ''\n");
+        return;
+    }
     plot_buf_puts(b, "unset arrow\nunset label\nunset object\nset xlabel ");
     plot_buf_quote(b, show_xlabel ? pa->x.label : "");
     plot_buf_puts(b, " noenhanced\n");
@@ -91,7 +102,7 @@ static void engine_key(const Build *B, int bars, Clauses *c)
 static int emit_engine(Build *B, int k, int full_key, Clauses *c, SjErr *err)
 {
     const Panel *pa = &B->pan[k];
-    int text = B->tg->term == SJ_PLOT_TEXT;
+    int text = B->tg->chars;
     int nengine = 0, bars = !text && B->ns > 1;
     char path[1100];
     for (int i = 0; i < B->ns; i++) {
@@ -106,7 +117,7 @@ static int emit_engine(Build *B, int k, int full_key, Clauses *c, SjErr *err)
         if (ni < 0) return (int)ni;
         if (ni == 0) continue;
         const char *col = B->ns == 1 ? ENGINE_COLOR : plot_palette[i % PLOT_PALETTE_N];
-        add_clause(c);
+        add_clause(B, k, c, SJ_PLOT_CELL_ENGINE);
         plot_buf_quote(&c->cl, path);
         plot_buf_printf(&c->cl, " binary format='%%2double' using 1:2 axes x1y2 with "
                                 "filledcurves y2=%g fs %s noborder lc rgb '%s'",
@@ -137,10 +148,10 @@ static int emit_series(Build *B, int k, int full_key, Clauses *c, SjErr *err)
                                 cy->scale ? cy->scale : pa->y.scale, s->n, B->max_points, err);
         if (nw < 0) return (int)nw;
         c->any_data = 1;
-        add_clause(c);
+        add_clause(B, k, c, SJ_PLOT_CELL_SERIES + i % SJ_PLOT_CELL_NSERIES);
         plot_buf_quote(&c->cl, path);
         plot_buf_puts(&c->cl, " binary format='%2double' using 1:2");
-        emit_style(&c->cl, B->style, i, B->tg->term == SJ_PLOT_TEXT);
+        emit_style(&c->cl, B->style, i, B->tg->chars);
         if (full_key && !B->sp->no_key && plot_has_label(s)) {
             add_title(&c->cl, s->label);
             c->nkey++;
@@ -163,7 +174,7 @@ static void emit_refs(Build *B, int k, Clauses *c)
         int hor = strcmp(rf->column, pa->y.name) == 0;
         int ver = strcmp(rf->column, pa->x.name) == 0;
         if (!hor && !ver) continue;
-        add_clause(c);
+        add_clause(B, k, c, SJ_PLOT_CELL_REF);
         if (hor) {
             plot_buf_num(&c->cl, rf->value * pa->y.scale);
         } else {
@@ -175,7 +186,7 @@ static void emit_refs(Build *B, int k, Clauses *c)
             plot_buf_puts(&c->cl, "NaN");
         }
         plot_buf_printf(&c->cl, " with lines dt 2 lw %s lc rgb '%s'",
-                        B->tg->term == SJ_PLOT_TEXT ? "1" : "1.5", REF_COLOR);
+                        B->tg->chars ? "1" : "1.5", REF_COLOR);
         if (!B->sp->no_key && rf->label && rf->label[0]) {
             add_title(&c->cl, rf->label);
             c->nref_key++;
@@ -194,7 +205,7 @@ static int emit_key(Build *B, int full_key, int nkey)
 {
     PlotBuf *b = &B->p->cmds;
     int top = B->key_top && full_key;
-    if (nkey == 0) {
+    if (nkey == 0 || B->tg->term == SJ_PLOT_BRAILLE) { /* braille: a text line */
         plot_buf_puts(b, "unset key\n");
     } else if (B->tg->term == SJ_PLOT_TEXT) {
         plot_buf_puts(b, "set key inside top right horizontal noenhanced\n");
@@ -214,8 +225,11 @@ static int emit_key(Build *B, int full_key, int nkey)
 static void emit_ranges(Build *B, int k, int nkey, int key_top, double bottom_room)
 {
     PlotBuf *b = &B->p->cmds;
-    int text = B->tg->term == SJ_PLOT_TEXT;
-    double head = text ? 0.15 : nkey && !key_top ? 0.06 + 0.06 * nkey : 0.0;
+    int text = B->tg->chars;
+    double head = B->tg->term == SJ_PLOT_BRAILLE ? 0.03
+                  : text                      ? 0.15
+                  : nkey && !key_top          ? 0.06 + 0.06 * nkey
+                                              : 0.0;
     /* Tables: the end points are markers, keep them off the axes. */
     double side = B->style != SJ_PLOT_LINES && !text ? 0.03 : 0.0;
     plot_buf_printf(b, "set offsets graph %.2f, graph %.2f, graph %.3f, graph %.3f\n", side, side,
@@ -232,6 +246,8 @@ static void emit_ranges(Build *B, int k, int nkey, int key_top, double bottom_ro
     else plot_buf_puts(b, "set ytics autofreq\n");
     if (xstep > 0) plot_buf_printf(b, "set xtics %.10g\n", xstep);
     else plot_buf_puts(b, "set xtics autofreq\n");
+    B->bp[k].xstep = xstep;
+    B->bp[k].ystep = ystep;
 }
 
 int plot_emit_panel(Build *B, int k, int full_key, int show_xlabel, SjErr *err)

@@ -80,13 +80,14 @@ int plot_choose_target(GpProc *gp, const SjPlotSpec *sp, Target *tg, SjErr *err)
     if (plot_is_file_term(tg->term) && (!sp->path || !*sp->path))
         return sj_err(err, SJ_EINVAL, "plot.path: a file name is needed for %s output",
                       tg->term == SJ_PLOT_PNG ? "PNG" : tg->term == SJ_PLOT_SVG ? "SVG" : "PDF");
-    if (tg->term < SJ_PLOT_AUTO || tg->term > SJ_PLOT_WINDOW)
+    if (tg->term < SJ_PLOT_AUTO || tg->term > SJ_PLOT_BRAILLE)
         return sj_err(err, SJ_EINVAL, "plot.term: unknown terminal %d", (int)tg->term);
     if (tg->term == SJ_PLOT_AUTO || tg->term == SJ_PLOT_WINDOW) {
         tg->win = plot_window_term(gp);
         tg->term = tg->win ? SJ_PLOT_WINDOW : SJ_PLOT_TEXT;
     }
-    int rc = tg->term == SJ_PLOT_TEXT ? text_size(sp, tg, err) : graphic_size(sp, tg, err);
+    tg->chars = tg->term == SJ_PLOT_TEXT || tg->term == SJ_PLOT_BRAILLE;
+    int rc = tg->chars ? text_size(sp, tg, err) : graphic_size(sp, tg, err);
     if (rc < 0) return rc;
     if (sp->width < 0 || sp->height < 0)
         return sj_err(err, SJ_EINVAL, "plot.size: must be positive (got %d x %d)", sp->width,

@@ -4,7 +4,12 @@
  * Independent of the flight core: a plot reads named columns of doubles in
  * SI units (angles in radians) and draws them in user units (km, deg, ...).
  * This module never writes to the terminal: gnuplot's errors come back in
- * the SjErr, its warnings in SjPlotResult.log. */
+ * the SjErr, its warnings in SjPlotResult.log.
+ *
+ * For a terminal UI's plot pane: sj_plot with term = SJ_PLOT_BRAILLE and
+ * the pane's size in cells (when sj_plot_braille_ok(), else SJ_PLOT_TEXT)
+ * returns res.cells, nlines x ncols SjPlotCell (a code point and a colour
+ * kind); draw each with the colour pair of sj_plot_cell_rgb/ansi(kind). */
 #ifndef SJ_PLOT_H
 #define SJ_PLOT_H
 
@@ -69,7 +74,10 @@ typedef enum SjPlotTerm {
     SJ_PLOT_PNG,      /* pngcairo */
     SJ_PLOT_SVG,
     SJ_PLOT_PDF,      /* pdfcairo */
-    SJ_PLOT_WINDOW    /* qt, wxt or x11; text when there is none */
+    SJ_PLOT_WINDOW,   /* qt, wxt or x11; text when there is none */
+    SJ_PLOT_BRAILLE   /* text of braille dots (U+2800-U+28FF, 2 x 4 dots a
+                         cell) from gnuplot's pbm terminal, with axes, tic
+                         labels, titles and legend as text: lines and cells */
 } SjPlotTerm;
 
 typedef enum SjPlotColor {
@@ -119,6 +127,31 @@ typedef struct SjPlotSpec {
     int no_key;                /* 1: no legend */
 } SjPlotSpec;
 
+/* One character cell of a braille plot: a Unicode code point and what it
+ * shows, for the caller to colour (a TUI maps it to a colour pair). */
+typedef struct SjPlotCell {
+    unsigned int ch;          /* code point: braille, or a label's character */
+    unsigned char color;      /* SJ_PLOT_CELL_* */
+} SjPlotCell;
+
+enum {
+    SJ_PLOT_CELL_TEXT = 0,    /* labels, titles: the default colour */
+    SJ_PLOT_CELL_AXIS,        /* the axes and their tic marks */
+    SJ_PLOT_CELL_ENGINE,      /* the engine-on band */
+    SJ_PLOT_CELL_REF,         /* reference lines */
+    SJ_PLOT_CELL_SERIES       /* + i: series i (i < 6; more reuse the colours) */
+};
+#define SJ_PLOT_CELL_NSERIES 6
+
+/* The colour of a cell kind: "#rrggbb" (the PNG palette) and the SGR
+ * foreground code of the nearest of the 8 ANSI colours (39: default). */
+const char *sj_plot_cell_rgb(int color);
+int sj_plot_cell_ansi(int color);
+
+/* 1 when braille plots can be shown: the locale (LC_ALL, LC_CTYPE or LANG,
+ * the first that is set) is UTF-8 and NO_COLOR is not set. */
+int sj_plot_braille_ok(void);
+
 /* What a plot call produced; the pointers belong to the plotter and stay
  * valid until its next call or sj_plotter_free. */
 typedef struct SjPlotResult {
@@ -127,6 +160,8 @@ typedef struct SjPlotResult {
     const char *const *lines; /* text: NUL-terminated lines, each exactly the
                                  requested width in character cells (escape
                                  sequences only when colour was asked) */
+    int ncols;                /* braille: the width in cells */
+    const SjPlotCell *cells;  /* braille: nlines x ncols cells, row by row */
     const char *output;       /* raw: what gnuplot printed on stdout */
     const char *path;         /* files: the file written */
     const char *log;          /* gnuplot's warnings (stderr), "" when none */

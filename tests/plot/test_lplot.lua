@@ -63,7 +63,7 @@ w, h = png_size(f8)
 T.ok(w == 1200 and h == 1000, "Fig. 8 stack written at 1200x1000")
 
 -- text terminal: exactly h lines of w characters, control characters only with colour
-local lines, log = sj.plot(tr, { text = { w = 90, h = 28 }, panels = { "L:H" } })
+local lines, log = sj.plot(tr, { text = { w = 90, h = 28, braille = false }, panels = { "L:H" } })
 local okw, clean = true, true
 for _, l in ipairs(lines) do
   if #l ~= 90 then okw = false end
@@ -76,8 +76,30 @@ lines = sj.plot(tr, { text = { w = 70, h = 20, color = "ansi" } })
 local esc = false
 for _, l in ipairs(lines) do if l:find("\27[", 1, true) then esc = true end end
 T.ok(#lines == 20 and esc, "colour asked: escape sequences present")
-lines = sj.plot(tr, { text = true })
-T.ok(#lines == 24 and #lines[1] == 80, "text = true is 80x24")
+lines = sj.plot(tr, { text = { braille = false } })
+T.ok(#lines == 24 and #lines[1] == 80, "text = {braille = false} is 80x24")
+T.ok(not table.concat(lines):find("\226[\160-\163]"), "and has no braille characters")
+
+-- braille (the default for text in a UTF-8 locale without NO_COLOR, as
+-- the tests run): h lines of w cells, braille dots, labels as text
+local utf8_ok = (os.getenv("LC_ALL") or os.getenv("LC_CTYPE") or os.getenv("LANG") or ""):lower():find("utf%-?8")
+if utf8_ok and not os.getenv("NO_COLOR") then
+  lines = sj.plot(tr, { text = true })
+  local cells_ok, dots = true, 0
+  for _, l in ipairs(lines) do
+    if utf8.len(l) ~= 80 then cells_ok = false end
+    for _ in l:gmatch("\226[\160-\163][\128-\191]") do dots = dots + 1 end
+  end
+  T.ok(#lines == 24 and cells_ok, "text = true: braille, 24 lines of 80 cells")
+  local all = table.concat(lines, "\n")
+  T.ok(dots > 500 and all:find("altitude H [km]", 1, true) and all:find("range L [km]", 1, true),
+       ("braille dots (%d cells) with the axis labels as text"):format(dots))
+  lines = sj.plot(tr, { text = { w = 100, h = 30, color = "ansi" } })
+  T.ok(table.concat(lines):find("\27[34m", 1, true), "braille in colour: the series in blue")
+else
+  T.skip("braille by default", "not a UTF-8 locale, or NO_COLOR")
+end
+T.raises(function() sj.plot(tr, { text = { braille = 1 } }) end, "plot.text.braille: expected a boolean", "braille must be a boolean")
 
 -- several trajectories overlaid, legend from labels
 local k25 = sj.simulate(sj.preset("fig7"):with { vehicle = { K = 2.5 } })
@@ -139,7 +161,8 @@ local rows = {}
 for i = 1, #V do rows[i] = { ["start.V"] = V[i], range = range[i], ["vehicle.K"] = K[i], fuel = i > 7 and "48 %" or "36 %" } end
 lines = sj.plot(rows, { panels = "start.V:range", group = "vehicle.K", text = { w = 100, h = 30 } })
 local all = table.concat(lines, "\n")
-T.ok(all:find("vehicle.K = 3.5", 1, true) and all:find("V0 [m/s]", 1, true), "sweep rows grouped by vehicle.K")
+T.ok(all:find("vehicle.K = 3.5", 1, true) and (all:find("V0 [m/s]", 1, true) or all:find("V₀ [m/s]", 1, true)),
+     "sweep rows grouped by vehicle.K")
 lines = sj.plot(rows, { panels = "start.V:range", group = "fuel", text = { w = 100, h = 30 } })
 T.ok(table.concat(lines):find("48 %", 1, true), "rows grouped by a string field")
 local cols = { t = tr:column("t"), H = tr:column("H") }
