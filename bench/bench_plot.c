@@ -53,7 +53,7 @@ static int run(double out_dt, SjPlotter *p, const char *dir)
     }
     SjPlotColumn cols[SJ_NCOLS];
     for (int c = 0; c < SJ_NCOLS; c++) cols[c] = (SjPlotColumn){sj_columns[c].name, tr.col[c], 0, NULL};
-    SjPlotSeries s = {"fig7", tr.n, SJ_NCOLS, cols};
+    SjPlotSeries s = {.label = "fig7", .n = tr.n, .ncols = SJ_NCOLS, .cols = cols};
     const char *lh[] = {"L:H"};
     const char *f8[] = {"t:H", "t:V", "t:theta"};
     char png[1024];

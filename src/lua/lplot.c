@@ -138,7 +138,7 @@ static void add_trajectory(Data *d, int idx, SjTrajectory *tr)
     lua_pop(L, 1);
     d->cols[d->ns] = c;
     d->traj[d->ns] = 1;
-    d->ser[d->ns++] = (SjPlotSeries){label, tr->n, SJ_NCOLS, c};
+    d->ser[d->ns++] = (SjPlotSeries){.label = label, .n = tr->n, .ncols = SJ_NCOLS, .cols = c};
 }
 
 /* A table of columns {V = {...}, range = {...}, label = "..."}. */
@@ -176,7 +176,7 @@ static void add_columns(Data *d, int idx)
     if (nc == 0) luaL_error(L, "plot: a table of columns needs columns, e.g. {V = {...}, range = {...}}");
     d->cols[d->ns] = c;
     d->traj[d->ns] = 0;
-    d->ser[d->ns++] = (SjPlotSeries){label, n, nc, c};
+    d->ser[d->ns++] = (SjPlotSeries){.label = label, .n = n, .ncols = nc, .cols = c};
 }
 
 /* A list of rows {{V = 500, range = 1.2e6, ...}, ...} (what skipjet.sweep
@@ -235,7 +235,7 @@ static void add_rows(Data *d, int idx, const char *group)
     }
     if (nc == 0) luaL_error(L, "plot: the rows have no numeric fields");
     d->cols[0] = c;
-    d->ser[0] = (SjPlotSeries){NULL, (size_t)nrows, nc, c};
+    d->ser[0] = (SjPlotSeries){.n = (size_t)nrows, .ncols = nc, .cols = c};
     d->ns = 1;
     d->is_table = 1;
 }
@@ -397,9 +397,13 @@ static int draw(SjPlotter *p, const Data *d, const SjlPlotSpec *sp, SjPlotResult
  *   refs       reference lines {{"H", 20000, "H min"}, ...}: horizontal on
  *              panels whose y is the column, vertical where it is x
  *   group      tables: the column whose values split the rows into curves
- *   style      "lines" | "points" | "linespoints" (tables default to it)
+ *   style      "lines" | "points" | "linespoints" (tables default to it),
+ *              or a list of them, one per series
+ *   points     true (markers on lines) or a marker per series ("circle", ...)
+ *   logscale   "x" | "y" | "xy";  xrange, yrange {min, max} (axis units)
+ *   xlabel, ylabel, grid = true|false, key = false | "top left" | ...
  *   layout     panels per row;  font, font_size;  max_points;
- *   engine = false (no engine-on shading);  key = false (no legend)
+ *   engine = false (no engine-on shading)
  * @return the lines (text), the file name, or true (window); then
  *   gnuplot's warnings ("" when none). Errors (no gnuplot, gnuplot's own
  *   messages, a file that cannot be written) are raised.

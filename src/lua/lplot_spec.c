@@ -11,7 +11,7 @@
 static const char *const spec_fields[] = {
     "panels", "title", "png", "svg", "pdf", "path", "size", "text", "window", "labels",
     "refs", "style", "layout", "font", "font_size", "max_points", "engine", "key", "group",
-    NULL};
+    "logscale", "xrange", "yrange", "xlabel", "ylabel", "points", "grid", NULL};
 
 /* {==== Field helpers ====} */
 
@@ -291,14 +291,136 @@ static void read_refs(lua_State *L, int idx, SjlPlotSpec *sp)
     lua_pop(L, 1);
 }
 
-static SjPlotStyle read_style(lua_State *L, int idx)
+/* One of names[] (NULL-terminated) at the top of the stack: its index. */
+static int pick(lua_State *L, const char *const *names, const char *field)
 {
-    const char *style = opt_string(L, idx, "style");
-    if (!style) return SJ_PLOT_STYLE_AUTO;
-    if (!strcmp(style, "lines")) return SJ_PLOT_LINES;
-    if (!strcmp(style, "points")) return SJ_PLOT_POINTS;
-    if (!strcmp(style, "linespoints")) return SJ_PLOT_LINESPOINTS;
-    return luaL_error(L, "plot.style: unknown value \"%s\" (expected lines, points or linespoints)", style);
+    const char *v = lua_tostring(L, -1);
+    for (int i = 0; names[i]; i++)
+        if (!strcmp(v, names[i])) return i;
+    luaL_Buffer b;
+    luaL_buffinit(L, &b);
+    for (int i = 0; names[i]; i++) {
+        if (i) luaL_addstring(&b, ", ");
+        luaL_addstring(&b, names[i]);
+    }
+    luaL_pushresult(&b);
+    return luaL_error(L, "%s: unknown value \"%s\" (expected %s)", field, v, lua_tostring(L, -1));
+}
+
+/* A string, or a list of strings one per series (which may stop early),
+ * each one of names[]: returns the single value (or -1 for a list, whose
+ * values go to per[]), or def when the field is absent. */
+static int one_or_list(lua_State *L, int idx, const char *k, const char *const *names, int *per,
+                       int *nper, int def)
+{
+    char field[64];
+    int t = lua_getfield(L, idx, k), v = def;
+    if (t == LUA_TSTRING) {
+        snprintf(field, sizeof field, "plot.%s", k);
+        v = pick(L, names, field);
+    } else if (t == LUA_TTABLE) {
+        int n = (int)lua_rawlen(L, -1);
+        if (n > SJL_PLOT_MAX_SERIES)
+            luaL_error(L, "plot.%s: at most %d entries (got %d)", k, SJL_PLOT_MAX_SERIES, n);
+        for (int i = 0; i < n; i++) {
+            snprintf(field, sizeof field, "plot.%s[%d]", k, i + 1);
+            if (lua_geti(L, -1, i + 1) != LUA_TSTRING)
+                luaL_error(L, "%s: expected a string (got %s)", field, luaL_typename(L, -1));
+            per[i] = pick(L, names, field);
+            lua_pop(L, 1);
+        }
+        *nper = n;
+        v = -1;
+    } else if (t != LUA_TNIL && !(t == LUA_TBOOLEAN && !strcmp(k, "points"))) {
+        luaL_error(L, "plot.%s: expected a string or a list of strings (got %s)", k, luaL_typename(L, -1));
+    }
+    lua_pop(L, 1);
+    return v;
+}
+
+static const char *const style_names[] = {"lines", "points", "linespoints", NULL};
+static const char *const marker_names[] = {"circle", "square", "triangle", "diamond", "down",
+                                           "cross", "plus", "star", NULL};
+
+/* style = "lines" or {"lines", "points", ...}; points = true or
+ * {"circle", "square", ...}: markers per series */
+static void read_styles(lua_State *L, int idx, SjlPlotSpec *sp)
+{
+    SjPlotSpec *s = &sp->s;
+    int per[SJL_PLOT_MAX_SERIES], nstyle = 0, nmark = 0;
+    int v = one_or_list(L, idx, "style", style_names, per, &nstyle, -2);
+    if (v >= 0) s->style = (SjPlotStyle)(SJ_PLOT_LINES + v);
+    for (int i = 0; i < nstyle; i++) sp->styles[i] = (SjPlotStyle)(SJ_PLOT_LINES + per[i]);
+    if (lua_getfield(L, idx, "points") == LUA_TBOOLEAN) s->points = lua_toboolean(L, -1);
+    lua_pop(L, 1);
+    v = one_or_list(L, idx, "points", marker_names, per, &nmark, -2);
+    if (v >= 0) {
+        s->points = 1;
+        for (int i = 0; i < SJL_PLOT_MAX_SERIES; i++) sp->markers[i] = (SjPlotMarker)(v + 1);
+        nmark = SJL_PLOT_MAX_SERIES;
+    } else {
+        for (int i = 0; i < nmark; i++) sp->markers[i] = (SjPlotMarker)(per[i] + 1);
+        if (nmark) s->points = 1;
+    }
+    s->nseries_style = nstyle > nmark ? nstyle : nmark;
+    s->series_style = sp->styles;
+    s->series_marker = sp->markers;
+}
+
+/* xrange = {min, max} or {min = , max = }; either may be nil */
+static void read_range(lua_State *L, int idx, const char *k, SjPlotRange *r)
+{
+    int t = lua_getfield(L, idx, k);
+    if (t == LUA_TTABLE) {
+        static const char *const names[2] = {"min", "max"};
+        for (int i = 0; i < 2; i++) {
+            if (lua_geti(L, -1, i + 1) == LUA_TNIL) lua_pop(L, 1), lua_getfield(L, -1, names[i]);
+            if (lua_type(L, -1) == LUA_TNUMBER) {
+                double v = lua_tonumber(L, -1);
+                if (!isfinite(v)) luaL_error(L, "plot.%s.%s: must be a finite number", k, names[i]);
+                if (i == 0) r->has_min = 1, r->min = v;
+                else r->has_max = 1, r->max = v;
+            } else if (!lua_isnil(L, -1)) {
+                luaL_error(L, "plot.%s.%s: expected a number or nil (got %s)", k, names[i],
+                           luaL_typename(L, -1));
+            }
+            lua_pop(L, 1);
+        }
+        if (r->has_min && r->has_max && !(r->min < r->max))
+            luaL_error(L, "plot.%s: the minimum must be below the maximum", k);
+    } else if (t != LUA_TNIL) {
+        luaL_error(L, "plot.%s: expected {min, max} (got %s)", k, luaL_typename(L, -1));
+    }
+    lua_pop(L, 1);
+}
+
+/* logscale = "x", "y" or "xy"; grid = true/false; key = false or where */
+static void read_axes(lua_State *L, int idx, SjPlotSpec *s)
+{
+    const char *log = opt_string(L, idx, "logscale");
+    if (log) {
+        if (!strcmp(log, "x")) s->logx = 1;
+        else if (!strcmp(log, "y")) s->logy = 1;
+        else if (!strcmp(log, "xy") || !strcmp(log, "yx")) s->logx = s->logy = 1;
+        else luaL_error(L, "plot.logscale: unknown value \"%s\" (expected x, y or xy)", log);
+    }
+    read_range(L, idx, "xrange", &s->xrange);
+    read_range(L, idx, "yrange", &s->yrange);
+    s->xlabel = opt_string(L, idx, "xlabel");
+    s->ylabel = opt_string(L, idx, "ylabel");
+    int t = lua_getfield(L, idx, "grid");
+    if (t == LUA_TBOOLEAN) s->grid = lua_toboolean(L, -1) ? 1 : -1;
+    else if (t != LUA_TNIL) luaL_error(L, "plot.grid: expected a boolean (got %s)", luaL_typename(L, -1));
+    lua_pop(L, 1);
+    static const char *const where[] = {"top right", "top left", "bottom right", "bottom left",
+                                        "below", NULL};
+    t = lua_getfield(L, idx, "key");
+    if (t == LUA_TSTRING) s->key_pos = (SjPlotKeyPos)pick(L, where, "plot.key");
+    else if (t == LUA_TBOOLEAN) s->no_key = !lua_toboolean(L, -1);
+    else if (t != LUA_TNIL)
+        luaL_error(L, "plot.key: expected false or a position such as \"top left\" (got %s)",
+                   luaL_typename(L, -1));
+    lua_pop(L, 1);
 }
 
 static int is_false(lua_State *L, int idx, const char *k)
@@ -324,14 +446,14 @@ void sjl_plot_read_spec(lua_State *L, int idx, SjlPlotSpec *sp, int is_table)
     lua_pop(L, 1);
     read_text_window(L, idx, sp, nfiles);
     read_refs(L, idx, sp);
-    s->style = read_style(L, idx);
+    read_styles(L, idx, sp);
+    read_axes(L, idx, s);
     s->layout_cols = opt_int(L, idx, "layout", 0, SJL_PLOT_MAX_PANELS, " (panels per row)");
     s->font = opt_string(L, idx, "font");
     s->font_size = opt_number(L, idx, "font_size", 0, 500, " (points; 0: from the size)");
     s->max_points = opt_int(L, idx, "max_points", -1000000000, 1000000000,
                             " (0: the default, negative: every point)");
     s->no_engine = is_false(L, idx, "engine");
-    s->no_key = is_false(L, idx, "key");
     sp->group = opt_string(L, idx, "group");
     if (sp->group && !is_table) luaL_error(L, "plot.group: only for tables and rows, not trajectories");
 }

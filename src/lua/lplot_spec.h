@@ -11,11 +11,14 @@
 
 #define SJL_PLOT_MAX_PANELS 16
 #define SJL_PLOT_MAX_REFS 32
+#define SJL_PLOT_MAX_SERIES 64
 
 typedef struct SjlPlotSpec {
     SjPlotSpec s;
     const char *panels[SJL_PLOT_MAX_PANELS];
     SjPlotRef refs[SJL_PLOT_MAX_REFS];
+    SjPlotStyle styles[SJL_PLOT_MAX_SERIES];
+    SjPlotMarker markers[SJL_PLOT_MAX_SERIES];
     int text;
     int window;
     const char *group;

@@ -89,6 +89,10 @@ int plot_parse_panels(const SjPlotSpec *sp, const SjPlotSeries *s, int ns, int a
                           okx ? yn : xn, known);
         }
     }
+    for (int i = 0; i < n; i++) {
+        if (sp->xlabel) pan[i].x.label = sp->xlabel;
+        if (sp->ylabel) pan[i].y.label = sp->ylabel;
+    }
     *npan = n;
     return SJ_OK;
 }

@@ -122,6 +122,8 @@ static void layout(Build *B)
         bp->y0 = bp->label_row + 1;
         bp->xtic_row = own_x || last ? bp->y0 + bp->ph : -1;
         bp->xlabel_row = bp->xtic_row >= 0 ? bp->xtic_row + 1 : -1;
+        bp->logx = B->sp->logx;
+        bp->logy = B->sp->logy;
     }
 }
 
@@ -134,6 +136,7 @@ int plot_braille_build(Build *B, SjErr *err)
                      "set autoscale xfix\nset key noautotitle\nset tics in nomirror\n"
                      "set border 3\nset lmargin at screen 0\nset rmargin at screen 1\n"
                      "set bmargin at screen 0\nset tmargin at screen 1\n");
+    if (B->sp->grid > 0) plot_buf_puts(b, "set grid\n");
     layout(B);
     char path[1100];
     for (int k = 0; k < B->npan; k++) {
@@ -263,44 +266,67 @@ static double first_tic(double lo, double hi, double *step, double count)
     return ceil(lo / *step - 1e-9) * *step;
 }
 
-static void tic_label(char *buf, size_t cap, double v, double step)
+/* Where v sits between lo and hi, 0 to 1, on a linear or log axis. */
+static double axis_frac(double v, double lo, double hi, int log)
 {
-    if (fabs(v) < 1e-9 * step) v = 0;
-    snprintf(buf, cap, "%g", v);
+    if (log) return (log10(v) - log10(lo)) / (log10(hi) - log10(lo));
+    return (v - lo) / (hi - lo);
+}
+
+/* The tics of an axis: multiples of a step, or the powers of ten of a log
+ * axis (with 2 and 5 times them when it spans less than three decades).
+ * Returns how many were written to v (at most cap). */
+static int axis_tics(double lo, double hi, int log, double step, double count, double *v, int cap)
+{
+    int n = 0;
+    if (!(hi > lo)) return 0;
+    if (log) {
+        if (!(lo > 0)) return 0;
+        int fine = log10(hi / lo) < 3;
+        for (double d = pow(10, floor(log10(lo))); d <= hi * (1 + 1e-9) && n < cap; d *= 10)
+            for (int m = 1; m <= 5 && n < cap; m += m == 1 ? 1 : 3) {
+                if (m > 1 && !fine) break;
+                double t = d * m;
+                if (t >= lo * (1 - 1e-9) && t <= hi * (1 + 1e-9)) v[n++] = t;
+            }
+        return n;
+    }
+    double first = first_tic(lo, hi, &step, count);
+    for (double t = first; !isnan(first) && t <= hi + 1e-9 * step && n < cap; t += step)
+        v[n++] = fabs(t) < 1e-9 * step ? 0 : t;
+    return n;
 }
 
 static void draw_ytics(Grid *g, const BraillePanel *bp)
 {
-    double step = bp->ystep, lo = bp->ymin, hi = bp->ymax;
-    double v = first_tic(lo, hi, &step, bp->ph / 3.0);
-    if (isnan(v) || !(hi > lo)) return;
+    double v[200];
+    int n = axis_tics(bp->ymin, bp->ymax, bp->logy, bp->ystep, bp->ph / 3.0, v, 200);
     int last_row = -1;
     char buf[32];
-    for (int i = 0; i < 200 && v <= hi + 1e-9 * step; i++, v += step) {
-        double prow = (hi - v) / (hi - lo) * (4 * bp->ph - 1);
+    for (int i = 0; i < n; i++) {
+        double prow = (1 - axis_frac(v[i], bp->ymin, bp->ymax, bp->logy)) * (4 * bp->ph - 1);
         int row = bp->y0 + (int)(prow / 4);
         if (row == last_row) continue;
-        tic_label(buf, sizeof buf, v, step);
-        int n = (int)strlen(buf);
-        put_text(g, bp->x0 - n, row, buf, SJ_PLOT_CELL_TEXT);
+        snprintf(buf, sizeof buf, "%g", v[i]);
+        put_text(g, bp->x0 - (int)strlen(buf), row, buf, SJ_PLOT_CELL_TEXT);
         last_row = row;
     }
 }
 
 static void draw_xtics(Grid *g, const BraillePanel *bp)
 {
-    double step = bp->xstep, lo = bp->xmin, hi = bp->xmax;
-    double v = first_tic(lo, hi, &step, bp->pw / 9.0);
-    if (isnan(v) || !(hi > lo) || bp->xtic_row < 0) return;
+    if (bp->xtic_row < 0) return;
+    double v[400];
+    int n = axis_tics(bp->xmin, bp->xmax, bp->logx, bp->xstep, bp->pw / 9.0, v, 400);
     int end = -1;
     char buf[32];
-    for (int i = 0; i < 400 && v <= hi + 1e-9 * step; i++, v += step) {
-        int col = bp->x0 + (int)((v - lo) / (hi - lo) * (2 * bp->pw - 1) / 2);
-        tic_label(buf, sizeof buf, v, step);
-        int n = (int)strlen(buf), x = col - (n - 1) / 2;
-        if (x <= end || x + n > bp->box_x + bp->box_w) continue;
+    for (int i = 0; i < n; i++) {
+        int col = bp->x0 + (int)(axis_frac(v[i], bp->xmin, bp->xmax, bp->logx) * (2 * bp->pw - 1) / 2);
+        snprintf(buf, sizeof buf, "%g", v[i]);
+        int len = (int)strlen(buf), x = col - (len - 1) / 2;
+        if (x <= end || x + len > bp->box_x + bp->box_w) continue;
         put_text(g, x, bp->xtic_row, buf, SJ_PLOT_CELL_TEXT);
-        end = x + n;
+        end = x + len;
     }
 }
 
@@ -318,7 +344,9 @@ static void draw_top(Grid *g, const Build *B)
     if (!ne) return;
     int width = 0;
     for (int i = 0; i < ne; i++) width += 3 + text_cells(e[i].label) + (i ? 2 : 0);
-    int x = width < g->w ? g->w - width : 0;
+    SjPlotKeyPos pos = B->sp->key_pos;
+    int left = pos == SJ_PLOT_KEY_TOP_LEFT || pos == SJ_PLOT_KEY_BOTTOM_LEFT;
+    int x = left || width >= g->w ? 0 : g->w - width;
     for (int i = 0; i < ne; i++) {
         if (i) x += 2;
         put_text(g, x, row, "\xe2\x94\x80\xe2\x94\x80 ", e[i].color);

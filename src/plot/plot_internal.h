@@ -114,6 +114,7 @@ typedef struct BraillePanel {
     int label_row;            /* the y label */
     int xtic_row, xlabel_row; /* -1: none (a shared x axis shows them once) */
     double xstep, ystep;      /* the tic steps sent (0: gnuplot's own) */
+    int logx, logy;           /* logarithmic axes: tics at powers of ten */
     double xmin, xmax, ymin, ymax; /* the ranges gnuplot used (read back) */
     int nclauses;
     unsigned char sem[16];    /* cell colour of each plot clause, in order */

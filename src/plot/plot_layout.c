@@ -18,9 +18,10 @@ static void emit_page_setup(Build *B)
     plot_buf_puts(b, "set autoscale xfix\nset key noautotitle\n");
     if (B->tg->term == SJ_PLOT_TEXT) {
         plot_buf_puts(b, "set tics nomirror\n");
+        if (B->sp->grid > 0) plot_buf_puts(b, "set grid\n");
     } else {
-        plot_buf_puts(b, "set tics out nomirror\nset border 3 lw 1.2\n"
-                         "set grid lc rgb '#e0e0e0' lw 1 dt 1\n");
+        plot_buf_puts(b, "set tics out nomirror\nset border 3 lw 1.2\n");
+        if (B->sp->grid >= 0) plot_buf_puts(b, "set grid lc rgb '#e0e0e0' lw 1 dt 1\n");
     }
 }
 

@@ -42,15 +42,32 @@ static void add_title(PlotBuf *b, const char *title)
     plot_buf_puts(b, " noenhanced");
 }
 
-/* Per-series line style. */
-static void emit_style(PlotBuf *b, SjPlotStyle st, int i, int text)
+/* gnuplot point types of the markers (filled where there is a filled one) */
+static int marker_pt(SjPlotMarker m, int i)
 {
+    static const int pt[] = {0, 7, 5, 9, 13, 11, 2, 1, 3};
+    if (m > SJ_PLOT_MARKER_AUTO && m <= SJ_PLOT_MARKER_STAR) return pt[m];
+    return 7 + 2 * (i % 3);
+}
+
+/* Line style of series i: its own style, else the plot's; spec.points
+ * puts markers on lines. */
+static void emit_style(PlotBuf *b, const Build *B, int i)
+{
+    const SjPlotSpec *sp = B->sp;
+    int text = B->tg->chars, own = i < sp->nseries_style;
+    SjPlotStyle st = own && sp->series_style && sp->series_style[i] != SJ_PLOT_STYLE_AUTO
+                         ? sp->series_style[i]
+                         : B->style;
+    SjPlotMarker mk = own && sp->series_marker ? sp->series_marker[i] : SJ_PLOT_MARKER_AUTO;
+    if (B->sp->points && st == SJ_PLOT_LINES) st = SJ_PLOT_LINESPOINTS;
     const char *col = plot_palette[i % PLOT_PALETTE_N];
     const char *with = st == SJ_PLOT_POINTS ? "points" : st == SJ_PLOT_LINESPOINTS ? "linespoints"
                                                                                   : "lines";
     plot_buf_printf(b, " with %s lc rgb '%s'", with, col);
     if (!text) plot_buf_printf(b, " lw %s", st == SJ_PLOT_POINTS ? "1" : "2");
-    if (st != SJ_PLOT_LINES) plot_buf_printf(b, " pt %d ps %s", 7 + 2 * (i % 3), text ? "1" : "1.5");
+    if (st != SJ_PLOT_LINES)
+        plot_buf_printf(b, " pt %d ps %s", marker_pt(mk, i), text ? "1" : "1.5");
 }
 
 static void emit_axis_labels(Build *B, const Panel *pa, int show_xlabel)
@@ -151,7 +168,7 @@ static int emit_series(Build *B, int k, int full_key, Clauses *c, SjErr *err)
         add_clause(B, k, c, SJ_PLOT_CELL_SERIES + i % SJ_PLOT_CELL_NSERIES);
         plot_buf_quote(&c->cl, path);
         plot_buf_puts(&c->cl, " binary format='%2double' using 1:2");
-        emit_style(&c->cl, B->style, i, B->tg->chars);
+        emit_style(&c->cl, B, i);
         if (full_key && !B->sp->no_key && plot_has_label(s)) {
             add_title(&c->cl, s->label);
             c->nkey++;
@@ -203,20 +220,38 @@ static void emit_refs(Build *B, int k, Clauses *c)
  * the top margin. */
 static int emit_key(Build *B, int full_key, int nkey)
 {
+    static const char *const where[] = {"inside top right", "inside top left",
+                                        "inside bottom right", "inside bottom left",
+                                        "below center"};
     PlotBuf *b = &B->p->cmds;
     int top = B->key_top && full_key;
+    SjPlotKeyPos pos = B->sp->key_pos;
+    const char *at = where[pos >= SJ_PLOT_KEY_TOP_RIGHT && pos <= SJ_PLOT_KEY_BELOW ? pos : 0];
     if (nkey == 0 || B->tg->term == SJ_PLOT_BRAILLE) { /* braille: a text line */
         plot_buf_puts(b, "unset key\n");
     } else if (B->tg->term == SJ_PLOT_TEXT) {
-        plot_buf_puts(b, "set key inside top right horizontal noenhanced\n");
+        plot_buf_printf(b, "set key %s horizontal noenhanced\n", at);
     } else if (top) {
         plot_buf_printf(b, "set key at screen 0.5, screen %.4f center center horizontal "
                            "maxrows 2 samplen 2.5 width 2 noenhanced\n", B->key_y);
     } else {
-        plot_buf_puts(b, "set key inside top right opaque box lc rgb '#bbbbbb' samplen 2.5 "
-                         "spacing 1.1 noenhanced\n");
+        plot_buf_printf(b, "set key %s%s opaque box lc rgb '#bbbbbb' samplen 2.5 "
+                           "spacing 1.1 noenhanced\n", at, pos == SJ_PLOT_KEY_BELOW ? " horizontal" : "");
     }
     return top;
+}
+
+/* "[lo:hi]" of an axis: the user's limits where given, else * (or 0 for
+ * a minimum that is zero but for rounding). */
+static void emit_range(PlotBuf *b, const char *axis, const SjPlotRange *r, int snap0)
+{
+    plot_buf_printf(b, "set %srange [", axis);
+    if (r->has_min) plot_buf_num(b, r->min);
+    else plot_buf_puts(b, snap0 ? "0" : "*");
+    plot_buf_puts(b, ":");
+    if (r->has_max) plot_buf_num(b, r->max);
+    else plot_buf_puts(b, "*");
+    plot_buf_puts(b, "]\n");
 }
 
 /* Offsets for the legend and the engine bars, the y range, and tic steps
@@ -225,23 +260,36 @@ static int emit_key(Build *B, int full_key, int nkey)
 static void emit_ranges(Build *B, int k, int nkey, int key_top, double bottom_room)
 {
     PlotBuf *b = &B->p->cmds;
+    const SjPlotSpec *sp = B->sp;
     int text = B->tg->chars;
-    double head = B->tg->term == SJ_PLOT_BRAILLE ? 0.03
+    /* room for the legend inside the panel, above the data or below it */
+    double room = B->tg->term == SJ_PLOT_BRAILLE ? 0.03
                   : text                      ? 0.15
                   : nkey && !key_top          ? 0.06 + 0.06 * nkey
                                               : 0.0;
+    int key_low = sp->key_pos == SJ_PLOT_KEY_BOTTOM_LEFT || sp->key_pos == SJ_PLOT_KEY_BOTTOM_RIGHT;
+    if (sp->key_pos == SJ_PLOT_KEY_BELOW && B->tg->term != SJ_PLOT_BRAILLE) room = 0;
+    double head = key_low ? 0 : room, foot = bottom_room + (key_low ? room : 0);
     /* Tables: the end points are markers, keep them off the axes. */
     double side = B->style != SJ_PLOT_LINES && !text ? 0.03 : 0.0;
     plot_buf_printf(b, "set offsets graph %.2f, graph %.2f, graph %.3f, graph %.3f\n", side, side,
-                    head, bottom_room);
+                    head, foot);
     double xlo, xhi, ylo, yhi;
     plot_data_range(B, k, &xlo, &xhi, &ylo, &yhi);
-    double ystep = plot_tic_step((yhi - ylo) * (1 + head + bottom_room), B->ph / 3.0);
+    if (sp->xrange.has_min) xlo = sp->xrange.min;
+    if (sp->xrange.has_max) xhi = sp->xrange.max;
+    if (sp->yrange.has_min) ylo = sp->yrange.min;
+    if (sp->yrange.has_max) yhi = sp->yrange.max;
+    double ystep = plot_tic_step((yhi - ylo) * (1 + head + foot), B->ph / 3.0);
     double xstep = plot_tic_step((xhi - xlo) * (1 + 2 * side), B->pw / (text ? 9.0 : 12.0));
     /* A value that is zero but for rounding (H = -5e-8 m at impact) would
      * make gnuplot extend the axis by a whole tic: start the axis at 0. */
-    int ysnap = ylo < 0 && -ylo < 1e-6 * (yhi - ylo);
-    plot_buf_puts(b, ysnap ? "set yrange [0:*]\n" : "set yrange [*:*]\n");
+    int ysnap = !sp->logy && ylo < 0 && -ylo < 1e-6 * (yhi - ylo);
+    /* a log axis takes gnuplot's powers of ten, not a linear step */
+    if (sp->logx) plot_buf_puts(b, "set logscale x\n"), xstep = 0;
+    if (sp->logy) plot_buf_puts(b, "set logscale y\n"), ystep = 0;
+    emit_range(b, "y", &sp->yrange, ysnap);
+    if (sp->xrange.has_min || sp->xrange.has_max) emit_range(b, "x", &sp->xrange, 0);
     if (ystep > 0) plot_buf_printf(b, "set ytics %.10g\n", ystep);
     else plot_buf_puts(b, "set ytics autofreq\n");
     if (xstep > 0) plot_buf_printf(b, "set xtics %.10g\n", xstep);

@@ -109,7 +109,8 @@ static int split_groups(const SjPlotTable *t, const SjPlotColumn *g, Groups *G, 
             off += cnt;
         }
         group_label(t, g, h, G->labels[gi], sizeof G->labels[gi]);
-        G->ser[gi] = (SjPlotSeries){G->labels[gi], cnt, t->ncols, &G->cols[gi * nc]};
+        G->ser[gi] = (SjPlotSeries){.label = G->labels[gi], .n = cnt, .ncols = t->ncols,
+                                  .cols = &G->cols[gi * nc]};
     }
     return SJ_OK;
 }

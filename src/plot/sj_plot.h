@@ -36,6 +36,26 @@ typedef struct SjPlotColumn {
  * "" for none). A trajectory is one series whose columns are named
  * t, L, H, V, theta, m, M, q, rho, P, X, Y, G, heat_rate, Q, engine; an
  * `engine` column (0 off, non-zero on) shades the engine-on intervals. */
+typedef enum SjPlotStyle {
+    SJ_PLOT_STYLE_AUTO = 0, /* lines for series, linespoints for tables */
+    SJ_PLOT_LINES,
+    SJ_PLOT_POINTS,
+    SJ_PLOT_LINESPOINTS
+} SjPlotStyle;
+
+/* Point markers (gnuplot point types of the same shape in every terminal). */
+typedef enum SjPlotMarker {
+    SJ_PLOT_MARKER_AUTO = 0, /* circle, triangle, diamond by series */
+    SJ_PLOT_MARKER_CIRCLE,
+    SJ_PLOT_MARKER_SQUARE,
+    SJ_PLOT_MARKER_TRIANGLE,
+    SJ_PLOT_MARKER_DIAMOND,
+    SJ_PLOT_MARKER_DOWN,     /* a triangle pointing down */
+    SJ_PLOT_MARKER_CROSS,
+    SJ_PLOT_MARKER_PLUS,
+    SJ_PLOT_MARKER_STAR
+} SjPlotMarker;
+
 typedef struct SjPlotSeries {
     const char *label;
     size_t n;
@@ -87,13 +107,6 @@ typedef enum SjPlotColor {
     SJ_PLOT_ANSIRGB
 } SjPlotColor;
 
-typedef enum SjPlotStyle {
-    SJ_PLOT_STYLE_AUTO = 0, /* lines for series, linespoints for tables */
-    SJ_PLOT_LINES,
-    SJ_PLOT_POINTS,
-    SJ_PLOT_LINESPOINTS
-} SjPlotStyle;
-
 /* A reference line at a value of a column, in the column's SI units: drawn
  * horizontally on every panel whose y is that column and vertically on every
  * panel whose x is; its label goes into the legend. E.g. {"H", 20000,
@@ -103,6 +116,20 @@ typedef struct SjPlotRef {
     double value;
     const char *label;
 } SjPlotRef;
+
+/* Axis limits: either may be left open (gnuplot's autoscale). */
+typedef struct SjPlotRange {
+    int has_min, has_max;
+    double min, max;
+} SjPlotRange;
+
+typedef enum SjPlotKeyPos {
+    SJ_PLOT_KEY_TOP_RIGHT = 0, /* inside the panel (text: on the top line) */
+    SJ_PLOT_KEY_TOP_LEFT,
+    SJ_PLOT_KEY_BOTTOM_RIGHT,
+    SJ_PLOT_KEY_BOTTOM_LEFT,
+    SJ_PLOT_KEY_BELOW          /* under the plot, outside it */
+} SjPlotKeyPos;
 
 /* Every field may be left zero (SjPlotSpec spec = {0};) for the default. */
 typedef struct SjPlotSpec {
@@ -125,6 +152,17 @@ typedef struct SjPlotSpec {
     int nrefs;
     const SjPlotRef *refs;
     int no_key;                /* 1: no legend */
+    int logx, logy;            /* 1: a logarithmic axis (values <= 0 are left out) */
+    SjPlotRange xrange, yrange;/* axis limits, in the units the axis shows (km for H) */
+    const char *xlabel, *ylabel; /* replace the axis labels of every panel */
+    int grid;                  /* 0: default (files and windows on, text off),
+                                  1: on, -1: off */
+    SjPlotKeyPos key_pos;      /* where the legend goes */
+    int points;                /* 1: markers on every line (linespoints) */
+    int nseries_style;         /* entries of the two lists below */
+    const SjPlotStyle *series_style;   /* per series (or table group): AUTO
+                                          is the spec's style; NULL: all AUTO */
+    const SjPlotMarker *series_marker; /* per series: the marker; NULL: AUTO */
 } SjPlotSpec;
 
 /* One character cell of a braille plot: a Unicode code point and what it
@@ -191,7 +229,7 @@ void sj_plotter_free(SjPlotter *p);
  *
  *     double t[N], H[N], eng[N];            // SI units
  *     SjPlotColumn c[] = {{"t", t}, {"H", H}, {"engine", eng}};
- *     SjPlotSeries s = {"fig7", N, 3, c};
+ *     SjPlotSeries s = {.label = "fig7", .n = N, .ncols = 3, .cols = c};
  *     const char *pan[] = {"t:H"};
  *     SjPlotSpec sp = {.npanels = 1, .panels = pan, .path = "h.png"};
  *     if (sj_plot(p, &s, 1, &sp, NULL, &err) < 0) show(err.msg);

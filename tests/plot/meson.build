@@ -13,6 +13,8 @@ endforeach
 # stock lua5.4, and without gnuplot (by SKIPJET_GNUPLOT and by PATH).
 test('plot_lua', skipjet_exe, args : ['run', src_root / 'tests/plot/test_lplot.lua'],
   suite : ['skipjet', 'plot'], protocol : 'tap', timeout : 300, workdir : src_root)
+test('plot_lua_options', skipjet_exe, args : ['run', src_root / 'tests/plot/test_lplot_options.lua'],
+  suite : ['skipjet', 'plot'], protocol : 'tap', timeout : 300, workdir : src_root)
 plot_lua54 = find_program('lua5.4', required : false)
 if plot_lua54.found()
   test('plot_lua_module', plot_lua54,

@@ -51,7 +51,7 @@ static inline void test_traj_make(TestTraj *tr, size_t n, double phase, const ch
         double cyc = fmod(ph + pi / 6, 2 * pi);
         tr->c[TC_ENGINE][i] = (cyc < 85.0 / period * 2 * pi && t < 3600) ? 1 : 0;
     }
-    tr->s = (SjPlotSeries){label, n, TC_N, tr->cols};
+    tr->s = (SjPlotSeries){.label = label, .n = n, .ncols = TC_N, .cols = tr->cols};
 }
 
 static inline void test_traj_free(TestTraj *tr)

@@ -46,7 +46,7 @@ static void test_line(SjPlotter *p)
     static double u[N], w[N];
     for (int i = 0; i < N; i++) u[i] = w[i] = 100.0 * i / (N - 1);
     SjPlotColumn c[2] = {{"u", u, 0, NULL}, {"w", w, 0, NULL}};
-    SjPlotSeries s = {"line", N, 2, c};
+    SjPlotSeries s = {.label = "line", .n = N, .ncols = 2, .cols = c};
     const char *pan[] = {"u:w"};
     SjPlotSpec sp = {.term = SJ_PLOT_BRAILLE, .width = 100, .height = 30, .npanels = 1,
                      .panels = pan};

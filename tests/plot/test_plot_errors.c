@@ -67,7 +67,7 @@ static void test_gnuplot_errors(TestTraj *tr)
     /* warnings are returned, not printed, and are no error */
     double t[3] = {0, 1, 2}, y[3] = {5, 5, 5};
     SjPlotColumn c[2] = {{"t", t, 0, NULL}, {"V", y, 0, NULL}};
-    SjPlotSeries s = {"flat", 3, 2, c};
+    SjPlotSeries s = {.label = "flat", .n = 3, .ncols = 2, .cols = c};
     const char *tv[] = {"t:V"};
     SjPlotSpec sp = {.term = SJ_PLOT_TEXT, .width = 60, .height = 20, .npanels = 1, .panels = tv};
     rc = sj_plot(p, &s, 1, &sp, &r, &e);

@@ -140,7 +140,7 @@ int main(void)
     before = dir_count(dir);
     SjPlotSpec bad = {.path = path, .width = 300, .height = 200, .font = "x', system('true'), '"};
     SjPlotColumn nan[2] = {{"t", tr.c[TC_T], 0, NULL}, {"H", NULL, 0, NULL}};
-    SjPlotSeries sbad = {"bad", tr.n, 2, nan};
+    SjPlotSeries sbad = {.label = "bad", .n = tr.n, .ncols = 2, .cols = nan};
     const char *th[] = {"t:H"};
     bad.npanels = 1;
     bad.panels = th;

@@ -47,7 +47,8 @@ int main(void)
         SjPlotRef ref = {"H", 25000, pay[i]};
         const char *pan[] = {"L:H"};
         SjPlotSpec sp = {.term = SJ_PLOT_TEXT, .width = 200, .height = 40, .title = pay[i],
-                         .npanels = 1, .panels = pan, .refs = &ref, .nrefs = 1};
+                         .npanels = 1, .panels = pan, .refs = &ref, .nrefs = 1,
+                         .xlabel = pay[i], .ylabel = pay[i]};
         int rc = sj_plot(p, ss, 2, &sp, &r, &e);
         tap_ok(rc == SJ_OK && !file_exists(pwned),
                "payload %d in title, labels and legend runs nothing%s%s", i + 1, rc ? ": " : "",
