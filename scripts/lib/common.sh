@@ -5,10 +5,12 @@
 SJ_ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
 # An entry "a|b|c" is satisfied by any one of them (gnuplot-x11 and
 # gnuplot-qt conflict with gnuplot-nox but serve as well); the first is
-# installed when none is.
+# installed when none is. gnuplot-x11 comes first: it has the window
+# terminals (and dumb, pbm, pngcairo, svg, pdfcairo, sixelgd like nox);
+# xvfb, x11-apps (xwd) and x11-utils (xwininfo) run the window test.
 SJ_PACKAGES=(meson ninja-build pkg-config gcc libc6-dev liblua5.4-dev lua5.4
-             libncurses-dev "gnuplot-nox|gnuplot-x11|gnuplot-qt" libnlopt-dev libpagmo-dev g++
-             tmux python3)
+             libncurses-dev "gnuplot-x11|gnuplot-nox|gnuplot-qt" libnlopt-dev libpagmo-dev g++
+             tmux python3 xvfb x11-apps x11-utils)
 
 sj_installed() {
     dpkg-query -W -f='${Status}' "$1" 2>/dev/null | grep -q 'install ok installed'

@@ -13,8 +13,11 @@ local skip = P.read_csv(out .. "/fig9.csv")
 if not skip then P.run("fig9", ...); skip = P.read_csv(out .. "/fig9.csv") end
 
 local rows, data = {}, { kind = {}, case = {}, K = {}, V = {}, range = {}, Q = {} }
+local fuel_kg = { a = 360, b = 480 }
 local function add(kind, r)
-  rows[#rows + 1] = { label = ("%s K = %.1f"):format(kind, r.K), range = r.range, Q = r.Q }
+  -- one curve per kind, K and fuel load
+  rows[#rows + 1] = { label = ("%s K = %.1f, %d kg fuel"):format(kind, r.K, fuel_kg[r.case] or 0),
+                      kind = kind, K = r.K, case = r.case, range = r.range, Q = r.Q }
   for k, v in pairs { kind = kind, case = r.case, K = r.K, V = r.V, range = r.range, Q = r.Q } do
     data[k][#data[k] + 1] = v
   end
@@ -26,8 +29,21 @@ for _, r in ipairs(cruise) do if have[r.K .. r.case] then add("cruise", r) end e
 for _, r in ipairs(skip) do add("skip", r) end
 P.csv(out .. "/fig10.csv", { "kind", "case", "K", "V", "range", "Q" }, data)
 table.sort(rows, function(a, b) return a.label < b.label or (a.label == b.label and a.range < b.range) end)
-sj.plot(rows, { panels = "range:Q", group = "label", style = "points", png = out .. "/fig10.png",
-                title = "Fig. 10: heat load against range, cruise and optimised skip flight" })
+-- as in the paper: open markers for cruise, filled for skip flight; a
+-- colour per K; circles for the smaller fuel load, squares for the larger;
+-- a log axis so that the skip points, ten times lower, are not squashed
+local colors, markers, seen = {}, {}, {}
+local kcolor = { ["1.5"] = "#0072B2", ["2.5"] = "#D55E00", ["3.5"] = "#009E73" }
+for _, r in ipairs(rows) do
+  if not seen[r.label] then
+    seen[r.label] = true
+    colors[#colors + 1] = kcolor[("%.1f"):format(r.K)] or "#000000"
+    markers[#markers + 1] = (r.kind == "cruise" and "open " or "") .. (r.case == "a" and "circle" or "square")
+  end
+end
+sj.plot(rows, { panels = "range:Q", group = "label", style = "linespoints", points = markers, colors = colors,
+                logscale = "y", key = "below", png = out .. "/fig10.png",
+                title = "Fig. 10: heat load against range: cruise (open) and optimised skip flight (filled)" })
 
 -- the heat load per km, cruise over skip: (1) between the longest-range
 -- flight of each kind (same K and fuel: the cruise at its best speed, the

@@ -18,6 +18,7 @@ for _, th in ipairs { 50, 60, 70 } do cases[#cases + 1] = { "hybrid", th } end
 local data = { case = {}, theta0 = {}, m_b = {}, V = {}, H = {} }
 local need = { solid = math.huge, hybrid = math.huge }
 local need_at = {}
+local lost = {} -- the first boost fuel fraction whose flight hit the ground during the boost
 for _, c in ipairs(cases) do
   local kind, th = c[1], c[2]
   local fs, vs = {}, {}
@@ -26,6 +27,13 @@ for _, c in ipairs(cases) do
     local b = kind == "solid" and { kind = "solid", fuel = fuel - 1e-6, theta0 = th }
       or { kind = "hybrid", fuel = fuel / 2, ramjet_fuel = fuel / 2 - 1e-6, theta0 = th }
     local ok, tr = pcall(sj.simulate, base:with { boost = b })
+    if not (ok and tr.summary.boost_end) then
+      -- no end of boost: the flight came down first; a curve stops here
+      local label = ("%s %d deg"):format(kind, th)
+      if not lost[label] and #fs > 0 then lost[label] = f end
+    elseif lost[("%s %d deg"):format(kind, th)] then
+      lost[("%s %d deg"):format(kind, th)] = nil -- it went on after a gap: not a stop
+    end
     if ok and tr.summary.boost_end then
       local be = tr.summary.boost_end
       local label = ("%s %d deg"):format(kind, th)
@@ -43,10 +51,15 @@ for _, c in ipairs(cases) do
 end
 P.csv(out .. "/fig4.csv", { "case", "theta0", "m_b", "V", "H" }, data)
 local rows = {}
-for i = 1, #data.case do rows[i] = { case = data.case[i], m_b = data.m_b[i], V = data.V[i], H = data.H[i] } end
-sj.plot(rows, { panels = { "m_b:V", "m_b:H" }, group = "case", style = "linespoints", png = out .. "/fig4.png",
-                refs = { { "V", 2000, "2000 m/s" } },
-                title = "Fig. 4: end of the boost against the boost fuel fraction m_b (1000 kg at launch)" })
+for i = 1, #data.case do
+  -- a curve that stops because the flight hit the ground says so
+  local case = data.case[i]
+  if lost[case] then case = ("%s (ground from %.0f %%)"):format(case, 100 * lost[case]) end
+  rows[i] = { case = case, fuel = 100 * data.m_b[i], V = data.V[i], H = data.H[i] }
+end
+sj.plot(rows, { panels = { "fuel:V", "fuel:H" }, group = "case", style = "linespoints", png = out .. "/fig4.png",
+                refs = { { "V", 2000, "2000 m/s" } }, xlabel = "boost fuel m_b [% of the 1000 kg launch mass]",
+                title = "Fig. 4: end of the boost against the boost fuel (\"ground\": the flight hits it first)" })
 return P.key("Fig. 4", {
   { what = "solid: boost fuel fraction for 2000 m/s", paper = "> 70 %", skipjet = 100 * need.solid, unit = "%",
     note = need_at.solid and ("best at theta0 = %d deg"):format(need_at.solid) },

@@ -300,6 +300,8 @@ static int push_result(lua_State *L, const SjPlotResult *r)
             lua_pushstring(L, r->lines[i]);
             lua_rawseti(L, -2, i + 1);
         }
+    } else if (r->term == SJ_PLOT_SIXEL) {
+        lua_pushstring(L, r->output ? r->output : "");
     } else if (r->path) {
         lua_pushstring(L, r->path);
     } else {

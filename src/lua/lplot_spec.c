@@ -11,9 +11,18 @@
 static const char *const spec_fields[] = {
     "panels", "title", "png", "svg", "pdf", "path", "size", "text", "window", "labels",
     "refs", "style", "layout", "font", "font_size", "max_points", "engine", "key", "group",
-    "logscale", "xrange", "yrange", "xlabel", "ylabel", "points", "grid", NULL};
+    "logscale", "xrange", "yrange", "xlabel", "ylabel", "points", "grid", "colors", "sixel",
+    NULL};
 
 /* {==== Field helpers ====} */
+
+static int plot_rgb_ok(const char *c)
+{
+    if (!c || c[0] != '#' || strlen(c) != 7) return 0;
+    for (int i = 1; i < 7; i++)
+        if (!strchr("0123456789abcdefABCDEF", c[i])) return 0;
+    return 1;
+}
 
 static void check_fields(lua_State *L, int idx)
 {
@@ -238,6 +247,16 @@ static void read_text_window(lua_State *L, int idx, SjlPlotSpec *sp, int nfiles)
         luaL_error(L, "plot.text: expected true or {w = columns, h = lines, color = ..., braille = false} (got %s)", luaL_typename(L, -1));
     }
     lua_pop(L, 1);
+    t = lua_getfield(L, idx, "sixel");
+    if (t == LUA_TTABLE || (t == LUA_TBOOLEAN && lua_toboolean(L, -1))) {
+        if (nfiles || sp->text) luaL_error(L, "plot.sixel: cannot be combined with a file or text");
+        s->term = SJ_PLOT_SIXEL;
+        if (t == LUA_TTABLE) read_size(L, "sixel", &s->width, &s->height);
+        else s->width = 800, s->height = 480;
+    } else if (t != LUA_TNIL && t != LUA_TBOOLEAN) {
+        luaL_error(L, "plot.sixel: expected true or {width, height} in pixels (got %s)", luaL_typename(L, -1));
+    }
+    lua_pop(L, 1);
     if (lua_getfield(L, idx, "window"), lua_toboolean(L, -1)) {
         if (nfiles || sp->text) luaL_error(L, "plot.window: cannot be combined with a file or text");
         sp->window = 1;
@@ -340,7 +359,31 @@ static int one_or_list(lua_State *L, int idx, const char *k, const char *const *
 
 static const char *const style_names[] = {"lines", "points", "linespoints", NULL};
 static const char *const marker_names[] = {"circle", "square", "triangle", "diamond", "down",
-                                           "cross", "plus", "star", NULL};
+                                           "cross", "plus", "star", "open circle", "open square",
+                                           "open triangle", "open diamond", NULL};
+
+/* colors = {"#0072B2", "#D55E00", ...}: one per series (false: the palette's) */
+static int read_colors(lua_State *L, int idx, SjlPlotSpec *sp)
+{
+    int t = lua_getfield(L, idx, "colors"), n = 0;
+    if (t == LUA_TTABLE) {
+        n = (int)lua_rawlen(L, -1);
+        if (n > SJL_PLOT_MAX_SERIES)
+            luaL_error(L, "plot.colors: at most %d entries (got %d)", SJL_PLOT_MAX_SERIES, n);
+        for (int i = 0; i < n; i++) {
+            int ct = lua_geti(L, -1, i + 1);
+            if (ct == LUA_TSTRING && plot_rgb_ok(lua_tostring(L, -1))) sp->colors[i] = lua_tostring(L, -1);
+            else if (!(ct == LUA_TBOOLEAN && !lua_toboolean(L, -1)))
+                luaL_error(L, "plot.colors[%d]: expected \"#rrggbb\" or false", i + 1);
+            lua_pop(L, 1);
+        }
+        sp->s.series_color = sp->colors;
+    } else if (t != LUA_TNIL) {
+        luaL_error(L, "plot.colors: expected a list of \"#rrggbb\" (got %s)", luaL_typename(L, -1));
+    }
+    lua_pop(L, 1);
+    return n;
+}
 
 /* style = "lines" or {"lines", "points", ...}; points = true or
  * {"circle", "square", ...}: markers per series */
@@ -362,7 +405,9 @@ static void read_styles(lua_State *L, int idx, SjlPlotSpec *sp)
         for (int i = 0; i < nmark; i++) sp->markers[i] = (SjPlotMarker)(per[i] + 1);
         if (nmark) s->points = 1;
     }
+    int ncol = read_colors(L, idx, sp);
     s->nseries_style = nstyle > nmark ? nstyle : nmark;
+    if (ncol > s->nseries_style) s->nseries_style = ncol;
     s->series_style = sp->styles;
     s->series_marker = sp->markers;
 }

@@ -19,6 +19,7 @@ typedef struct SjlPlotSpec {
     SjPlotRef refs[SJL_PLOT_MAX_REFS];
     SjPlotStyle styles[SJL_PLOT_MAX_SERIES];
     SjPlotMarker markers[SJL_PLOT_MAX_SERIES];
+    const char *colors[SJL_PLOT_MAX_SERIES];
     int text;
     int window;
     const char *group;

@@ -113,6 +113,9 @@ static int prepare(Build *B, Target *tg, SjPlotStyle def_style, SjErr *err)
     if (rc == SJ_OK) rc = plot_choose_target(&p->gp, sp, tg, err);
     if (rc == SJ_OK)
         rc = plot_parse_panels(sp, B->s, B->ns, tg->term == SJ_PLOT_TEXT, B->pan, &B->npan, err);
+    if (rc == SJ_OK && tg->term == SJ_PLOT_SIXEL && !gp_has_terminal(&p->gp, "sixelgd"))
+        rc = sj_err(err, SJ_ENOTFOUND, "plot: this gnuplot has no sixelgd terminal for sixel "
+                                       "images");
     /* braille needs the pbm terminal: without it, gnuplot's dumb one */
     if (rc == SJ_OK && tg->term == SJ_PLOT_BRAILLE && !gp_has_terminal(&p->gp, "pbm"))
         tg->term = SJ_PLOT_TEXT;
@@ -138,7 +141,7 @@ static void fill_result(const SjPlotter *p, SjPlotTerm term, SjPlotResult *res)
     res->cells = p->cells;
     res->lines = (const char *const *)p->lines;
     res->path = p->path;
-    res->output = "";
+    res->output = term == SJ_PLOT_SIXEL && p->gp.out.len ? p->gp.out.s : "";
     res->log = p->gp.log.len ? p->gp.log.s : "";
 }
 
@@ -157,7 +160,8 @@ int plot_draw(SjPlotter *p, const SjPlotSeries *s, int ns, const SjPlotSpec *spe
     rc = prepare(&B, &tg, def_style, err);
     int braille = tg.term == SJ_PLOT_BRAILLE;
     if (rc == SJ_OK) rc = braille ? plot_braille_build(&B, err) : plot_build(&B, err);
-    if (rc == SJ_OK && plot_is_file_term(tg.term)) plot_buf_puts(&p->cmds, "set output\n");
+    if (rc == SJ_OK && (plot_is_file_term(tg.term) || tg.term == SJ_PLOT_SIXEL))
+        plot_buf_puts(&p->cmds, "set output\n");
     if (rc == SJ_OK && p->cmds.oom) rc = sj_err(err, SJ_ENOMEM, "plot: out of memory");
     if (rc == SJ_OK) rc = run_batch(p, 1, err);
     if (rc == SJ_OK && braille) rc = plot_braille_take(&B, p->gp.out.len ? p->gp.out.s : "", err);

@@ -134,6 +134,7 @@ typedef struct Build {
     int key_top;        /* graphic multi-panel: legend in the top margin */
     double pw, ph;      /* plot area of one panel, in character cells */
     double key_y;       /* its centre, screen coordinates */
+    int key_rows;       /* its rows */
     BraillePanel bp[MAX_PANELS]; /* braille only */
 } Build;
 
@@ -160,6 +161,17 @@ long plot_write_engine(const char *path, const SjPlotColumn *cx, const SjPlotCol
 /* {==== Commands (plot_panel.c, plot_layout.c) ====} */
 
 static inline int plot_has_label(const SjPlotSeries *s) { return s->label && s->label[0]; }
+
+/* 1 for "#rrggbb" (the only colour text that reaches gnuplot) */
+static inline int plot_is_rgb(const char *c)
+{
+    if (!c || c[0] != '#') return 0;
+    for (int i = 1; i < 7; i++)
+        if (!((c[i] >= '0' && c[i] <= '9') || (c[i] >= 'a' && c[i] <= 'f') ||
+              (c[i] >= 'A' && c[i] <= 'F')))
+            return 0;
+    return c[7] == '\0';
+}
 
 /* One panel: data files, axes, reference lines, the plot command.
  * full_key: the legend lists the series and the engine shading (first

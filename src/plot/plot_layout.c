@@ -68,13 +68,18 @@ static int single_panel(Build *B, SjErr *err)
 
 /* The legend entries of the first panel (series, engine, its reference
  * lines): in a multiplot they go on one or two lines in the top margin. */
-static int first_panel_entries(const Build *B)
+static int first_panel_entries(const Build *B, int *widest)
 {
     const SjPlotSpec *sp = B->sp;
+    *widest = 0;
     if (sp->no_key) return 0;
     int entries = 0, engine = 0;
     for (int i = 0; i < B->ns; i++) {
-        if (plot_has_label(&B->s[i])) entries++;
+        if (plot_has_label(&B->s[i])) {
+            entries++;
+            int w = (int)strlen(B->s[i].label);
+            if (w > *widest) *widest = w;
+        }
         if (!sp->no_engine && plot_find_col(&B->s[i], "engine")) engine = 1;
     }
     entries += engine;
@@ -100,10 +105,17 @@ static void multiplot_margins(Build *B, int rows, int cols, int shared, double m
         chx = 0.62 * tg->fs / tg->w;
         chy = 1.55 * tg->fs / tg->h;
     }
-    int entries = first_panel_entries(B);
+    int widest;
+    int entries = first_panel_entries(B, &widest);
     /* gnuplot packs a horizontal legend into as many columns as fit; keep
-     * room for two rows when there are more than two entries. */
+     * room for two rows when there are more than two entries, more when
+     * long labels leave fewer columns (an entry: its label, the sample and
+     * gaps, about 8 characters). */
     int key_rows = entries == 0 ? 0 : entries <= 2 ? 1 : 2;
+    int fit = (int)(1.0 / chx / (widest * 1.3 + 8));
+    if (entries && fit >= 1 && (entries + fit - 1) / fit > key_rows) key_rows = (entries + fit - 1) / fit;
+    if (key_rows > 8) key_rows = 8;
+    B->key_rows = key_rows;
     double rm = 1.0 - (text ? 3 : 4) * chx;
     double bm = (text ? 3 : 3.6) * chy;
     double tm = 1.0 - (titled ? (text ? 2 : 2.4) : (text ? 1 : 0.8)) * chy;

@@ -45,8 +45,8 @@ static void add_title(PlotBuf *b, const char *title)
 /* gnuplot point types of the markers (filled where there is a filled one) */
 static int marker_pt(SjPlotMarker m, int i)
 {
-    static const int pt[] = {0, 7, 5, 9, 13, 11, 2, 1, 3};
-    if (m > SJ_PLOT_MARKER_AUTO && m <= SJ_PLOT_MARKER_STAR) return pt[m];
+    static const int pt[] = {0, 7, 5, 9, 13, 11, 2, 1, 3, 6, 4, 8, 12};
+    if (m > SJ_PLOT_MARKER_AUTO && m <= SJ_PLOT_MARKER_OPEN_DIAMOND) return pt[m];
     return 7 + 2 * (i % 3);
 }
 
@@ -62,6 +62,7 @@ static void emit_style(PlotBuf *b, const Build *B, int i)
     SjPlotMarker mk = own && sp->series_marker ? sp->series_marker[i] : SJ_PLOT_MARKER_AUTO;
     if (B->sp->points && st == SJ_PLOT_LINES) st = SJ_PLOT_LINESPOINTS;
     const char *col = plot_palette[i % PLOT_PALETTE_N];
+    if (own && sp->series_color && plot_is_rgb(sp->series_color[i])) col = sp->series_color[i];
     const char *with = st == SJ_PLOT_POINTS ? "points" : st == SJ_PLOT_LINESPOINTS ? "linespoints"
                                                                                   : "lines";
     plot_buf_printf(b, " with %s lc rgb '%s'", with, col);
@@ -100,9 +101,10 @@ static void emit_axis_labels(Build *B, const Panel *pa, int show_xlabel)
  * the shading itself is drawn first. */
 static void engine_key(const Build *B, int bars, Clauses *c)
 {
-    if (bars)
-        plot_buf_printf(&c->ekey, ", \\\n  keyentry with filledcurves fs solid 0.85 "
-                                  "noborder lc rgb '#808080' title 'engine on (bars)'");
+    if (bars) /* the swatch of the first flight's bars */
+        plot_buf_printf(&c->ekey, ", \\\n  keyentry with filledcurves fs transparent solid 0.6 "
+                                  "noborder lc rgb '%s' title 'engine on (bars, each in its flight colour)'",
+                        plot_palette[0]);
     else if (B->tg->term == SJ_PLOT_TEXT) /* dumb draws no sample for a fill: name the mark */
         plot_buf_printf(&c->ekey, ", \\\n  keyentry with points pt 0 lc rgb '%s' "
                                   "title 'engine on: X'", ENGINE_COLOR);
@@ -138,13 +140,14 @@ static int emit_engine(Build *B, int k, int full_key, Clauses *c, SjErr *err)
         plot_buf_quote(&c->cl, path);
         plot_buf_printf(&c->cl, " binary format='%%2double' using 1:2 axes x1y2 with "
                                 "filledcurves y2=%g fs %s noborder lc rgb '%s'",
-                        lo, text ? "solid 1" : bars ? "solid 0.85" : "transparent solid 0.22",
+                        lo, text ? "solid 1" : bars ? "transparent solid 0.6" : "transparent solid 0.22",
                         col);
         plot_buf_puts(&c->cl, " notitle");
         nengine++;
     }
     if (nengine) plot_buf_puts(&B->p->cmds, "set y2range [0:1]\nunset y2tics\n");
-    if (bars && nengine) c->bottom_room = nengine * BAR_H * 1.25 + 0.01;
+    /* The bars sit in a strip at the bottom of the data area (y2 is the
+     * panel's height, 0 to 1): they never extend the data's axes. */
     if (nengine && full_key && !B->sp->no_key) engine_key(B, bars, c);
     return SJ_OK;
 }
@@ -233,7 +236,8 @@ static int emit_key(Build *B, int full_key, int nkey)
         plot_buf_printf(b, "set key %s horizontal noenhanced\n", at);
     } else if (top) {
         plot_buf_printf(b, "set key at screen 0.5, screen %.4f center center horizontal "
-                           "maxrows 2 samplen 2.5 width 2 noenhanced\n", B->key_y);
+                           "maxrows %d samplen 2.5 width 2 noenhanced\n", B->key_y,
+                        B->key_rows > 2 ? B->key_rows : 2);
     } else {
         plot_buf_printf(b, "set key %s%s opaque box lc rgb '#bbbbbb' samplen 2.5 "
                            "spacing 1.1 noenhanced\n", at, pos == SJ_PLOT_KEY_BELOW ? " horizontal" : "");

@@ -6,6 +6,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <strings.h>
+#include <unistd.h>
 
 #include "plot_internal.h"
 
@@ -25,10 +26,20 @@ static SjPlotTerm term_from_ext(const char *path)
     return SJ_PLOT_AUTO;
 }
 
+/* A local display (":N" or ":N.S") must have its socket: a stale $DISPLAY
+ * gives text, not a window that fails. Others are taken on trust. */
+static int display_reachable(const char *d)
+{
+    if (d[0] != ':') return 1;
+    char path[64];
+    snprintf(path, sizeof path, "/tmp/.X11-unix/X%d", atoi(d + 1));
+    return access(path, F_OK) == 0;
+}
+
 const char *plot_window_term(GpProc *gp)
 {
     const char *d = getenv("DISPLAY");
-    if (!d || !*d) return NULL;
+    if (!d || !*d || !display_reachable(d)) return NULL;
     if (gp_ensure(gp, NULL) < 0) return NULL;
     static const char *const wins[] = {"qt", "wxt", "x11"};
     for (int i = 0; i < 3; i++)
@@ -80,7 +91,7 @@ int plot_choose_target(GpProc *gp, const SjPlotSpec *sp, Target *tg, SjErr *err)
     if (plot_is_file_term(tg->term) && (!sp->path || !*sp->path))
         return sj_err(err, SJ_EINVAL, "plot.path: a file name is needed for %s output",
                       tg->term == SJ_PLOT_PNG ? "PNG" : tg->term == SJ_PLOT_SVG ? "SVG" : "PDF");
-    if (tg->term < SJ_PLOT_AUTO || tg->term > SJ_PLOT_BRAILLE)
+    if (tg->term < SJ_PLOT_AUTO || tg->term > SJ_PLOT_SIXEL)
         return sj_err(err, SJ_EINVAL, "plot.term: unknown terminal %d", (int)tg->term);
     if (tg->term == SJ_PLOT_AUTO || tg->term == SJ_PLOT_WINDOW) {
         tg->win = plot_window_term(gp);
@@ -119,6 +130,9 @@ void plot_emit_term(PlotBuf *b, const Target *tg, const SjPlotSpec *sp)
         plot_buf_printf(b, "set term pdfcairo size %.3fin,%.3fin noenhanced color fontscale 1 "
                            "linewidth %.3f font ", tg->w / 150.0, tg->h / 150.0, 72.0 / 150.0 * 2);
         break;
+    case SJ_PLOT_SIXEL: /* to stdout, read back as the result */
+        plot_buf_printf(b, "set term sixelgd size %d,%d truecolor noenhanced font ", tg->w, tg->h);
+        break;
     case SJ_PLOT_WINDOW:
         if (strcmp(tg->win, "x11") == 0)
             plot_buf_printf(b, "set term x11 0 noraise persist noenhanced size %d,%d", tg->w, tg->h);
@@ -128,7 +142,7 @@ void plot_emit_term(PlotBuf *b, const Target *tg, const SjPlotSpec *sp)
         break;
     default: break;
     }
-    if (plot_is_file_term(tg->term) ||
+    if (plot_is_file_term(tg->term) || tg->term == SJ_PLOT_SIXEL ||
         (tg->term == SJ_PLOT_WINDOW && strcmp(tg->win, "x11") != 0)) {
         char f[200];
         double fs = tg->term == SJ_PLOT_PDF ? tg->fs * 72.0 / 150.0 : tg->fs;
@@ -136,6 +150,7 @@ void plot_emit_term(PlotBuf *b, const Target *tg, const SjPlotSpec *sp)
         plot_buf_quote(b, f);
     }
     if (tg->term != SJ_PLOT_TEXT) plot_buf_puts(b, "\n");
+    if (tg->term == SJ_PLOT_SIXEL) plot_buf_puts(b, "set output\n");
     if (plot_is_file_term(tg->term)) {
         plot_buf_puts(b, "set output ");
         plot_buf_quote(b, tg->tmp);

@@ -2,6 +2,7 @@
  * text for gnuplot, and decimation of live data. No gnuplot, no I/O. */
 #include <math.h>
 #include <stdint.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "sj_plot.h"
@@ -90,6 +91,24 @@ int sj_plot_column_info(const char *name, double *scale, const char **label_utf8
     if (scale) *scale = 1;
     if (label_utf8) *label_utf8 = name;
     if (label_ascii) *label_ascii = name;
+    return 0;
+}
+
+/* {==== Sixel ====} */
+
+int sj_plot_sixel_wanted(const char *da1)
+{
+    const char *env = getenv("SKIPJET_SIXEL");
+    if (env && *env) return strcmp(env, "0") != 0;
+    const char *p = da1 ? strstr(da1, "\033[?") : NULL;
+    if (!p) return 0;
+    for (p += 3; *p && *p != 'c';) {
+        char *end;
+        long v = strtol(p, &end, 10);
+        if (end == p) return 0;
+        if (v == 4) return 1;
+        p = *end == ';' ? end + 1 : end;
+    }
     return 0;
 }
 

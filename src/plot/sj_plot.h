@@ -53,7 +53,11 @@ typedef enum SjPlotMarker {
     SJ_PLOT_MARKER_DOWN,     /* a triangle pointing down */
     SJ_PLOT_MARKER_CROSS,
     SJ_PLOT_MARKER_PLUS,
-    SJ_PLOT_MARKER_STAR
+    SJ_PLOT_MARKER_STAR,
+    SJ_PLOT_MARKER_OPEN_CIRCLE,
+    SJ_PLOT_MARKER_OPEN_SQUARE,
+    SJ_PLOT_MARKER_OPEN_TRIANGLE,
+    SJ_PLOT_MARKER_OPEN_DIAMOND
 } SjPlotMarker;
 
 typedef struct SjPlotSeries {
@@ -95,9 +99,11 @@ typedef enum SjPlotTerm {
     SJ_PLOT_SVG,
     SJ_PLOT_PDF,      /* pdfcairo */
     SJ_PLOT_WINDOW,   /* qt, wxt or x11; text when there is none */
-    SJ_PLOT_BRAILLE   /* text of braille dots (U+2800-U+28FF, 2 x 4 dots a
+    SJ_PLOT_BRAILLE,  /* text of braille dots (U+2800-U+28FF, 2 x 4 dots a
                          cell) from gnuplot's pbm terminal, with axes, tic
                          labels, titles and legend as text: lines and cells */
+    SJ_PLOT_SIXEL     /* a sixel image (gnuplot's sixelgd) of width x height
+                         pixels, as the bytes to write to the terminal */
 } SjPlotTerm;
 
 typedef enum SjPlotColor {
@@ -163,6 +169,8 @@ typedef struct SjPlotSpec {
     const SjPlotStyle *series_style;   /* per series (or table group): AUTO
                                           is the spec's style; NULL: all AUTO */
     const SjPlotMarker *series_marker; /* per series: the marker; NULL: AUTO */
+    const char *const *series_color;   /* per series: "#rrggbb", NULL or ""
+                                          for the palette's; NULL: all */
 } SjPlotSpec;
 
 /* One character cell of a braille plot: a Unicode code point and what it
@@ -190,6 +198,12 @@ int sj_plot_cell_ansi(int color);
  * the first that is set) is UTF-8 and NO_COLOR is not set. */
 int sj_plot_braille_ok(void);
 
+/* Whether to draw sixel images: SKIPJET_SIXEL=1 says yes, =0 no; else yes
+ * when the terminal's answer to the primary device attributes query
+ * (ESC [ c; the answer is ESC [ ? 62 ; 4 ; ... c) lists 4, sixel graphics.
+ * da1 may be NULL (no answer). The query itself is the caller's. */
+int sj_plot_sixel_wanted(const char *da1);
+
 /* What a plot call produced; the pointers belong to the plotter and stay
  * valid until its next call or sj_plotter_free. */
 typedef struct SjPlotResult {
@@ -200,7 +214,8 @@ typedef struct SjPlotResult {
                                  sequences only when colour was asked) */
     int ncols;                /* braille: the width in cells */
     const SjPlotCell *cells;  /* braille: nlines x ncols cells, row by row */
-    const char *output;       /* raw: what gnuplot printed on stdout */
+    const char *output;       /* raw: what gnuplot printed on stdout; sixel:
+                                 the image's bytes (ESC P ... ESC \\) */
     const char *path;         /* files: the file written */
     const char *log;          /* gnuplot's warnings (stderr), "" when none */
 } SjPlotResult;

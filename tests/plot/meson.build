@@ -1,6 +1,6 @@
 # plot tests: the pure helpers, then the ones that drive a real gnuplot
 # (they skip when there is none).
-plot_tests = ['util', 'text', 'braille', 'files', 'errors', 'inject']
+plot_tests = ['util', 'text', 'braille', 'sixel', 'files', 'errors', 'inject']
 foreach t : plot_tests
   test('plot_' + t,
     executable('test_plot_' + t, 'test_plot_' + t + '.c',
@@ -35,5 +35,12 @@ test('plot_lua_nopath', skipjet_exe,
 # that hangs keeps the export's temporary files on disk)
 test('plot_signals', find_program('bash'),
   args : [src_root / 'tests/plot/test_plot_signals.sh', skipjet_exe.full_path()],
+  depends : skipjet_exe, suite : ['skipjet', 'plot'], protocol : 'tap', timeout : 120,
+  workdir : src_root)
+
+# a real gnuplot window under Xvfb, screenshot checked (skips without
+# Xvfb, xwd or a gnuplot with a window terminal)
+test('plot_window', find_program('bash'),
+  args : [src_root / 'tests/plot/test_plot_window.sh', skipjet_exe.full_path()],
   depends : skipjet_exe, suite : ['skipjet', 'plot'], protocol : 'tap', timeout : 120,
   workdir : src_root)

@@ -155,6 +155,25 @@ for _, kind in ipairs(kinds) do
        kind .. ": a payload in xlabel/ylabel is drawn, not run")
 end
 
+-- engine bars of several flights stay inside the data's range: the H axis
+-- of two flights that end on the ground starts at 0, not below it (the
+-- bars once pushed it to -5 km), and the legend swatch is a bar colour
+do
+  local a = sj.simulate(sj.preset("fig7"))
+  local b = sj.simulate(sj.preset("fig7"):with { vehicle = { K = 2.5 } })
+  local svg = draw("svg", { a, b }, { panels = "L:H", labels = { "K = 3.5", "K = 2.5" } })
+  local texts = svg_texts(svg)
+  local negative = false
+  -- (gnuplot writes a true minus, U+2212, in SVG tic labels)
+  for t in texts:gmatch("[^\n]+") do
+    if t:match("^%s*%-%d") or t:match("^%s*\226\136\146%d") then negative = true end
+  end
+  T.ok(has(texts, "engine on") and not negative, "svg: the bars of two flights leave the axes at 0 and above")
+  T.ok(not svg:find("rgb(128, 128, 128)", 1, true), "svg: no grey swatch: the legend shows a bar colour")
+  local lines = draw("dumb", { a, b }, { panels = "L:H", labels = { "K = 3.5", "K = 2.5" } })
+  T.ok(not lines:find("%s%-%d+%s*|"), "dumb: no negative tic on the H axis")
+end
+
 -- errors name the field and the value
 T.raises(function() sj.plot(one, { panels = "u:w", logscale = "z" }) end, "plot.logscale: unknown value \"z\"", "bad logscale")
 T.raises(function() sj.plot(one, { panels = "u:w", xrange = { 5, 1 } }) end, "plot.xrange: the minimum must be below the maximum", "reversed xrange")
