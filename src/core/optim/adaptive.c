@@ -92,6 +92,7 @@ typedef struct Adaptive {
     int uniform_next; /* the next batch is a uniform restart sample */
     int kick_next;    /* the next batch starts at kick[] */
     double *kick;
+    double *start;    /* the start point in the cube */
     long since_improve;
     long patience;
     long raise_at;
@@ -467,6 +468,106 @@ static void adaptive_free(Adaptive *a)
     free(a->uc);
     free(a->cc);
     free(a->kick);
+    free(a->start);
+}
+
+/* a's arrays for n active parameters (at least 1) of r->dim, and the pool */
+static int adaptive_alloc(Adaptive *a, const double *x0)
+{
+    SjOptRun *r = a->r;
+    int dim = r->dim;
+    size_t nc = (size_t)(r->ncon > 0 ? r->ncon : 1);
+    a->act = calloc((size_t)dim, sizeof *a->act);
+    a->base = calloc((size_t)dim, sizeof *a->base);
+    if (!a->act || !a->base) return -1;
+    for (int i = 0; i < dim; i++) {
+        a->base[i] = x0[i];
+        if (r->hi[i] > r->lo[i]) a->act[a->n++] = i;
+    }
+    int n = a->n > 0 ? a->n : 1;
+    a->B = r->o->batch > 0 ? r->o->batch : 8;
+    a->D = calloc((size_t)n * n, sizeof *a->D);
+    a->s = calloc((size_t)n, sizeof *a->s);
+    a->succ = calloc((size_t)n, 1);
+    a->fail = calloc((size_t)n, 1);
+    a->acc = calloc((size_t)n, sizeof *a->acc);
+    a->move = calloc((size_t)n, sizeof *a->move);
+    a->lam = calloc((size_t)n, sizeof *a->lam);
+    a->ord = calloc((size_t)n, sizeof *a->ord);
+    a->uc = calloc((size_t)n, sizeof *a->uc);
+    a->kick = calloc((size_t)n, sizeof *a->kick);
+    a->start = calloc((size_t)n, sizeof *a->start);
+    a->cc = calloc(nc, sizeof *a->cc);
+    a->nslot = a->B;
+    a->slot = calloc((size_t)a->nslot, sizeof *a->slot);
+    if (!a->D || !a->s || !a->succ || !a->fail || !a->acc || !a->move || !a->lam || !a->ord ||
+        !a->uc || !a->cc || !a->slot || !a->kick || !a->start)
+        return -1;
+    for (int i = 0; i < a->B; i++) {
+        a->slot[i].u = calloc((size_t)n, sizeof(double));
+        a->slot[i].x = calloc((size_t)dim, sizeof(double));
+        a->slot[i].c = calloc(nc, sizeof(double));
+        if (!a->slot[i].u || !a->slot[i].x || !a->slot[i].c) return -1;
+    }
+    a->pool = sj_pool_new(r->threads);
+    if (!a->pool) return -1;
+    r->threads = sj_pool_threads(a->pool);
+    return 0;
+}
+
+/* the start point in the cube, the first basis and steps, the patience */
+static void adaptive_start(Adaptive *a, const double *x0)
+{
+    SjOptRun *r = a->r;
+    int n = a->n > 0 ? a->n : 1;
+    sj_rng_seed(&a->rng, r->o->seed);
+    for (int k = 0; k < a->n; k++) {
+        int i = a->act[k];
+        a->start[k] = (x0[i] - r->lo[i]) / (r->hi[i] - r->lo[i]);
+    }
+    clamp01(a->start, a->n);
+    a->fc = HUGE_VAL;
+    a->patience = 30L * n > 300 ? 30L * n : 300;
+    a->raise_every = 25L * n > 250 ? 25L * n : 250;
+    a->raise_at = a->raise_every;
+    identity_basis(a);
+    reset_steps(a, STEP_INIT);
+    if (a->n == 0) a->B = 1; /* nothing to vary: evaluate the one point */
+}
+
+/* one batch: generate, evaluate in parallel, consume in order */
+static void run_batch(Adaptive *a, const double *from)
+{
+    SjOptRun *r = a->r;
+    long left = sj_optrun_remaining(r);
+    int m = left < a->B ? (int)left : a->B;
+    generate(a, m, from);
+    a->kick_next = 0;
+    for (int i = 0; i < m; i++) {
+        clamp01(a->slot[i].u, a->n);
+        to_x(a, a->slot[i].u, a->slot[i].x);
+        a->slot[i].done = 0;
+    }
+    sj_pool_run(a->pool, m, eval_slot, a);
+    for (int i = 0; i < m; i++) r->made += a->slot[i].done;
+    consume(a, m);
+}
+
+/* after a batch: raise penalties while the best violates a constraint,
+ * rotate the basis, restart a stalled local run */
+static void adapt(Adaptive *a)
+{
+    SjOptRun *r = a->r;
+    if (r->ncon > 0 && r->evals >= a->raise_at) {
+        a->raise_at = r->evals + a->raise_every;
+        if (sj_optrun_raise(r) > 0 && a->okc) a->fc = sj_optrun_value(r, a->objc, a->cc, 1);
+    }
+    if (a->okc && (all_tried(a) || a->probes_since_rot >= 3 * a->n)) rotate(a);
+    if (stalled(a)) {
+        if (r->ncon > 0 && sj_optrun_raise(r) > 0 && a->okc)
+            a->fc = sj_optrun_value(r, a->objc, a->cc, 1);
+        restart(a);
+    }
 }
 
 int sj_opt_adaptive(SjOptRun *r, const double *x0, SjErr *err)
@@ -474,102 +575,23 @@ int sj_opt_adaptive(SjOptRun *r, const double *x0, SjErr *err)
     Adaptive a;
     memset(&a, 0, sizeof a);
     a.r = r;
-    int dim = r->dim;
-    size_t nc = (size_t)(r->ncon > 0 ? r->ncon : 1);
-    a.act = calloc((size_t)dim, sizeof *a.act);
-    a.base = calloc((size_t)dim, sizeof *a.base);
-    if (!a.act || !a.base) goto nomem;
-    for (int i = 0; i < dim; i++) {
-        a.base[i] = x0[i];
-        if (r->hi[i] > r->lo[i]) a.act[a.n++] = i;
+    if (adaptive_alloc(&a, x0) < 0) {
+        adaptive_free(&a);
+        return sj_err(err, SJ_ENOMEM, "opts: out of memory for the adaptive method (%d parameters)",
+                      r->dim);
     }
-    int n = a.n > 0 ? a.n : 1;
-    a.B = r->o->batch > 0 ? r->o->batch : 8;
-    sj_rng_seed(&a.rng, r->o->seed);
-    a.D = calloc((size_t)n * n, sizeof *a.D);
-    a.s = calloc((size_t)n, sizeof *a.s);
-    a.succ = calloc((size_t)n, 1);
-    a.fail = calloc((size_t)n, 1);
-    a.acc = calloc((size_t)n, sizeof *a.acc);
-    a.move = calloc((size_t)n, sizeof *a.move);
-    a.lam = calloc((size_t)n, sizeof *a.lam);
-    a.ord = calloc((size_t)n, sizeof *a.ord);
-    a.uc = calloc((size_t)n, sizeof *a.uc);
-    a.kick = calloc((size_t)n, sizeof *a.kick);
-    a.cc = calloc(nc, sizeof *a.cc);
-    a.nslot = a.B;
-    a.slot = calloc((size_t)a.nslot, sizeof *a.slot);
-    if (!a.D || !a.s || !a.succ || !a.fail || !a.acc || !a.move ||
-        !a.lam || !a.ord || !a.uc || !a.cc || !a.slot || !a.kick)
-        goto nomem;
-    for (int i = 0; i < a.B; i++) {
-        a.slot[i].u = calloc((size_t)n, sizeof(double));
-        a.slot[i].x = calloc((size_t)dim, sizeof(double));
-        a.slot[i].c = calloc(nc, sizeof(double));
-        if (!a.slot[i].u || !a.slot[i].x || !a.slot[i].c) goto nomem;
-    }
-    a.pool = sj_pool_new(r->threads);
-    if (!a.pool) goto nomem;
-    r->threads = sj_pool_threads(a.pool);
-
-    double *start = calloc((size_t)n, sizeof *start);
-    if (!start) goto nomem;
-    for (int k = 0; k < a.n; k++) {
-        int i = a.act[k];
-        start[k] = (x0[i] - r->lo[i]) / (r->hi[i] - r->lo[i]);
-    }
-    clamp01(start, a.n);
-
-    a.fc = HUGE_VAL;
-    a.patience = 30L * n > 300 ? 30L * n : 300;
-    a.raise_every = 25L * n > 250 ? 25L * n : 250;
-    a.raise_at = a.raise_every;
-    identity_basis(&a);
-    reset_steps(&a, STEP_INIT);
-    if (a.n == 0) {
-        /* nothing to vary: evaluate the one point */
-        a.B = 1;
-    }
-
+    adaptive_start(&a, x0);
     int first = 1;
     while (sj_optrun_check(r) == SJ_STOP_NONE) {
-        long left = sj_optrun_remaining(r);
-        int m = left < a.B ? (int)left : a.B;
-        generate(&a, m, first ? start : a.kick_next ? a.kick : NULL);
+        run_batch(&a, first ? a.start : a.kick_next ? a.kick : NULL);
         first = 0;
-        a.kick_next = 0;
-        for (int i = 0; i < m; i++) {
-            clamp01(a.slot[i].u, a.n);
-            to_x(&a, a.slot[i].u, a.slot[i].x);
-            a.slot[i].done = 0;
-        }
-        sj_pool_run(a.pool, m, eval_slot, &a);
-        for (int i = 0; i < m; i++) r->made += a.slot[i].done;
-        consume(&a, m);
         if (r->stop != SJ_STOP_NONE) break;
         if (a.n == 0) {
             r->stop = SJ_STOP_CONVERGED;
             break;
         }
-
-        if (r->ncon > 0 && r->evals >= a.raise_at) {
-            a.raise_at = r->evals + a.raise_every;
-            if (sj_optrun_raise(r) > 0 && a.okc) a.fc = sj_optrun_value(r, a.objc, a.cc, 1);
-        }
-        if (a.okc && (all_tried(&a) || a.probes_since_rot >= 3 * a.n))
-            rotate(&a);
-        if (stalled(&a)) {
-            if (r->ncon > 0 && sj_optrun_raise(r) > 0 && a.okc)
-                a.fc = sj_optrun_value(r, a.objc, a.cc, 1);
-            restart(&a);
-        }
+        adapt(&a);
     }
-    free(start);
     adaptive_free(&a);
     return SJ_OK;
-
-nomem:
-    adaptive_free(&a);
-    return sj_err(err, SJ_ENOMEM, "opts: out of memory for the adaptive method (%d parameters)",
-                  dim);
 }

@@ -93,6 +93,66 @@ static double nl_objective(unsigned n, const double *x, double *grad, void *data
     return fail_value(k);
 }
 
+/* a round's share of the remaining evaluations */
+static long round_budget(const SjOptRun *r)
+{
+    long left = sj_optrun_remaining(r);
+    if (r->ncon <= 0) return left;
+    long third = left / 3, floor_ = 50L * (r->dim + 1);
+    return third > floor_ ? third : floor_ < left ? floor_ : left;
+}
+
+/* a configured optimiser for one round (and its local sub-optimiser in
+ * *sub, or NULL); NULL when NLopt cannot create it */
+static nlopt_opt make_round(NlCtx *k, nlopt_algorithm alg, int local, double step_frac,
+                            const double *x, double *step, nlopt_opt *sub)
+{
+    SjOptRun *r = k->r;
+    int dim = r->dim;
+    long budget = round_budget(r);
+    *sub = NULL;
+    nlopt_opt opt = nlopt_create(alg, (unsigned)dim);
+    if (!opt) return NULL;
+    k->opt = opt;
+    nlopt_set_lower_bounds(opt, r->lo);
+    nlopt_set_upper_bounds(opt, r->hi);
+    nlopt_set_min_objective(opt, nl_objective, k);
+    nlopt_set_maxeval(opt, budget > 2000000000L ? 2000000000 : (int)budget);
+    nlopt_set_xtol_rel(opt, 1e-10);
+    for (int i = 0; i < dim; i++) step[i] = step_frac * (r->hi[i] - r->lo[i]);
+    for (int i = 0; i < dim; i++)
+        if (!(step[i] > 0)) step[i] = 1e-6 * (1 + fabs(x[i]));
+    if (local) nlopt_set_initial_step(opt, step);
+    if (needs_local(alg)) {
+        *sub = nlopt_create(NLOPT_LN_SBPLX, (unsigned)dim);
+        if (*sub) {
+            nlopt_set_xtol_rel(*sub, 1e-8);
+            nlopt_set_local_optimizer(opt, *sub);
+        }
+    }
+    return opt;
+}
+
+/* after a round that ran: 1 to start another (penalties raised, or a
+ * method that may still improve), 0 when the run has stopped or converged */
+static int another_round(SjOptRun *r, const char *name, int local, double before,
+                         long made_before)
+{
+    if (sj_optrun_check(r) != SJ_STOP_NONE) return 0;
+    if (sj_optrun_raise(r) > 0) return 1;
+    /* a stochastic global method may still find more from a new seed;
+     * a local or deterministic one has converged when a round gives nothing */
+    int rerun = !local && strncmp(name, "GN_DIRECT", 9) != 0 &&
+                strncmp(name, "GN_ORIG_DIRECT", 14) != 0;
+    int improved = r->have_best && (isinf(before) || r->best.val < before - 1e-12 * fabs(before));
+    if ((!improved && !rerun) || r->made == made_before) {
+        r->stop = SJ_STOP_CONVERGED;
+        return 0;
+    }
+    r->restarts++;
+    return 2;
+}
+
 int sj_opt_nlopt(SjOptRun *r, const double *x0, const char *name, SjErr *err)
 {
     nlopt_algorithm alg = nlopt_algorithm_from_string(name);
@@ -111,36 +171,12 @@ int sj_opt_nlopt(SjOptRun *r, const double *x0, const char *name, SjErr *err)
     memcpy(x, x0, (size_t)dim * sizeof *x);
     uint64_t seed_state = r->o->seed;
     double step_frac = r->nlopt_step0 > 0 ? r->nlopt_step0 : 0.1;
-    for (int round = 0; sj_optrun_check(r) == SJ_STOP_NONE; round++) {
-        long left = sj_optrun_remaining(r);
-        long budget = left;
-        if (r->ncon > 0) {
-            long third = left / 3, floor_ = 50L * (dim + 1);
-            budget = third > floor_ ? third : floor_ < left ? floor_ : left;
-        }
-        nlopt_opt opt = nlopt_create(alg, (unsigned)dim);
+    for (int go = sj_optrun_check(r) == SJ_STOP_NONE; go;) {
+        nlopt_opt sub, opt = make_round(&k, alg, local, step_frac, x, step, &sub);
         if (!opt) {
             rc = sj_err(err, SJ_ENOMEM, "opts: NLopt could not create %s for %d parameters",
                         name, dim);
             goto done;
-        }
-        k.opt = opt;
-        nlopt_set_lower_bounds(opt, r->lo);
-        nlopt_set_upper_bounds(opt, r->hi);
-        nlopt_set_min_objective(opt, nl_objective, &k);
-        nlopt_set_maxeval(opt, budget > 2000000000L ? 2000000000 : (int)budget);
-        nlopt_set_xtol_rel(opt, 1e-10);
-        for (int i = 0; i < dim; i++) step[i] = step_frac * (r->hi[i] - r->lo[i]);
-        for (int i = 0; i < dim; i++)
-            if (!(step[i] > 0)) step[i] = 1e-6 * (1 + fabs(x[i]));
-        if (local) nlopt_set_initial_step(opt, step);
-        nlopt_opt sub = NULL;
-        if (needs_local(alg)) {
-            sub = nlopt_create(NLOPT_LN_SBPLX, (unsigned)dim);
-            if (sub) {
-                nlopt_set_xtol_rel(sub, 1e-8);
-                nlopt_set_local_optimizer(opt, sub);
-            }
         }
         if (r->have_best) memcpy(x, r->best.x, (size_t)dim * sizeof *x);
         nlopt_srand((unsigned long)sj_splitmix64(&seed_state));
@@ -159,20 +195,9 @@ int sj_opt_nlopt(SjOptRun *r, const double *x0, const char *name, SjErr *err)
                             "(%s, %d parameters)", name, nlopt_result_to_string(res), dim);
             goto done;
         }
-        if (sj_optrun_check(r) != SJ_STOP_NONE) break;
-        if (sj_optrun_raise(r) > 0) continue;
-        /* a stochastic global method may still find more from a new seed;
-         * a local or deterministic one has converged when a round gives nothing */
-        int rerun = !local && strncmp(name, "GN_DIRECT", 9) != 0 &&
-                    strncmp(name, "GN_ORIG_DIRECT", 14) != 0;
-        int improved = r->have_best &&
-                       (isinf(before) || r->best.val < before - 1e-12 * fabs(before));
-        if ((!improved && !rerun) || r->made == made_before) {
-            r->stop = SJ_STOP_CONVERGED;
-            break;
-        }
-        r->restarts++;
-        step_frac = fmax(step_frac * 0.5, 1e-6);
+        go = another_round(r, name, local, before, made_before);
+        if (go == 2) step_frac = fmax(step_frac * 0.5, 1e-6);
+        if (go) go = sj_optrun_check(r) == SJ_STOP_NONE;
     }
 done:
     free(x);

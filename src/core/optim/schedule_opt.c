@@ -270,14 +270,10 @@ void sj_sched_result_free(SjSchedResult *res)
     sj_traj_init(&res->trajectory);
 }
 
-int sj_sched_optimize(const SjScenario *sc, const SjSchedOptions *o, SjSchedResult *res,
-                      SjErr *err)
+/* the options that sj_sched_optimize checks itself (the rest are checked
+ * where they are used) */
+static int check_options(const SjSchedOptions *o, SjErr *err)
 {
-    memset(res, 0, sizeof *res);
-    sj_traj_init(&res->trajectory);
-    res->initial_range_m = NAN;
-    int rc = check_scenario(sc, err);
-    if (rc < 0) return rc;
     if (o->objective != SJ_SOBJ_RANGE && o->objective != SJ_SOBJ_FUEL &&
         o->objective != SJ_SOBJ_USER)
         return sj_err(err, SJ_EINVAL, "opts.objective: unknown objective %d", (int)o->objective);
@@ -287,39 +283,126 @@ int sj_sched_optimize(const SjScenario *sc, const SjSchedOptions *o, SjSchedResu
                       "the scenario's (got %g)", rtol_max, sj_printable(o->search_rtol));
     if (o->range_unit_m < 0 || !isfinite(o->range_unit_m))
         return sj_err(err, SJ_EINVAL, "opts.range_unit: must be > 0 m (got %g)", o->range_unit_m);
+    return SJ_OK;
+}
 
-    /* the scenario's own schedule, flown once: the reference range and the
-     * numbers the default box comes from */
+/* the scenario's own schedule, flown once: the reference range and the
+ * numbers the default box and the objectives' scales come from */
+static int from_start_flight(const SjScenario *sc, const SjSchedOptions *o, Ctx *k,
+                             SjSchedResult *res, SjErr *err)
+{
     SjTrajectory tr0;
     sj_traj_init(&tr0);
     int flown = sc->schedule.n > 0 && fly_plain(sc, &tr0, NULL) == SJ_OK;
     if (flown && tr0.sum.end_reason == SJ_END_GROUND) res->initial_range_m = tr0.sum.range;
+    int rc = check_objectives(o, flown ? &tr0 : NULL, k->obj_scale, err);
+    if (rc == SJ_OK) rc = derive_param(sc, o, flown ? &tr0 : NULL, &k->param, err);
+    sj_traj_free(&tr0);
+    if (rc == SJ_OK) res->param = k->param;
+    return rc;
+}
+
+/* the start point: the middle of the box, or the scenario's schedule */
+static void start_point(const SjScenario *sc, const SjSchedOptions *o, const SjParam *p,
+                        double *x0)
+{
+    sj_param_center(p, x0);
+    if (o->from_scenario && sc->schedule.n == p->burns) {
+        double xs[SJ_PARAM_MAX_DIM];
+        if (sj_param_from_schedule(p, &sc->schedule, xs, NULL) >= 0)
+            memcpy(x0, xs, sizeof xs);
+    }
+}
+
+/* one scenario copy and trajectory per worker thread: no rows, and the
+ * search's rtol floor */
+static int make_workers(const SjScenario *sc, const SjSchedOptions *o, int threads, Ctx *k,
+                        SjErr *err)
+{
+    if (threads < 0)
+        return sj_err(err, SJ_EINVAL, "opts.threads: must be >= 0, 0 meaning the core count "
+                      "(got %d)", threads);
+    k->nwork = threads > 0 ? threads : sj_opt_default_threads();
+    k->work = calloc((size_t)k->nwork, sizeof *k->work);
+    if (!k->work) return sj_err(err, SJ_ENOMEM, "opts.threads: out of memory for %d", k->nwork);
+    for (int t = 0; t < k->nwork; t++) {
+        Work *w = &k->work[t];
+        w->sc = *sc;
+        w->sc.output.dt = 0;
+        if (w->sc.integrator.method == SJ_METHOD_DOPRI5 && w->sc.integrator.rtol < o->search_rtol)
+            w->sc.integrator.rtol = o->search_rtol;
+        sj_traj_init(&w->tr);
+    }
+    return SJ_OK;
+}
+
+static void free_workers(Ctx *k)
+{
+    for (int t = 0; k->work && t < k->nwork; t++) sj_traj_free(&k->work[t].tr);
+    free(k->work);
+    k->work = NULL;
+    k->nwork = 0;
+}
+
+/* the best schedule, flown with the scenario's own settings */
+static int fly_best(const SjScenario *sc, const SjParam *p, SjSchedResult *res, SjErr *err)
+{
+    res->best = *sc;
+    if (sj_param_to_schedule(p, res->opt.x, &res->schedule, NULL) < 0)
+        res->schedule = sc->schedule;
+    res->best.schedule = res->schedule;
+    int rc = sj_simulate(&res->best, NULL, &res->trajectory, err);
+    if (rc < 0 && rc != SJ_EINTR) return rc;
+    res->flight_ok = rc == SJ_OK && res->trajectory.sum.end_reason == SJ_END_GROUND;
+    return SJ_OK;
+}
+
+/* constraint values of the best flight (the user's: from the search) and
+ * whether each holds */
+static void judge_best(const SjSchedOptions *o, const Ctx *k, const SjConstraint *con,
+                       SjSchedResult *res)
+{
+    SjPenalty pen;
+    sj_penalty_init(&pen, k->ncon, con, NULL, NULL);
+    const SjSummary *s = &res->trajectory.sum;
+    for (int j = 0; j < k->ncon; j++) {
+        double v = res->opt.constraints[j];
+        if (j < o->ncon) {
+            const SjSchedConstraint *q = &o->con[j];
+            double qv = sj_summary_value(s, q->qty);
+            v = q->kind == SJ_SCON_MIN ? q->bound - qv : qv - q->bound;
+        } else if (j == k->fuel_con) {
+            v = o->required_range_m - s->range;
+        }
+        res->con[j] = con[j];
+        res->con_value[j] = v;
+        res->con_holds[j] = sj_penalty_holds(&pen, j, v);
+    }
+    res->feasible = res->flight_ok;
+    for (int j = 0; j < k->ncon; j++)
+        if (!res->con_holds[j]) res->feasible = 0;
+}
+
+int sj_sched_optimize(const SjScenario *sc, const SjSchedOptions *o, SjSchedResult *res,
+                      SjErr *err)
+{
+    memset(res, 0, sizeof *res);
+    sj_traj_init(&res->trajectory);
+    res->initial_range_m = NAN;
+    int rc = check_scenario(sc, err);
+    if (rc == SJ_OK) rc = check_options(o, err);
+    if (rc < 0) return rc;
 
     Ctx k = {.o = o, .sc = sc};
     k.unit = o->range_unit_m > 0 ? o->range_unit_m : 1e6;
     k.cancel = o->opt.cancel;
-    rc = check_objectives(o, flown ? &tr0 : NULL, k.obj_scale, err);
-    if (rc < 0) {
-        sj_traj_free(&tr0);
-        return rc;
-    }
-    rc = derive_param(sc, o, flown ? &tr0 : NULL, &k.param, err);
-    sj_traj_free(&tr0);
-    if (rc < 0) return rc;
-    res->param = k.param;
-
     SjConstraint con[SJ_MAX_CONSTRAINTS];
-    rc = build_constraints(&k, res, con, err);
+    rc = from_start_flight(sc, o, &k, res, err);
+    if (rc == SJ_OK) rc = build_constraints(&k, res, con, err);
     if (rc < 0) return rc;
 
     double x0[SJ_PARAM_MAX_DIM];
-    sj_param_center(&k.param, x0);
-    if (o->from_scenario && sc->schedule.n == k.param.burns) {
-        double xs[SJ_PARAM_MAX_DIM];
-        if (sj_param_from_schedule(&k.param, &sc->schedule, xs, NULL) >= 0)
-            memcpy(x0, xs, sizeof xs);
-    }
-
+    start_point(sc, o, &k.param, x0);
     SjOptOptions opt = o->opt;
     opt.dim = k.param.dim;
     opt.lower = k.param.lower;
@@ -329,68 +412,18 @@ int sj_sched_optimize(const SjScenario *sc, const SjSchedOptions *o, SjSchedResu
     opt.con = con;
     opt.nobj = o->nobj > 1 ? o->nobj : 0;
     rc = sj_opt_method_check(opt.method, err);
-    if (rc < 0) return rc;
-    if (opt.threads < 0)
-        return sj_err(err, SJ_EINVAL, "opts.threads: must be >= 0, 0 meaning the core count "
-                      "(got %d)", opt.threads);
-    k.nwork = opt.threads > 0 ? opt.threads : sj_opt_default_threads();
-    k.work = calloc((size_t)k.nwork, sizeof *k.work);
-    if (!k.work) return sj_err(err, SJ_ENOMEM, "opts.threads: out of memory for %d", k.nwork);
-    double rtol_floor = o->search_rtol;
-    for (int t = 0; t < k.nwork; t++) {
-        Work *w = &k.work[t];
-        w->sc = *sc;
-        w->sc.output.dt = 0;
-        if (w->sc.integrator.method == SJ_METHOD_DOPRI5 && w->sc.integrator.rtol < rtol_floor)
-            w->sc.integrator.rtol = rtol_floor;
-        sj_traj_init(&w->tr);
-    }
-
-    rc = sj_optimize(&opt, eval_flight, &k, &res->opt, err);
-
-    for (int t = 0; t < k.nwork; t++) sj_traj_free(&k.work[t].tr);
-    free(k.work);
+    if (rc == SJ_OK) rc = make_workers(sc, o, opt.threads, &k, err);
+    if (rc == SJ_OK) rc = sj_optimize(&opt, eval_flight, &k, &res->opt, err);
+    free_workers(&k);
     if (rc < 0) return rc;
 
-    /* the best schedule, flown with the scenario's own settings */
-    res->best = *sc;
-    if (sj_param_to_schedule(&k.param, res->opt.x, &res->schedule, NULL) < 0)
-        res->schedule = sc->schedule;
-    res->best.schedule = res->schedule;
-    rc = sj_simulate(&res->best, NULL, &res->trajectory, err);
-    if (rc < 0 && rc != SJ_EINTR) {
-        sj_sched_result_free(res);
-        return rc;
+    rc = fly_best(sc, &k.param, res, err);
+    if (rc == SJ_OK) {
+        judge_best(o, &k, con, res);
+        if (o->nobj > 1)
+            rc = sj_sched_front_build(sc, &k.param, &res->opt, o->nobj, o->objs, o->front_ref,
+                                      &res->front, err);
     }
-    res->flight_ok = rc == SJ_OK && res->trajectory.sum.end_reason == SJ_END_GROUND;
-
-    /* constraint values of that flight; the user's from the search */
-    SjPenalty pen;
-    sj_penalty_init(&pen, k.ncon, con, NULL, NULL);
-    const SjSummary *s = &res->trajectory.sum;
-    for (int j = 0; j < k.ncon; j++) {
-        double v = res->opt.constraints[j];
-        if (j < o->ncon) {
-            const SjSchedConstraint *q = &o->con[j];
-            double qv = sj_summary_value(s, q->qty);
-            v = q->kind == SJ_SCON_MIN ? q->bound - qv : qv - q->bound;
-        } else if (j == k.fuel_con) {
-            v = o->required_range_m - s->range;
-        }
-        res->con[j] = con[j];
-        res->con_value[j] = v;
-        res->con_holds[j] = sj_penalty_holds(&pen, j, v);
-    }
-    res->feasible = res->flight_ok;
-    for (int j = 0; j < k.ncon; j++)
-        if (!res->con_holds[j]) res->feasible = 0;
-    if (o->nobj > 1) {
-        rc = sj_sched_front_build(sc, &k.param, &res->opt, o->nobj, o->objs, o->front_ref,
-                                  &res->front, err);
-        if (rc < 0) {
-            sj_sched_result_free(res);
-            return rc;
-        }
-    }
-    return SJ_OK;
+    if (rc < 0) sj_sched_result_free(res);
+    return rc;
 }
