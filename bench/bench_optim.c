@@ -6,8 +6,10 @@
  *   case=target      the default method, 15 burns, 20000 evaluations, over
  *                    the seeds: median range, and evaluations and wall time
  *                    until the search first reached 6000 km;
- *   case=compare     every method for 5, 10 and 15 burns over the seeds:
- *                    median best range, and the median evaluations and
+ *   case=compare     every method (the pagmo ones when built with pagmo) for
+ *                    5, 10 and 15 burns over the seeds: median best range
+ *                    at the budget, evaluations per second, and the median
+ *                    evaluations and
  *                    wall time to reach 99 % of the best range any method
  *                    found for that burn count (runs that never reach it
  *                    are counted as not reaching: reached=k/n).
@@ -140,15 +142,22 @@ int main(void)
     }
 
     /* method comparison */
-    static const char *const methods[] = {
+    static const char *const all_methods[] = {
         "adaptive", "nlopt:LN_SBPLX", "nlopt:LN_BOBYQA", "nlopt:LN_NELDERMEAD",
         "nlopt:LN_COBYLA", "nlopt:GN_CRS2_LM", "nlopt:GN_ISRES", "nlopt:GN_ESCH",
-        "nlopt:GN_DIRECT_L"};
-    enum { NM = sizeof methods / sizeof methods[0] };
+        "nlopt:GN_DIRECT_L", "pagmo:cmaes", "pagmo:xnes", "pagmo:sade", "pagmo:de1220",
+        "pagmo:pso_gen", "pagmo:gaco"};
+    enum { NM_ALL = sizeof all_methods / sizeof all_methods[0] };
+    /* the pagmo methods when skipjet is built with pagmo */
+    const char *methods[NM_ALL];
+    int NM = 0;
+    for (int m = 0; m < NM_ALL; m++)
+        if (strncmp(all_methods[m], "pagmo:", 6) != 0 || sj_opt_pagmo_available())
+            methods[NM++] = all_methods[m];
     static const int burn_counts[] = {5, 10, 15};
     for (int b = 0; b < 3; b++) {
         int burns = burn_counts[b];
-        static Run runs[NM][64];
+        static Run runs[NM_ALL][64];
         double best_any = 0;
         for (int m = 0; m < NM; m++)
             for (int s = 0; s < seeds; s++) {
@@ -160,7 +169,7 @@ int main(void)
         printf("bench=optim case=compare_ref burns=%d seeds=%d evals=%ld best_any_km=%.1f "
                "level_km=%.1f\n", burns, seeds, evals, best_any / 1e3, 0.99 * best_any / 1e3);
         for (int m = 0; m < NM; m++) {
-            double range[64], ev[64], wall[64], tot[64];
+            double range[64], ev[64], wall[64], tot[64], rate[64];
             int reached = 0;
             for (int s = 0; s < seeds; s++) {
                 const Run *r = &runs[m][s];
@@ -169,14 +178,15 @@ int main(void)
                 ev[s] = h ? (double)h->eval : NAN;
                 wall[s] = h ? h->wall_s : NAN;
                 tot[s] = r->wall_s;
+                rate[s] = r->wall_s > 0 ? (double)r->evals / r->wall_s : NAN;
                 reached += h != NULL;
             }
             printf("bench=optim case=compare burns=%d method=%s threads=%d seeds=%d evals=%ld "
                    "median_best_km=%.1f reached_99pct=%d/%d median_evals_to_99pct=%.0f "
-                   "median_wall_to_99pct_s=%.3f median_wall_s=%.2f\n",
+                   "median_wall_to_99pct_s=%.3f median_wall_s=%.2f median_evals_per_s=%.0f\n",
                    burns, methods[m], strncmp(methods[m], "nlopt:", 6) == 0 ? 1 : threads,
                    seeds, evals, median(range, seeds), reached, seeds, median(ev, seeds),
-                   median(wall, seeds), median(tot, seeds));
+                   median(wall, seeds), median(tot, seeds), median(rate, seeds));
             for (int s = 0; s < seeds; s++) free(runs[m][s].hist);
             fflush(stdout);
         }
