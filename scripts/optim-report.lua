@@ -110,12 +110,13 @@ for _, lv in ipairs { { 0.99, "99" }, { 0.999, "999" } } do
     if total > 0 then
       local evals, frac = {}, {}
       local e = 100
-      while e <= top * 1.0001 do
+      while true do
         local k = 0
         for _, x in ipairs(reach) do if x <= e then k = k + 1 end end
         evals[#evals + 1] = e
         frac[#frac + 1] = k / total
-        e = e * 10 ^ 0.1
+        if e >= top then break end
+        e = math.min(e * 10 ^ 0.1, top)
       end
       series[#series + 1] = { evals = evals, solved = frac }
       labels[#labels + 1] = m
