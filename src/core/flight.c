@@ -70,8 +70,9 @@ typedef struct Flight {
 
 /* {==== derived quantities and rows ====} */
 
-static void forces(const Flight *F, const double *y, SjForces *f)
+static void forces(Flight *F, const double *y, SjForces *f)
 {
+    if (!sj_dyn_cached(&F->dyn, y)) F->tr->cost.forces_rows++;
     sj_dyn_forces_at(&F->dyn, F->cruise, y, f);
 }
 
@@ -152,6 +153,7 @@ static void add_event(Flight *F, SjEventKind kind, double t, const double *y)
 {
     SjAtmos at;
     sj_atmosphere(y[SJ_Y_H], &at);
+    F->tr->cost.air_events++;
     SjEvent e = {.kind = kind, .t = t, .L = y[SJ_Y_L], .H = y[SJ_Y_H], .V = y[SJ_Y_V],
                  .theta = y[SJ_Y_TH], .m = y[SJ_Y_M], .M = y[SJ_Y_V] / at.a_mps};
     if (sj_traj_push_event(F->tr, &e)) F->error = SJ_ENOMEM;
@@ -201,6 +203,7 @@ static double mach_at(const Flight *F, const double *y, double *H)
     double V = F->cruise ? d->cruise_V : y[SJ_Y_V];
     SjAtmos at;
     sj_atmosphere(*H, &at);
+    F->tr->cost.air_events++;
     return V / at.a_mps;
 }
 
@@ -551,6 +554,7 @@ static void state_event(Flight *F, int k, double t, double *y)
         return;
     default:
         /* an envelope edge with the cutoff policy: thrust switches */
+        F->tr->cost.steps_envelope++;
         envelope_update(F, t, y, 1);
         model_changed(F);
         push_row(F, t, y);
@@ -739,9 +743,9 @@ static void finish_summary(Flight *F, double t, const double *y)
     if (!isfinite(s->envelope_M_min)) s->envelope_M_min = s->envelope_M_max = NAN;
     if (!isfinite(s->envelope_H_min)) s->envelope_H_min = s->envelope_H_max = NAN;
     s->burn_time = burn_time(F->tr, s);
-    SjOdeStats st = sj_ode_stats(F->ode);
-    s->steps = st.steps;
-    s->rhs_evals = st.rhs;
+    F->tr->cost.ode = sj_ode_stats(F->ode);
+    s->steps = F->tr->cost.ode.steps;
+    s->rhs_evals = F->tr->cost.ode.rhs;
 }
 
 /* Rows at output.dt over the whole of stop.t_max: at most output.max_rows

@@ -63,7 +63,12 @@ void sj_ode_set_rhs(SjOde *d, SjRhs f, void *ud)
     sj_ode_reset(d);
 }
 
-SjOdeStats sj_ode_stats(const SjOde *d) { return d->stats; }
+SjOdeStats sj_ode_stats(const SjOde *d)
+{
+    SjOdeStats st = d->stats;
+    st.rhs = st.rhs_steps + st.rhs_rejected + st.rhs_restart + st.rhs_first + st.rhs_roots;
+    return st;
+}
 
 void sj_hermite(int n, double t0, const double *y0, const double *f0, double t1, const double *y1,
                 const double *f1, double t, double *y)
@@ -123,8 +128,8 @@ static double first_step(SjOde *d, double t, const double *y, double t_stop)
     if (h > span) h = span;
     double y1[SJ_ODE_MAXDIM], f1[SJ_ODE_MAXDIM];
     for (int i = 0; i < d->n; i++) y1[i] = y[i] + h * d->f0[i];
+    d->stats.rhs_first++;
     if (d->f(t + h, y1, f1, d->ud)) return h;
-    d->stats.rhs++;
     double d2 = 0;
     for (int i = 0; i < d->n; i++) {
         double sc = d->atol * d->scale[i] + d->rtol * fabs(y[i]);
@@ -171,11 +176,15 @@ typedef struct Point {
     double y[SJ_ODE_MAXDIM], f[SJ_ODE_MAXDIM], g[SJ_ODE_MAXEV];
 } Point;
 
+/* What set a step's length. */
+typedef enum { BY_CONTROL, BY_HMAX, BY_LANDING, BY_ROOT } StepCause;
+
 /* A step from the current point (t0, y0, f0) to its end p1. */
 typedef struct Step {
     double t0;
     const double *y0, *f0;
     Point p1;
+    StepCause cause;
 } Step;
 
 /* The roots of one step: the earliest terminal one (kt = -1: none) and
@@ -236,6 +245,7 @@ static void find_roots(const SjOde *d, const Step *s, Roots *r)
  * of the step that is committed. */
 static int refine_root(SjOde *d, const Step *s, const Roots *r, Point *q)
 {
+    long *nrhs = &d->stats.rhs_roots;
     const SjEvents *ev = d->events;
     const int kt = r->kt;
     const double t0 = s->t0;
@@ -243,7 +253,7 @@ static int refine_root(SjOde *d, const Step *s, const Roots *r, Point *q)
     double tr = r->tt;
     for (int it = 0; it < 60; it++) {
         if (tr <= t0) tr = t0 + 1e-12 * fmax(1.0, fabs(t0));
-        if (d->type->step(d->f, d->ud, d->n, t0, s->y0, s->f0, tr - t0, q->y, q->f, NULL, &d->stats.rhs))
+        if (d->type->step(d->f, d->ud, d->n, t0, s->y0, s->f0, tr - t0, q->y, q->f, NULL, nrhs))
             return SJ_EUSER;
         q->t = tr;
         ev->eval(tr, q->y, q->g, ev->ud);
@@ -285,6 +295,8 @@ static int commit(SjOde *d, double *t, double *y, const Step *s, Roots *r, const
             if (q->g[k] != 0) d->sign[k] = sgn(q->g[k]);
         }
     d->stats.steps++;
+    long *by[] = {&d->stats.steps_control, &d->stats.steps_hmax, &d->stats.steps_landing, &d->stats.steps_root};
+    (*by[q == &s->p1 ? s->cause : BY_ROOT])++;
     return rc;
 }
 
@@ -295,8 +307,8 @@ static int prepare(SjOde *d, double t, const double *y, double t_stop)
     if (d->cancel && *d->cancel) return SJ_EINTR;
     if (d->stats.steps >= d->max_steps) return SJ_EMAXSTEPS;
     if (!d->have_f0) {
+        d->stats.rhs_restart++;
         if (d->f(t, y, d->f0, d->ud)) return SJ_EUSER;
-        d->stats.rhs++;
         d->have_f0 = 1;
     }
     SjEvents *ev = d->events;
@@ -325,16 +337,19 @@ static int attempt(SjOde *d, double t, const double *y, double t_stop, int *afte
     const int n = d->n;
     const int adaptive = d->type->adaptive;
     double h = d->h;
-    if (d->h_max > 0 && h > d->h_max) h = d->h_max;
+    s->cause = BY_CONTROL;
+    if (d->h_max > 0 && h > d->h_max) h = d->h_max, s->cause = BY_HMAX;
     int last = 0;
     if (t + h * 1.000001 >= t_stop) {
         h = t_stop - t;
         last = 1;
+        s->cause = BY_LANDING;
     }
     double yerr[SJ_ODE_MAXDIM];
     Point *p = &s->p1;
-    if (d->type->step(d->f, d->ud, n, t, y, d->f0, h, p->y, p->f, adaptive ? yerr : NULL, &d->stats.rhs))
-        return SJ_EUSER;
+    long nrhs = 0;
+    int rc = d->type->step(d->f, d->ud, n, t, y, d->f0, h, p->y, p->f, adaptive ? yerr : NULL, &nrhs);
+    if (rc) return SJ_EUSER;
     int finite = 1;
     for (int i = 0; i < n; i++) finite &= isfinite(p->y[i]) && isfinite(p->f[i]);
     if (adaptive) {
@@ -343,6 +358,7 @@ static int attempt(SjOde *d, double t, const double *y, double t_stop, int *afte
         if (!(e <= 1.0)) {
             d->h = h * fac;
             d->stats.rejected++;
+            d->stats.rhs_rejected += nrhs;
             *after_reject = 1;
             if (d->h < 1e-12 * fmax(1.0, fabs(t))) return SJ_ESTEP;
             return STEP_REJECTED;
@@ -350,8 +366,10 @@ static int attempt(SjOde *d, double t, const double *y, double t_stop, int *afte
         *after_reject = 0;
         if (!last || fac < 1.0) d->h = h * fac;
     } else if (!finite) {
+        d->stats.rhs_rejected += nrhs;
         return SJ_ENONFINITE;
     }
+    d->stats.rhs_steps += nrhs;
     s->t0 = t;
     s->y0 = y;
     s->f0 = d->f0;

@@ -82,10 +82,21 @@ typedef struct SjOdeSpec {
     atomic_int *cancel;   /* may be NULL; non-zero stops with SJ_EINTR */
 } SjOdeSpec;
 
+/* The work of an integration, by cause. */
 typedef struct SjOdeStats {
     long steps;    /* accepted */
     long rejected; /* by error control */
-    long rhs;      /* right-hand side calls */
+    long rhs;      /* right-hand side calls, the sum of: */
+    long rhs_steps;    /* stages of the steps error control accepted */
+    long rhs_rejected; /* stages of the steps it rejected */
+    long rhs_restart;  /* the derivative where the integration (re)starts */
+    long rhs_first;    /* the estimate of an adaptive method's first step */
+    long rhs_roots;    /* real steps to terminal roots */
+    /* accepted steps by what set their length: */
+    long steps_control; /* error control (a constant step for rk2, rk4) */
+    long steps_hmax;    /* h_max */
+    long steps_landing; /* landing on t_stop */
+    long steps_root;    /* a terminal root */
 } SjOdeStats;
 
 /* An integration in progress: its state between calls of evolve() (the

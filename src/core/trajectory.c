@@ -62,6 +62,7 @@ void sj_traj_clear(SjTrajectory *tr)
     tr->n = 0;
     tr->nev = 0;
     memset(&tr->sum, 0, sizeof tr->sum);
+    memset(&tr->cost, 0, sizeof tr->cost);
 }
 
 int sj_traj_push_row(SjTrajectory *tr, const double *row)

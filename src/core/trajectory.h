@@ -7,6 +7,8 @@
 
 #include <stddef.h>
 
+#include "integrate.h"
+
 typedef enum {
     SJ_COL_T, SJ_COL_L, SJ_COL_H, SJ_COL_V, SJ_COL_THETA, SJ_COL_M, SJ_COL_MACH, SJ_COL_QDYN,
     SJ_COL_RHO, SJ_COL_P, SJ_COL_X, SJ_COL_Y, SJ_COL_G, SJ_COL_HEAT, SJ_COL_Q, SJ_COL_ENGINE,
@@ -144,12 +146,22 @@ int sj_summary_is_quantity(int q);
 /* "range", or "?" for an index out of range. */
 const char *sj_summary_name(int q);
 
+/* The work a flight took, by cause (for benchmarks; the summary has the
+ * totals). */
+typedef struct SjFlightWork {
+    SjOdeStats ode;      /* steps and right-hand side calls */
+    long steps_envelope; /* steps cut at an envelope edge (the cutoff policy) */
+    long forces_rows;    /* force evaluations for rows (beyond the right-hand side's) */
+    long air_events;     /* atmosphere evaluations for events and event records */
+} SjFlightWork;
+
 typedef struct SjTrajectory {
     size_t n, cap;
     double *col[SJ_NCOLS];
     size_t nev, evcap;
     SjEvent *ev;
     SjSummary sum;
+    SjFlightWork cost;
     void *work; /* reusable work space of the flight driver */
 } SjTrajectory;
 

@@ -138,6 +138,46 @@ static void event_starting_at_zero(void)
     }
 }
 
+/* the oscillator, counting its calls */
+static int osc_counted(double t, const double *y, double *dy, void *ud)
+{
+    ++*(long *)ud;
+    return osc(t, y, dy, NULL);
+}
+
+/* The statistics add up: every right-hand side call has one cause, every
+ * step one reason for its length. */
+static void stats_add_up(void)
+{
+    long calls = 0;
+    Log L = {0};
+    SjEvents ev = {.n = 2, .eval = ev_sin, .report = ev_report, .ud = &L};
+    ev.active[0] = ev.active[1] = 1;
+    ev.direction[1] = -1;
+    ev.terminal[1] = 1;
+    ev.gtol[1] = 1e-12;
+    SjOde *d = sj_ode_new(&(SjOdeSpec){.type = &sj_step_dopri5, .n = 2, .h_max = 0.02, .rtol = 1e-9,
+                                       .atol = 1e-9, .events = &ev},
+                          osc_counted, &calls);
+    double y[2] = {0, 1}, t = 0;
+    int k;
+    sj_ode_evolve(d, &t, y, 10, &k); /* to the root at pi/3 */
+    sj_ode_reset(d);
+    ev.active[1] = 0;
+    sj_ode_evolve(d, &t, y, 5, &k);
+    sj_ode_evolve(d, &t, y, 10, &k);
+    SjOdeStats st = sj_ode_stats(d);
+    long causes = st.rhs_steps + st.rhs_rejected + st.rhs_restart + st.rhs_first + st.rhs_roots;
+    long lengths = st.steps_control + st.steps_hmax + st.steps_landing + st.steps_root;
+    tap_ok(st.rhs == calls && causes == calls, "right-hand side calls by cause add up to the calls made (%ld)",
+           calls);
+    tap_ok(lengths == st.steps && st.steps_root == 1 && st.steps_landing == 2 && st.rhs_restart == 2 &&
+               st.rhs_first == 1 && st.steps_hmax > 0,
+           "steps by cause add up (%ld: %ld control, %ld h_max, %ld landing, %ld root)", st.steps,
+           st.steps_control, st.steps_hmax, st.steps_landing, st.steps_root);
+    sj_ode_free(d);
+}
+
 int main(void)
 {
     const double y0[2] = {0, 1}, tend = 10;
@@ -218,5 +258,6 @@ int main(void)
     }
     reports_in_time_order();
     event_starting_at_zero();
+    stats_add_up();
     return tap_done();
 }
