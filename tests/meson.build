@@ -38,6 +38,11 @@ endif
 test('lua_apicheck', executable('test_apicheck', 'lua/test_apicheck.c',
     include_directories : test_inc, dependencies : [lua]),
   suite : ['skipjet', 'lua'], protocol : 'tap', timeout : 60)
+test('lua_isolated', executable('test_isolated', 'lua/test_isolated.c',
+    include_directories : test_inc, dependencies : [sjlua_dep, threads]),
+  suite : ['skipjet', 'lua'], protocol : 'tap', timeout : 60)
+test('lua_sandbox', skipjet_exe, args : ['run', src_root / 'tests/lua/test_sandbox.lua'],
+  suite : ['skipjet', 'lua'], protocol : 'tap', timeout : 120, workdir : src_root)
 test('lua_sigint', find_program('bash'), args : [src_root / 'tests/lua/test_sigint.sh', skipjet_exe.full_path()],
   depends : skipjet_exe, suite : ['skipjet', 'lua'], protocol : 'tap', timeout : 120, workdir : src_root)
 foreach ex : ['glide_k', 'cruise_table', 'skip_schedule', 'optimise_schedule']

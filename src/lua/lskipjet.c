@@ -14,6 +14,7 @@
 #include "atmosphere.h"
 #include "earth.h"
 #include "isp.h"
+#include "lsandbox.h"
 #include "lskipjet.h"
 
 /* {==== paths ====} */
@@ -219,153 +220,38 @@ static int l_time_core(lua_State *L)
 
 /* {==== scenario files (sandboxed) and presets ====} */
 
-#define LOAD_BUDGET 10000000 /* instructions a scenario file may execute */
-
-static const char BUDGET_KEY = 'b';
-
-static void budget_hook(lua_State *L, lua_Debug *ar)
-{
-    (void)ar;
-    lua_rawgetp(L, LUA_REGISTRYINDEX, &BUDGET_KEY);
-    lua_Integer left = lua_tointeger(L, -1) - 1000;
-    lua_pop(L, 1);
-    lua_pushinteger(L, left);
-    lua_rawsetp(L, LUA_REGISTRYINDEX, &BUDGET_KEY);
-    if (left <= 0) luaL_error(L, "scenario file exceeded its budget of %d instructions", LOAD_BUDGET);
-}
-
-static void copy_fields(lua_State *L, const char *lib, const char *const *names)
-{
-    lua_newtable(L);
-    lua_getglobal(L, lib);
-    for (int i = 0; names[i]; i++) {
-        lua_getfield(L, -1, names[i]);
-        lua_setfield(L, -3, names[i]);
-    }
-    lua_pop(L, 1);
-}
-
-static void push_sandbox(lua_State *L)
-{
-    static const char *const base[] = {"assert", "error", "ipairs", "next", "pairs", "pcall", "select",
-                                       "tonumber", "tostring", "type", "rawequal", "rawlen", NULL};
-    static const char *const str[] = {"byte", "char", "find", "format", "gmatch", "gsub", "len", "lower",
-                                      "match", "reverse", "sub", "upper", NULL};
-    static const char *const tab[] = {"concat", "insert", "remove", "sort", "unpack", NULL};
-    static const char *const math_[] = {"abs", "ceil", "cos", "deg", "exp", "floor", "fmod", "huge", "log",
-                                        "max", "min", "pi", "rad", "sin", "sqrt", "tan", "tointeger",
-                                        "type", "ult", "maxinteger", "mininteger", "atan", "asin", "acos",
-                                        "modf", NULL};
-    lua_newtable(L);
-    for (int i = 0; base[i]; i++) {
-        lua_getglobal(L, base[i]);
-        lua_setfield(L, -2, base[i]);
-    }
-    copy_fields(L, "string", str);
-    lua_setfield(L, -2, "string");
-    copy_fields(L, "table", tab);
-    lua_setfield(L, -2, "table");
-    copy_fields(L, "math", math_);
-    lua_setfield(L, -2, "math");
-}
-
-/* A scenario file may allocate at most LOAD_MEMORY bytes more than the
- * state held when it started: the state's allocator is wrapped for the
- * time of the load (frees of older blocks only lower the count). */
-#define LOAD_MEMORY (64 << 20)
-
-typedef struct Budget {
-    lua_Alloc f;
-    void *ud;
-    long long used, limit;
-    int hit;
-} Budget;
-
-static void *budget_alloc(void *ud, void *ptr, size_t osize, size_t nsize)
-{
-    Budget *b = ud;
-    long long delta = (long long)nsize - (ptr ? (long long)osize : 0);
-    if (nsize > 0 && delta > 0 && b->used + delta > b->limit) {
-        b->hit = 1;
-        return NULL; /* Lua raises a memory error */
-    }
-    void *p = b->f(b->ud, ptr, osize, nsize);
-    if (p || nsize == 0) b->used += delta;
-    return p;
-}
-
-/* runs the chunk on top of the stack in the sandbox; leaves its result */
-static int run_sandboxed(lua_State *L)
-{
-    /* stack: chunk */
-    push_sandbox(L);
-    if (!lua_setupvalue(L, -2, 1)) lua_pop(L, 1);
-    lua_Hook old = lua_gethook(L);
-    int omask = lua_gethookmask(L), ocount = lua_gethookcount(L);
-    lua_pushinteger(L, LOAD_BUDGET);
-    lua_rawsetp(L, LUA_REGISTRYINDEX, &BUDGET_KEY);
-    lua_sethook(L, budget_hook, LUA_MASKCOUNT, 1000);
-    Budget b = {0};
-    b.f = lua_getallocf(L, &b.ud);
-    b.limit = LOAD_MEMORY;
-    lua_setallocf(L, budget_alloc, &b);
-    int rc = lua_pcall(L, 0, 1, 0);
-    lua_setallocf(L, b.f, b.ud);
-    lua_sethook(L, old, omask, ocount);
-    if (rc != LUA_OK && b.hit) {
-        lua_pop(L, 1);
-        lua_pushfstring(L, "scenario file exceeded its memory budget of %d MiB", LOAD_MEMORY >> 20);
-    }
-    return rc;
-}
-
-/* The file's stem as a scenario name: cut to the name's 63 bytes (at a
- * UTF-8 boundary), control characters as '_'. */
-static const char *basename_noext(lua_State *L, const char *path)
-{
-    const char *b = strrchr(path, '/');
-    b = b ? b + 1 : path;
-    const char *dot = strrchr(b, '.');
-    size_t n = dot && dot > b ? (size_t)(dot - b) : strlen(b);
-    char name[sizeof((SjScenario *)0)->name];
-    if (n >= sizeof name) {
-        n = sizeof name - 1;
-        while (n > 0 && ((unsigned char)b[n] & 0xC0) == 0x80) n--; /* b[n] continues a character */
-    }
-    for (size_t i = 0; i < n; i++) name[i] = (unsigned char)b[i] < 32 || b[i] == 127 ? '_' : b[i];
-    return lua_pushlstring(L, name, n);
-}
-
-static int load_scenario_file(lua_State *L, const char *path, const char *label)
-{
-    if (luaL_loadfilex(L, path, "t") != LUA_OK) return lua_error(L);
-    if (run_sandboxed(L) != LUA_OK) {
-        /* runtime errors carry "path:line:" already; the budgets' do not */
-        const char *m = lua_tostring(L, -1);
-        if (!m) m = "(error object is not a string)";
-        if (strncmp(m, path, strlen(path)) != 0) m = lua_pushfstring(L, "%s: %s", label, m);
-        lua_pushstring(L, m);
-        return lua_error(L);
-    }
-    if (!lua_istable(L, -1))
-        return luaL_error(L, "%s: a scenario file must return a table (got %s)", label, luaL_typename(L, -1));
-    lua_getfield(L, -1, "name");
-    int has_name = !lua_isnil(L, -1);
-    lua_pop(L, 1);
-    if (!has_name) {
-        basename_noext(L, path);
-        lua_setfield(L, -2, "name");
-    }
-    if (sjl_toscenario_msg(L, -1, &(SjScenario){0}))
-        return luaL_error(L, "%s: %s", label, lua_tostring(L, -1));
-    sjl_pushscenario_from(L, -1);
-    return 1;
-}
-
+/* sj.load(path [, budgets]): budgets = {instructions=, memory= (bytes),
+ * seconds=}, each defaulting to the sandbox's */
 static int l_load(lua_State *L)
 {
     const char *path = luaL_checkstring(L, 1);
-    return load_scenario_file(L, path, path);
+    SjlBudgets b = {0};
+    if (!lua_isnoneornil(L, 2)) {
+        luaL_checktype(L, 2, LUA_TTABLE);
+        static const char *const keys[] = {"instructions", "memory", "seconds"};
+        double v[3];
+        for (int i = 0; i < 3; i++) {
+            int t = lua_getfield(L, 2, keys[i]);
+            v[i] = t == LUA_TNIL ? 0 : lua_tonumber(L, -1);
+            if (t != LUA_TNIL && !(t == LUA_TNUMBER && v[i] > 0 && v[i] < 1e18))
+                return luaL_error(L, "load: budgets.%s must be a positive number (got %s)", keys[i],
+                                  luaL_tolstring(L, -1, NULL));
+            lua_pop(L, 1);
+        }
+        lua_pushnil(L);
+        while (lua_next(L, 2)) {
+            const char *k = lua_type(L, -2) == LUA_TSTRING ? lua_tostring(L, -2) : NULL;
+            if (!k || (strcmp(k, "instructions") && strcmp(k, "memory") && strcmp(k, "seconds")))
+                return luaL_error(L, "load: unknown budget %s (budgets: instructions, memory, seconds)",
+                                  luaL_tolstring(L, -2, NULL));
+            lua_pop(L, 1);
+        }
+        b.instructions = (long long)v[0];
+        b.memory = (long long)v[1];
+        b.seconds = v[2];
+    }
+    lua_settop(L, 1);
+    return sjl_load_scenario_file(L, path, path, &b);
 }
 
 static int l_preset(lua_State *L)
@@ -379,7 +265,7 @@ static int l_preset(lua_State *L)
     if (sjl_find_data(rel, path, sizeof path))
         return luaL_error(L, "preset: unknown preset \"%s\" (presets: fig5, fig6, fig7, burya; data in $SKIPJET_DATA)",
                           name);
-    return load_scenario_file(L, path, lua_pushfstring(L, "preset %s", name));
+    return sjl_load_scenario_file(L, path, lua_pushfstring(L, "preset %s", name), NULL);
 }
 
 static int l_data_path(lua_State *L)
