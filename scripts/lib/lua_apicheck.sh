@@ -42,7 +42,7 @@ sj_enable_deb_src() {
 # sj_lua_apicheck: builds the checked Lua once; prints its pkg-config folder.
 sj_lua_apicheck() {
     local c=$SJ_LUA_CHECKED
-    local flags="-std=gnu99 -O1 -g -fno-omit-frame-pointer -fsanitize=address -fPIC"
+    local flags="-std=gnu99 -O2 -g -fno-omit-frame-pointer -fsanitize=address -fPIC"
     flags+=" -DLUA_USE_APICHECK -DLUA_USE_LINUX -DLUA_COMPAT_5_3"
     if [ -f "$c/pkgconfig/lua5.4.pc" ] && [ -f "$c/lib/liblua5.4.a" ] &&
         [ "$(cat "$c/flags" 2>/dev/null)" = "$flags" ]; then

@@ -229,7 +229,7 @@ if f3 then f3:close() end
 local loop = write("loop.lua", "while true do end\n")
 T.raises(function() sj.load(loop) end, "exceeded its budget", "an endless scenario file is stopped")
 T.raises(function() sj.load(write("io.lua", "return io.open('/etc/passwd')")) end, "global 'io'", "no io in the sandbox")
-T.raises(function() sj.load(write("mem.lua", "local s = 'x'\nfor i = 1, 30 do s = s .. s end\nreturn { name = s }")) end,
+T.raises(function() sj.load(write("mem.lua", "local s = 'x'\nfor i = 1, 30 do s = s .. s end\nreturn { name = s }"), { seconds = 1e6 }) end,
   "exceeded its memory budget of 64 MiB", "a scenario file that allocates a gigabyte is stopped")
 T.ok(#string.rep("y", 100e6) == 100e6, "and the budget is gone after the load")
 T.raises(function() sj.load(write("req.lua", "return require('os')")) end, "global 'require'", "no require in the sandbox")

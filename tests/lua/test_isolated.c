@@ -85,7 +85,8 @@ int main(void)
            "the cancel flag stops a file that catches every error: %s", spin.err.msg);
 
     /* the budgets hold in the fresh state too */
-    Job big = {.path = strdup(write_file("big.lua", "local s = 'x' for i = 1, 40 do s = s .. s end return {}"))};
+    Job big = {.path = strdup(write_file("big.lua", "local s = 'x' for i = 1, 40 do s = s .. s end return {}")),
+               .b = {.seconds = 1e6}};
     run(&big);
     tap_ok(big.rc != SJ_OK && strstr(big.err.msg, "exceeded its memory budget of 64 MiB"), "memory budget: %s",
            big.err.msg);

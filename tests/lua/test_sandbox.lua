@@ -18,6 +18,7 @@ end
 -- each budget tested alone: the other two out of reach
 local only_instructions = { seconds = 1e6 }
 local only_time = { instructions = 1e15, seconds = 0.2 }
+local only_memory = { instructions = 1e15, seconds = 1e6 }
 
 -- the instruction budget cannot be caught
 T.raises(function()
@@ -74,13 +75,13 @@ T.raises(function() sj.load(write("spin.lua", "while true do pcall(error) end"),
   "exceeded its budget of 0.2 s of wall-clock time", "a pcall(error) loop")
 
 -- the memory budget
-T.raises(function() sj.load(write("double.lua", 'local s="x" for i=1,40 do s=s..s end return {}')) end,
+T.raises(function() sj.load(write("double.lua", 'local s="x" for i=1,40 do s=s..s end return {}'), only_memory) end,
   "double.lua: scenario file exceeded its memory budget of 64 MiB", "a string doubled to a gigabyte")
 T.raises(function()
-  sj.load(write("mem_pcall.lua", 'local s="x" for i=1,40 do pcall(function() s=s..s end) end return {}'))
+  sj.load(write("mem_pcall.lua", 'local s="x" for i=1,40 do pcall(function() s=s..s end) end return {}'), only_memory)
 end, "exceeded its memory budget of 64 MiB", "a memory error is not the file's to catch")
 T.raises(function()
-  sj.load(write("mem_small.lua", 'local t={} for i=1,1e6 do t[i]=i end return {}'), { memory = 1e6 })
+  sj.load(write("mem_small.lua", 'local t={} for i=1,1e6 do t[i]=i end return {}'), { memory = 1e6, instructions = 1e15, seconds = 1e6 })
 end, "exceeded its memory budget of 1000000 bytes", "the memory budget can be lowered")
 T.raises(function() sj.load(write("b.lua", "return {}"), { speed = 1 }) end, "unknown budget speed", "budgets are checked")
 T.raises(function() sj.load(write("b.lua", "return {}"), { seconds = -1 }) end, "budgets.seconds must be a positive number",
