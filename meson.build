@@ -83,6 +83,7 @@ src_root = meson.current_source_dir()
 build_root = meson.current_build_dir()
 
 subdir('src/core')
+subdir('src/util')
 subdir('src/plot')
 subdir('src/lua')
 subdir('src/tui')

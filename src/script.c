@@ -5,6 +5,7 @@
 #include <lualib.h>
 #include <signal.h>
 #include <stdatomic.h>
+#include <stdio.h>
 #include <string.h>
 
 #include "lskipjet.h"
@@ -111,6 +112,28 @@ lua_State *sj_script_new(void)
     return L;
 }
 
+/* Puts the script's folder first on package.path, so that a script
+ * requires the modules beside it with no preamble. */
+static void add_script_dir(lua_State *L, const char *path)
+{
+    const char *slash = strrchr(path, '/');
+    /* "a/b/x.lua" -> "a/b/", "/x.lua" -> "/", "x.lua" -> "./" */
+    int dl = slash ? (int)(slash - path) + 1 : 0;
+    lua_getglobal(L, "package");
+    if (!lua_istable(L, -1)) {
+        lua_pop(L, 1);
+        return;
+    }
+    lua_getfield(L, -1, "path");
+    const char *old = lua_tostring(L, -1);
+    char dir[4096];
+    if (dl) snprintf(dir, sizeof dir, "%.*s", dl, path);
+    else snprintf(dir, sizeof dir, "./");
+    lua_pushfstring(L, "%s?.lua;%s?/init.lua;%s", dir, dir, old ? old : "");
+    lua_setfield(L, -3, "path");
+    lua_pop(L, 2);
+}
+
 int sj_script_run_file(lua_State *L, const char *path, int argc, char **argv, int script_index)
 {
     lua_createtable(L, argc - script_index - 1, script_index + 1);
@@ -119,6 +142,7 @@ int sj_script_run_file(lua_State *L, const char *path, int argc, char **argv, in
         lua_rawseti(L, -2, i - script_index);
     }
     lua_setglobal(L, "arg");
+    if (strcmp(path, "-") != 0) add_script_dir(L, path);
     int rc = luaL_loadfile(L, strcmp(path, "-") ? path : NULL);
     if (rc != LUA_OK) return rc;
     int n = argc - script_index - 1;

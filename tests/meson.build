@@ -16,6 +16,10 @@ test('cancel', executable('test_cancel', 'core/test_cancel.c',
     include_directories : test_inc, dependencies : [core_dep, threads]),
   suite : ['skipjet', 'core', 'threads'], protocol : 'tap', timeout : 300)
 
+test('atomic_file', executable('test_atomic_file', 'util/test_atomic_file.c',
+    include_directories : test_inc, dependencies : [util_dep]),
+  suite : ['skipjet', 'util'], protocol : 'tap', timeout : 60)
+
 subdir('optim')
 subdir('plot')
 
@@ -42,6 +46,8 @@ test('lua_isolated', executable('test_isolated', 'lua/test_isolated.c',
     include_directories : test_inc, dependencies : [sjlua_dep, threads]),
   suite : ['skipjet', 'lua'], protocol : 'tap', timeout : 60)
 test('lua_sandbox', skipjet_exe, args : ['run', src_root / 'tests/lua/test_sandbox.lua'],
+  suite : ['skipjet', 'lua'], protocol : 'tap', timeout : 120, workdir : src_root)
+test('lua_files', skipjet_exe, args : ['run', src_root / 'tests/lua/test_files.lua'],
   suite : ['skipjet', 'lua'], protocol : 'tap', timeout : 120, workdir : src_root)
 test('lua_sigint', find_program('bash'), args : [src_root / 'tests/lua/test_sigint.sh', skipjet_exe.full_path()],
   depends : skipjet_exe, suite : ['skipjet', 'lua'], protocol : 'tap', timeout : 120, workdir : src_root)

@@ -307,6 +307,7 @@ int luaopen_skipjet(lua_State *L)
     lua_setfield(L, -2, "version");
     sjl_open_scenario(L);
     sjl_open_trajectory(L);
+    sjl_open_files(L);
     sjl_open_plot(L);
     sjl_open_optimize(L);
     lua_newtable(L);

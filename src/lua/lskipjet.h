@@ -83,6 +83,7 @@ int sjl_find_lua(const char *rel, char *buf, size_t n);
 /* Parts of the module. */
 void sjl_open_scenario(lua_State *L);
 void sjl_open_trajectory(lua_State *L);
+void sjl_open_files(lua_State *L);
 void sjl_open_plot(lua_State *L);
 void sjl_open_optimize(lua_State *L);
 

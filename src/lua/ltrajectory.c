@@ -9,6 +9,7 @@
 #include <string.h>
 #include <unistd.h>
 
+#include "atomic_file.h"
 #include "earth.h"
 #include "lskipjet.h"
 
@@ -189,50 +190,63 @@ static int tr_rows(lua_State *L)
     return 1;
 }
 
-/* Writes to a temporary file beside `path` and renames it into place, so
- * a failed write leaves no half file. */
+/* Rows go through a 64 KiB buffer into an atomic file (atomic_file.h):
+ * the CSV is written whole or not at all, with the modes and symlink
+ * handling of every file skipjet writes. No Lua error is raised between
+ * open and commit, so the temporary file cannot be left behind. */
+typedef struct CsvOut {
+    SjAtomicFile f;
+    char buf[65536];
+    size_t len;
+    int rc;
+    SjErr err;
+} CsvOut;
+
+static void csv_put(CsvOut *o, const char *s, size_t n)
+{
+    if (o->rc != SJ_OK) return;
+    if (o->len + n > sizeof o->buf) {
+        o->rc = sj_afile_write(&o->f, o->buf, o->len, &o->err);
+        o->len = 0;
+        if (n > sizeof o->buf) {
+            if (o->rc == SJ_OK) o->rc = sj_afile_write(&o->f, s, n, &o->err);
+            return;
+        }
+    }
+    memcpy(o->buf + o->len, s, n);
+    o->len += n;
+}
+
 static int tr_csv(lua_State *L)
 {
     LTraj *t = luaL_checkudata(L, 1, SJL_TRAJECTORY);
     const char *path = luaL_checkstring(L, 2);
-    size_t len = strlen(path);
-    char *tmp = malloc(len + 16);
-    if (!tmp) return luaL_error(L, "csv: out of memory");
-    snprintf(tmp, len + 16, "%s.tmpXXXXXX", path);
-    int fd = mkstemp(tmp);
-    if (fd < 0) {
-        int e = errno;
-        free(tmp);
-        return luaL_error(L, "csv: cannot write '%s': %s", path, strerror(e));
+    CsvOut *o = malloc(sizeof *o);
+    if (!o) return luaL_error(L, "csv: out of memory");
+    o->len = 0;
+    o->rc = sj_afile_open(&o->f, path, 0, &o->err);
+    char cell[80];
+    for (int c = 0; o->rc == SJ_OK && c < SJ_NCOLS; c++) {
+        int n = snprintf(cell, sizeof cell, "%s%s [%s]", c ? "," : "", sj_columns[c].name, sj_columns[c].unit);
+        csv_put(o, cell, (size_t)n);
     }
-    FILE *f = fdopen(fd, "w");
-    int ok = f != NULL;
-    for (int c = 0; ok && c < SJ_NCOLS; c++)
-        ok = fprintf(f, "%s%s [%s]", c ? "," : "", sj_columns[c].name, sj_columns[c].unit) > 0;
-    if (ok) ok = fputc('\n', f) != EOF;
-    char num[40];
-    for (size_t i = 0; ok && i < t->tr.n; i++) {
-        for (int c = 0; ok && c < SJ_NCOLS; c++) {
+    csv_put(o, "\n", 1);
+    for (size_t i = 0; o->rc == SJ_OK && i < t->tr.n; i++) {
+        for (int c = 0; c < SJ_NCOLS; c++) {
             double v = t->tr.col[c][i] * (sj_columns[c].is_angle ? 1 / SJ_DEG : 1);
-            snprintf(num, sizeof num, "%.10g", v);
-            ok = fputs(c ? "," : "", f) != EOF && fputs(num, f) != EOF;
+            int n = snprintf(cell, sizeof cell, "%s%.10g", c ? "," : "", v);
+            csv_put(o, cell, (size_t)n);
         }
-        if (ok) ok = fputc('\n', f) != EOF;
+        csv_put(o, "\n", 1);
     }
-    int e = errno;
-    if (f) {
-        if (fflush(f) != 0 || fsync(fileno(f)) != 0) ok = 0, e = errno;
-        if (fclose(f) != 0 && ok) ok = 0, e = errno;
-    } else {
-        close(fd);
-    }
-    if (ok && rename(tmp, path) != 0) ok = 0, e = errno;
-    if (!ok) {
-        unlink(tmp);
-        free(tmp);
-        return luaL_error(L, "csv: cannot write '%s': %s", path, strerror(e));
-    }
-    free(tmp);
+    if (o->rc == SJ_OK && o->len) o->rc = sj_afile_write(&o->f, o->buf, o->len, &o->err);
+    if (o->rc == SJ_OK) o->rc = sj_afile_commit(&o->f, &o->err);
+    else sj_afile_abort(&o->f); /* also safe after a failed open */
+    int rc = o->rc;
+    char msg[SJ_ERRMSG_MAX];
+    memcpy(msg, o->err.msg, sizeof msg);
+    free(o);
+    if (rc != SJ_OK) return luaL_error(L, "csv: %s", msg);
     lua_pushinteger(L, (lua_Integer)t->tr.n);
     return 1;
 }
