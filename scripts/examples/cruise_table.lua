@@ -5,7 +5,7 @@ local sj = require "skipjet"
 local sweep = require "skipjet.sweep"
 local report = require "skipjet.report"
 local out = arg and arg[1] or "out"
-os.execute(("mkdir -p '%s'"):format(out))
+sj.mkdir(out)
 
 local base = sj.preset("fig6"):with { output = { dt = 0 } }
 local rows = sweep(base, {

@@ -4,7 +4,7 @@
 local sj = require "skipjet"
 local report = require "skipjet.report"
 local out = arg and arg[1] or "out"
-os.execute(("mkdir -p '%s'"):format(out))
+sj.mkdir(out)
 
 local rows, trs, labels = {}, {}, {}
 for _, K in ipairs { 1.5, 2.5, 3.5 } do

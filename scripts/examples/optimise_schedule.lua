@@ -4,7 +4,7 @@
 local sj = require "skipjet"
 local report = require "skipjet.report"
 local out = arg and arg[1] or "out"
-os.execute(("mkdir -p '%s'"):format(out))
+sj.mkdir(out)
 
 local sc = sj.preset("fig7")
 local fixed = sj.simulate(sc)
@@ -25,9 +25,7 @@ report.table({
 for _, c in ipairs(r.constraints) do print(("constraint %s: %s"):format(c.name, c.holds and "holds" or "violated")) end
 print(("%d evaluations in %.1f s (%s, seed %d)"):format(r.evals, r.wall_s, r.method, r.seed))
 
-local f = assert(io.open(out .. "/fig7_optimised.lua", "w"))
-f:write(tostring(r.best_scenario))
-f:close()
+sj.write_file(out .. "/fig7_optimised.lua", tostring(r.best_scenario))
 print("wrote " .. out .. "/fig7_optimised.lua (skipjet " .. out .. "/fig7_optimised.lua opens it)")
 print("wrote " .. sj.plot({ fixed, r.trajectory }, { panels = "L:H", labels = { "fixed schedule", "optimised" },
   refs = { { "H", 22000, "H min" } }, png = out .. "/optimise_schedule.png",

@@ -4,7 +4,7 @@
 local sj = require "skipjet"
 local report = require "skipjet.report"
 local out = arg and arg[1] or "out"
-os.execute(("mkdir -p '%s'"):format(out))
+sj.mkdir(out)
 
 local schedule = {}
 for i = 0, 11 do schedule[#schedule + 1] = { 300 * i, 300 * i + 100 } end

@@ -3,7 +3,6 @@
 -- Returns the key numbers (a list of {figure=, script=, rows=}; the tests
 -- check them).
 --   skipjet run scripts/paper/all.lua [OUTDIR] [--quick]
-package.path = (arg and arg[0] and arg[0]:match("^(.*)/") or "scripts/paper") .. "/?.lua;" .. package.path
 local P = require "paper"
 local out, quick = P.args(...)
 local args = { ... }
@@ -50,10 +49,7 @@ if #failed > 0 then
   lines[#lines + 1] = "Failed: " .. table.concat(failed, ", ")
 end
 local path = out .. "/summary.md"
-local f = assert(io.open(path .. ".tmp", "w"))
-f:write(table.concat(lines, "\n"), "\n")
-assert(f:close())
-assert(os.rename(path .. ".tmp", path))
+P.sj.write_file(path, { table.concat(lines, "\n"), "\n" })
 print("wrote " .. path)
 if #failed > 0 then error("scripts failed: " .. table.concat(failed, ", "), 0) end
 return results

@@ -2,7 +2,6 @@
 -- (33 520 kg, 27 200 kg of kerosene, M 3.1-3.2 at 17.5-25.5 km) through the
 -- constant-parameter cruise model with K = 3.5, against 6500 km flown and
 -- 8000 km planned; also at the band's ends, 17.5 and 25.5 km.
-package.path = (arg and arg[0] and arg[0]:match("^(.*)/") or "scripts/paper") .. "/?.lua;" .. package.path
 local P = require "paper"
 local sj = P.sj
 local out = P.args(...)

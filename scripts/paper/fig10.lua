@@ -1,7 +1,6 @@
 -- The paper's Fig. 10: heat load Q (the integral of rho V^3 / 2) against
 -- range for constant-parameter cruise (Fig. 6) and optimised skip flight
 -- (Fig. 9), K = 1.5, 2.5, 3.5; and the ratio (paper: about 10x lower for skip).
-package.path = (arg and arg[0] and arg[0]:match("^(.*)/") or "scripts/paper") .. "/?.lua;" .. package.path
 local P = require "paper"
 local sj = P.sj
 local out, quick = P.args(...)

@@ -1,7 +1,6 @@
 -- The paper's Figs. 2 and 3: boost trajectories from the ground with the
 -- solid booster alone (1) and the booster followed by the ramjet (2); the
 -- altitude over range, and the speed over altitude, to the apogee.
-package.path = (arg and arg[0] and arg[0]:match("^(.*)/") or "scripts/paper") .. "/?.lua;" .. package.path
 local P = require "paper"
 local sj = P.sj
 local out = P.args(...)

@@ -2,7 +2,6 @@
 -- the fuel used for it (fraction of the 1000 kg launch mass), for the
 -- solid booster at 60-90 deg and the booster + ramjet at 50-70 deg; and the
 -- fraction that reaches 2000 m/s (paper: > 70 % solid, < 40 % hybrid).
-package.path = (arg and arg[0] and arg[0]:match("^(.*)/") or "scripts/paper") .. "/?.lua;" .. package.path
 local P = require "paper"
 local sj = P.sj
 local out, quick = P.args(...)

@@ -1,6 +1,5 @@
 -- The paper's Fig. 5: glides with the engine off, m = 600 kg, V0 = 1500 m/s,
 -- theta0 = 0, K = 1.5, 2.5, 3.5 (H0 is not given in the paper: 20 km here).
-package.path = (arg and arg[0] and arg[0]:match("^(.*)/") or "scripts/paper") .. "/?.lua;" .. package.path
 local P = require "paper"
 local sj = P.sj
 local out = P.args(...)

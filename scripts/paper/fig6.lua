@@ -1,7 +1,6 @@
 -- The paper's Fig. 6: constant-parameter cruise range (descent included)
 -- against velocity at H = 20 km for K = 1.5, 2.5, 3.5, from 600 kg with
 -- 360 kg (a: 36 % of the launch mass) or 480 kg (b: 48 %) of marching fuel.
-package.path = (arg and arg[0] and arg[0]:match("^(.*)/") or "scripts/paper") .. "/?.lua;" .. package.path
 local P = require "paper"
 local sj = P.sj
 local sweep = require "skipjet.sweep"

@@ -11,7 +11,6 @@
 -- theta of (b) over the first 1500 s).
 --   skipjet run scripts/paper/fig7.lua [OUTDIR] [--quick] [--seed=N] [--evals=N]
 --                                      [--method=NAME] [--threads=N]
-package.path = (arg and arg[0] and arg[0]:match("^(.*)/") or "scripts/paper") .. "/?.lua;" .. package.path
 local P = require "paper"
 local sj = P.sj
 local out, quick = P.args(...)
@@ -43,13 +42,11 @@ local at6000 = reached(r)
 -- the optimised scenario as a Lua file (tostring writes numbers that read back exactly)
 local function write_scenario(res, name, what)
   local path = out .. "/" .. name
-  local f = assert(io.open(path .. ".tmp", "w"))
-  f:write(("-- The Fig. 7 case with an engine schedule optimised by sj.optimize\n" ..
-           "-- (%s; %s, %s, seed %d, %d evaluations): %.1f km.\nreturn "):format(
-           what, res.method, res.param, res.seed, res.evals, res.summary.range / 1e3))
-  f:write((tostring(res.best_scenario):gsub("^return ", "")))
-  assert(f:close())
-  assert(os.rename(path .. ".tmp", path))
+  sj.write_file(path, {
+    ("-- The Fig. 7 case with an engine schedule optimised by sj.optimize\n" ..
+     "-- (%s; %s, %s, seed %d, %d evaluations): %.1f km.\nreturn "):format(
+      what, res.method, res.param, res.seed, res.evals, res.summary.range / 1e3),
+    (tostring(res.best_scenario):gsub("^return ", "")) })
   local reflown = sj.simulate(sj.load(path)).summary.range
   assert(reflown == res.summary.range,
     ("fig7: %s flies %.3f km, not %.3f km"):format(path, reflown / 1e3, res.summary.range / 1e3))

@@ -4,7 +4,6 @@
 -- optimised for range (sj.optimize, the default method). The paper gives no
 -- number of burns for Fig. 9; 8 burns (16 parameters) reach longer ranges
 -- within the budget than 15 do (share/doc/paper.md).
-package.path = (arg and arg[0] and arg[0]:match("^(.*)/") or "scripts/paper") .. "/?.lua;" .. package.path
 local P = require "paper"
 local sj = P.sj
 local out, quick = P.args(...)

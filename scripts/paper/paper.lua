@@ -13,27 +13,20 @@ function P.args(...)
     if a == "--quick" then quick = true elseif a:sub(1, 2) ~= "--" then out = a end
   end
   if os.getenv("SKIPJET_PAPER_QUICK") == "1" then quick = true end
-  assert(os.execute(("mkdir -p '%s'"):format(out:gsub("'", "'\\''"))), "cannot create " .. out)
+  sj.mkdir(out)
   return out, quick
 end
 
---- Writes a CSV file whole or not at all: columns is a list of names,
--- data a table of equal-length lists (by name).
+--- Writes a CSV file whole or not at all (sj.csv): columns is a list of
+-- names, data a table of equal-length lists (by name).
 function P.csv(path, columns, data)
-  local tmp = path .. ".tmp"
-  local f = assert(io.open(tmp, "w"))
-  f:write(table.concat(columns, ","), "\n")
-  local n = #data[columns[1]]
-  for i = 1, n do
-    local cells = {}
-    for j, c in ipairs(columns) do
-      local v = data[c][i]
-      cells[j] = type(v) == "number" and ("%.10g"):format(v) or tostring(v)
-    end
-    f:write(table.concat(cells, ","), "\n")
+  local rows = {}
+  for i = 1, #data[columns[1]] do
+    local r = {}
+    for j, c in ipairs(columns) do r[j] = data[c][i] end
+    rows[i] = r
   end
-  assert(f:close())
-  assert(os.rename(tmp, path))
+  sj.csv.write(path, columns, rows)
   return path
 end
 

@@ -4,7 +4,6 @@
 -- RK2 at dt = 0.1 s against adaptive Dormand-Prince), for the Fig. 7 flight
 -- with its fixed schedule, a schedule optimised once (with the defaults),
 -- and the best Fig. 6b cruise (K = 3.5, 480 kg of fuel).
-package.path = (arg and arg[0] and arg[0]:match("^(.*)/") or "scripts/paper") .. "/?.lua;" .. package.path
 local P = require "paper"
 local sj = P.sj
 local report = require "skipjet.report"

@@ -23,6 +23,8 @@ io.stdout = setmetatable({
   end,
 }, { __index = function() return function() end end })
 local root = arg[1] or "."
+-- the paper's scripts run here in-process: their modules as `skipjet run` finds them
+package.path = root .. "/scripts/paper/?.lua;" .. package.path
 local dir = os.tmpname()
 os.remove(dir)
 assert(os.execute("mkdir -p " .. dir))
