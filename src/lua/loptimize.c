@@ -68,7 +68,7 @@ typedef struct Held {
 
 static int held_gc(lua_State *L)
 {
-    Held *h = lua_touserdata(L, 1);
+    Held *h = luaL_checkudata(L, 1, "skipjet.OptimizeHeld");
     if (h->res) sj_sched_result_free(h->res);
     free(h->res);
     if (h->lo) {

@@ -23,9 +23,11 @@ typedef struct PlotterBox {
     SjPlotter *p;
 } PlotterBox;
 
+#define PLOTTER_BOX "skipjet.PlotterBox"
+
 static int box_gc(lua_State *L)
 {
-    PlotterBox *b = lua_touserdata(L, 1);
+    PlotterBox *b = luaL_checkudata(L, 1, PLOTTER_BOX);
     sj_plotter_free(b->p);
     b->p = NULL;
     return 0;
@@ -41,9 +43,12 @@ static SjPlotter *plotter(lua_State *L)
     lua_pop(L, 1);
     PlotterBox *b = lua_newuserdatauv(L, sizeof *b, 0); /* box */
     b->p = NULL;
-    lua_createtable(L, 0, 1);
-    lua_pushcfunction(L, box_gc);
-    lua_setfield(L, -2, "__gc");
+    if (luaL_newmetatable(L, PLOTTER_BOX)) {
+        lua_pushcfunction(L, box_gc);
+        lua_setfield(L, -2, "__gc");
+        lua_pushliteral(L, PLOTTER_BOX);
+        lua_setfield(L, -2, "__metatable");
+    }
     lua_setmetatable(L, -2);
     b->p = sj_plotter_new();
     if (!b->p) luaL_error(L, "plot: out of memory");

@@ -3,6 +3,7 @@
  * events are tables built once, csv() writes whole files or nothing. */
 #define _GNU_SOURCE
 #include <errno.h>
+#include <limits.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -18,12 +19,19 @@ typedef struct LTraj {
     char name[64]; /* the scenario's, for tostring */
 } LTraj;
 
+/* A column reads its trajectory's rows at each access, never a copy of
+ * their pointer: the trajectory's __gc, called by hand, empties it and
+ * the column with it instead of leaving a dangling pointer. */
 typedef struct LColumn {
-    const double *v; /* points into the trajectory (kept alive by the uservalue) */
-    size_t n;
+    const LTraj *t; /* the trajectory (kept alive by the uservalue) */
     int col;
     double scale;
 } LColumn;
+
+static size_t col_n(const LColumn *c)
+{
+    return c->t->tr.col[c->col] ? c->t->tr.n : 0;
+}
 
 enum { UV_SCENARIO = 1, UV_SUMMARY, UV_EVENTS, UV_COUNT = 3 };
 
@@ -151,8 +159,7 @@ static int tr_column(lua_State *L)
     LTraj *t = luaL_checkudata(L, 1, SJL_TRAJECTORY);
     int c = col_index_of(L, 2);
     LColumn *col = lua_newuserdatauv(L, sizeof *col, 1);
-    col->v = t->tr.col[c];
-    col->n = t->tr.n;
+    col->t = t;
     col->col = c;
     col->scale = sj_columns[c].is_angle ? 1 / SJ_DEG : 1;
     lua_pushvalue(L, 1);
@@ -302,7 +309,7 @@ static int tr_len(lua_State *L)
 static int tr_gc(lua_State *L)
 {
     LTraj *t = luaL_checkudata(L, 1, SJL_TRAJECTORY);
-    sj_traj_free(&t->tr);
+    sj_traj_free(&t->tr); /* leaves it empty: n = 0, no rows */
     return 0;
 }
 
@@ -318,11 +325,11 @@ static int tr_tostring(lua_State *L)
 
 static int col_index(lua_State *L)
 {
-    LColumn *c = lua_touserdata(L, 1);
+    LColumn *c = luaL_checkudata(L, 1, SJL_COLUMN);
     if (lua_type(L, 2) == LUA_TNUMBER) {
         lua_Integer i = lua_tointeger(L, 2);
-        if (i < 1 || (size_t)i > c->n) return 0;
-        lua_pushnumber(L, c->v[i - 1] * c->scale);
+        if (i < 1 || (size_t)i > col_n(c)) return 0;
+        lua_pushnumber(L, c->t->tr.col[c->col][i - 1] * c->scale);
         return 1;
     }
     const char *k = luaL_checkstring(L, 2);
@@ -336,16 +343,18 @@ static int col_index(lua_State *L)
 static int col_len(lua_State *L)
 {
     LColumn *c = luaL_checkudata(L, 1, SJL_COLUMN);
-    lua_pushinteger(L, (lua_Integer)c->n);
+    lua_pushinteger(L, (lua_Integer)col_n(c));
     return 1;
 }
 
 static int col_table(lua_State *L)
 {
     LColumn *c = luaL_checkudata(L, 1, SJL_COLUMN);
-    lua_createtable(L, (int)c->n, 0);
-    for (size_t i = 0; i < c->n; i++) {
-        lua_pushnumber(L, c->v[i] * c->scale);
+    size_t n = col_n(c);
+    const double *v = c->t->tr.col[c->col];
+    lua_createtable(L, n < INT_MAX ? (int)n : 0, 0);
+    for (size_t i = 0; i < n; i++) {
+        lua_pushnumber(L, v[i] * c->scale);
         lua_rawseti(L, -2, (lua_Integer)i + 1);
     }
     return 1;
@@ -354,12 +363,14 @@ static int col_table(lua_State *L)
 static int col_minmax(lua_State *L)
 {
     LColumn *c = luaL_checkudata(L, 1, SJL_COLUMN);
-    if (c->n == 0) return 0;
+    size_t n = col_n(c);
+    const double *v = c->t->tr.col[c->col];
+    if (n == 0) return 0;
     double lo = INFINITY, hi = -INFINITY;
     size_t ilo = 0, ihi = 0;
-    for (size_t i = 0; i < c->n; i++) {
-        if (c->v[i] < lo) lo = c->v[i], ilo = i;
-        if (c->v[i] > hi) hi = c->v[i], ihi = i;
+    for (size_t i = 0; i < n; i++) {
+        if (v[i] < lo) lo = v[i], ilo = i;
+        if (v[i] > hi) hi = v[i], ihi = i;
     }
     int want_max = lua_toboolean(L, lua_upvalueindex(1));
     lua_pushnumber(L, (want_max ? hi : lo) * c->scale);
@@ -371,7 +382,7 @@ static int col_tostring(lua_State *L)
 {
     LColumn *c = luaL_checkudata(L, 1, SJL_COLUMN);
     lua_pushfstring(L, "skipjet.Column(%s [%s], %d values)", sj_columns[c->col].name, sj_columns[c->col].unit,
-                    (int)c->n);
+                    (int)col_n(c));
     return 1;
 }
 
@@ -426,6 +437,10 @@ void sjl_open_trajectory(lua_State *L)
         lua_newtable(L);
         luaL_setfuncs(L, m, 0);
         lua_setfield(L, -2, "methods");
+        /* getmetatable gives this, setmetatable refuses: Lua code cannot
+         * reach __gc or swap the methods */
+        lua_pushliteral(L, SJL_TRAJECTORY);
+        lua_setfield(L, -2, "__metatable");
     }
     lua_pop(L, 1);
     if (luaL_newmetatable(L, SJL_COLUMN)) {
@@ -442,6 +457,8 @@ void sjl_open_trajectory(lua_State *L)
         lua_pushcclosure(L, col_minmax, 1);
         lua_setfield(L, -2, "max");
         lua_setfield(L, -2, "methods");
+        lua_pushliteral(L, SJL_COLUMN);
+        lua_setfield(L, -2, "__metatable");
     }
     lua_pop(L, 1);
     lua_pushcfunction(L, l_columns);
