@@ -32,10 +32,22 @@ static int call_number(LOpt *lo, lua_State *co, int ref, const SjSchedule *s,
     }
     int ok = lua_type(co, -1) == LUA_TNUMBER;
     *out = ok ? lua_tonumber(co, -1) : NAN;
-    if (!ok) {
+    /* NaN compares false with everything and an objective of -inf beats
+     * every real point; an infinite constraint turns its penalty into NaN:
+     * each would silently steer the search (an objective of math.huge, a
+     * point no one wants, is fine) */
+    int is_objective = ref == lo->fn_ref;
+    int bad = ok && (isnan(*out) || (is_objective ? *out == -INFINITY : isinf(*out)));
+    if (!ok || bad) {
         char msg[96];
-        snprintf(msg, sizeof msg, "must return a number (got %s)", luaL_typename(co, -1));
+        if (!ok) snprintf(msg, sizeof msg, "must return a number (got %s)", luaL_typename(co, -1));
+        else if (is_objective)
+            snprintf(msg, sizeof msg, "must return a number that is not NaN or -inf (got %s)",
+                     isnan(*out) ? "nan" : "-inf");
+        else snprintf(msg, sizeof msg, "must return a finite number (got %s)",
+                      isnan(*out) ? "nan" : *out > 0 ? "inf" : "-inf");
         set_error(lo, what, msg);
+        ok = 0;
     }
     lua_pop(co, 1);
     return ok ? 0 : -1;

@@ -11,6 +11,8 @@ endforeach
 # sj.optimize through the real program
 test('optim_lua', skipjet_exe, args : ['run', src_root / 'tests/optim/test_optimize.lua'],
   suite : ['skipjet', 'optim'], protocol : 'tap', timeout : 300, workdir : src_root)
+test('optim_values', skipjet_exe, args : ['run', src_root / 'tests/optim/test_optimize_values.lua'],
+  suite : ['skipjet', 'optim'], protocol : 'tap', timeout : 300, workdir : src_root)
 
 # the stored best-known optima of the benchmark set flown again
 test('optim_best_known', skipjet_exe, args : ['run', src_root / 'tests/optim/test_best_known.lua'],
