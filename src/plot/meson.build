@@ -1,6 +1,7 @@
 # gnuplot driver (one process per plot target, over pipes): the library
 # sjplot, used by sj.plot, the TUI, the plot tests and the plot benchmark.
-# Uses only libc, libm and pthreads, plus the core's error record.
+# Uses only libc, libm and pthreads, plus the core's error record and the
+# atomic file writer of src/util.
 # plot_internal.h says which file holds which step of a plot.
 plot_sources = files(
   'gp_proc.c',
@@ -20,7 +21,7 @@ plot_sources = files(
 plot_inc = include_directories('.')
 plot_lib = static_library('sjplot', plot_sources,
   include_directories : plot_inc,
-  dependencies : [core_dep, libm, threads],
+  dependencies : [core_dep, util_dep, libm, threads],
   pic : true)
 plot_dep = declare_dependency(link_with : plot_lib, include_directories : plot_inc,
-  dependencies : [core_dep, libm, threads])
+  dependencies : [core_dep, util_dep, libm, threads])

@@ -127,7 +127,7 @@ static int prepare(Build *B, Target *tg, SjPlotStyle def_style, SjErr *err)
     rc = plot_tmp_dir(&p->tmp, err);
     if (rc == SJ_OK && plot_is_file_term(tg->term)) {
         rc = plot_tmp_output(&p->tmp, sp->path, err);
-        tg->tmp = p->tmp.out;
+        tg->tmp = rc == SJ_OK ? p->tmp.out.tmp : NULL;
     }
     return rc;
 }
@@ -170,7 +170,7 @@ int plot_draw(SjPlotter *p, const SjPlotSeries *s, int ns, const SjPlotSpec *spe
                             sp->color != SJ_PLOT_MONO, &p->lines, err);
         if (rc == SJ_OK) p->nlines = tg.h;
     }
-    if (p->tmp.out[0]) {
+    if (p->tmp.out_open) {
         rc = plot_tmp_finish_output(&p->tmp, sp->path, rc, err);
         if (rc == SJ_OK && !(p->path = strdup(sp->path)))
             rc = sj_err(err, SJ_ENOMEM, "plot: out of memory");

@@ -1,6 +1,6 @@
 /* Internal to src/plot: the plotter's state and the pieces a plot is built
  * from. One file per step of a plot:
- *   plot_tmpfiles.c  private data folders and temporary output files, removed
+ *   plot_tmpfiles.c  private data folders and exports (atomic_file.h), removed
  *                    at exit and on SIGTERM/SIGHUP
  *   plot_terminal.c  which gnuplot terminal (text, PNG, SVG, PDF, window)
  *   plot_axes.c      "x:y" panels, their columns, data ranges, tic steps
@@ -17,6 +17,7 @@
 
 #include <sys/types.h>
 
+#include "atomic_file.h"
 #include "gp_proc.h"
 #include "plot_buf.h"
 #include "sj_plot.h"
@@ -33,14 +34,14 @@ extern const char *const plot_palette[8];
 
 /* {==== Temporary files (plot_tmpfiles.c) ====} */
 
-/* A plotter's temporary paths. Both are also published to a table that a
- * SIGTERM/SIGHUP handler reads (installed while any path exists, when the
- * signal had its default action), so that a killed export leaves nothing. */
+/* A plotter's temporary paths, published in tmp_registry.h (SIGTERM,
+ * SIGHUP and exit remove them), so that a killed export leaves nothing. */
 typedef struct PlotTmp {
     char dir[512];        /* private folder for data files, "" until needed */
     pid_t owner;          /* the process that made dir */
-    char out[1100];       /* temporary output file while a file plot runs */
-    int dir_slot, out_slot; /* in the signal table, -1 when not published */
+    int dir_slot;         /* dir's slot in the registry, -1 when not published */
+    SjAtomicFile out;     /* the export while a file plot runs: gnuplot writes out.tmp */
+    int out_open;
     struct PlotTmp *next; /* registry for the exit cleanup */
 } PlotTmp;
 
@@ -49,10 +50,10 @@ void plot_tmp_register(PlotTmp *t);
 void plot_tmp_unregister(PlotTmp *t);
 /* Creates the data folder if it is missing (in $TMPDIR, else /tmp). */
 int plot_tmp_dir(PlotTmp *t, SjErr *err);
-/* Creates t->out next to path (so the rename stays on one file system). */
+/* Prepares the export to path: t->out.tmp is where gnuplot writes. */
 int plot_tmp_output(PlotTmp *t, const char *path, SjErr *err);
-/* Renames t->out to path when ok (checking gnuplot wrote something), else
- * removes it; forgets it either way. Returns rc, or the rename's error. */
+/* Puts the export in place when rc is ok (checking gnuplot wrote
+ * something), else drops it. Returns rc, or the commit's error. */
 int plot_tmp_finish_output(PlotTmp *t, const char *path, int rc, SjErr *err);
 /* Removes the data folder and any temporary output. */
 void plot_tmp_remove(PlotTmp *t);

@@ -31,6 +31,9 @@ test('plot_lua_nopath', skipjet_exe,
   env : ['PATH=/nonexistent-bin', 'SKIPJET_GNUPLOT='],
   suite : ['skipjet', 'plot'], protocol : 'tap', timeout : 120, workdir : src_root)
 
+test('plot_targets', skipjet_exe, args : ['run', src_root / 'tests/plot/test_plot_targets.lua'],
+  suite : ['skipjet', 'plot'], protocol : 'tap', timeout : 120, workdir : src_root)
+
 # SIGPIPE after a plot, SIGTERM/SIGHUP during an export (a fake gnuplot
 # that hangs keeps the export's temporary files on disk)
 test('plot_signals', find_program('bash'),
