@@ -82,3 +82,9 @@ if not curses.found()
     args : [src_root / 'tests/build/test_no_tui.sh', skipjet_exe.full_path()],
     depends : skipjet_exe, suite : ['skipjet', 'build'], protocol : 'tap', workdir : src_root)
 endif
+
+# fuzzed scenario files: 2000 in each build that runs the suite 'fuzz', a worker's timeout per file
+test('fuzz_scenarios', find_program('python3'),
+  args : [src_root / 'tests/fuzz/run_fuzz.py', skipjet_exe.full_path(), '--files', '2000', '--seed', '1',
+          '--timeout', '120', '--tap'],
+  depends : skipjet_exe, suite : ['skipjet', 'fuzz'], protocol : 'tap', timeout : 1800, workdir : src_root)
