@@ -8,7 +8,7 @@
 
 const char *const tui_ctx_title[TUI_NCTX] = {
     "Editor and screen", "Schedule rows", "Lua console", "Typing a line (console, edits, prompts)",
-    "Optimiser", "Help screen",
+    "Optimiser running", "Optimiser finished", "Help screen",
 };
 
 const TuiKey tui_keys[] = {
@@ -68,14 +68,14 @@ const TuiKey tui_keys[] = {
     {TUI_CTX_LINE, {ENTER_KEYS}, ACT_LE_ACCEPT, "Enter", "run the line / accept"},
     {TUI_CTX_LINE, {27, CTRL('g')}, ACT_LE_CANCEL, "Esc, Ctrl-G", "cancel (in the console: close it)"},
 
-    {TUI_CTX_OPTIM, {27, 's'}, ACT_OPT_STOP, "Esc, s", "stop the run and keep the best so far"},
-    {TUI_CTX_OPTIM, {'a', 'y'}, ACT_OPT_ACCEPT, "a, y", "accept the best schedule into the editor (u undoes it)"},
-    {TUI_CTX_OPTIM, {'d', 'n'}, ACT_OPT_DISCARD, "d, n", "discard the result"},
+    {TUI_CTX_OPTIM_RUN, {27, 's'}, ACT_OPT_STOP, "Esc, s", "stop the run and keep the best so far"},
+    {TUI_CTX_OPTIM_DONE, {'a', 'y'}, ACT_OPT_ACCEPT, "a, y", "accept the best schedule into the editor (u undoes it)"},
+    {TUI_CTX_OPTIM_DONE, {'d', 'n'}, ACT_OPT_DISCARD, "d, n", "discard the result"},
 
-    {TUI_CTX_HELP, {'j', KEY_DOWN}, ACT_DOWN, "j, Down", "scroll down"},
-    {TUI_CTX_HELP, {'k', KEY_UP}, ACT_UP, "k, Up", "scroll up"},
-    {TUI_CTX_HELP, {' ', KEY_NPAGE}, ACT_PGDN, "Space, PgDn", "page down"},
-    {TUI_CTX_HELP, {KEY_PPAGE}, ACT_PGUP, "PgUp", "page up"},
+    {TUI_CTX_HELP, {'j', KEY_DOWN}, ACT_HELP_DOWN, "j, Down", "scroll down"},
+    {TUI_CTX_HELP, {'k', KEY_UP}, ACT_HELP_UP, "k, Up", "scroll up"},
+    {TUI_CTX_HELP, {' ', KEY_NPAGE}, ACT_HELP_PGDN, "Space, PgDn", "page down"},
+    {TUI_CTX_HELP, {KEY_PPAGE}, ACT_HELP_PGUP, "PgUp", "page up"},
     {TUI_CTX_HELP, {27, 'q', '?', KEY_F(1)}, ACT_HELP_CLOSE, "Esc, q, ?", "close the help"},
 };
 

@@ -12,7 +12,8 @@ typedef enum TuiCtx {
     TUI_CTX_SCHED,   /* on a schedule row of the editor */
     TUI_CTX_CONSOLE, /* the Lua console has the focus */
     TUI_CTX_LINE,    /* any line being typed: console, field edit, prompts */
-    TUI_CTX_OPTIM,   /* an optimisation is running or finished */
+    TUI_CTX_OPTIM_RUN,  /* an optimisation is running */
+    TUI_CTX_OPTIM_DONE, /* an optimisation has finished: its result waits */
     TUI_CTX_HELP,    /* the help screen */
     TUI_NCTX
 } TuiCtx;
@@ -34,7 +35,8 @@ typedef enum TuiAction {
     /* optimiser */
     ACT_OPT_STOP, ACT_OPT_ACCEPT, ACT_OPT_DISCARD,
     /* help */
-    ACT_HELP_CLOSE
+    ACT_HELP_DOWN, ACT_HELP_UP, ACT_HELP_PGDN, ACT_HELP_PGUP, ACT_HELP_CLOSE,
+    ACT_COUNT
 } TuiAction;
 
 #define TUI_MAX_KEYS 4

@@ -1,6 +1,7 @@
 /* Background optimisation (see tui_optim.h). The run owns a lua_State of
  * its own: nothing of the UI's Lua state is touched from the thread; only
- * strings (Lua source of scenarios) and finished runs cross over. */
+ * strings (Lua source of scenarios) and finished runs cross over, under
+ * the mutex. */
 #define _POSIX_C_SOURCE 200809L
 #include "tui_optim.h"
 
@@ -19,72 +20,90 @@
 #include "schedule_opt.h"
 #include "script.h"
 #include "sj_clock.h"
+#include "tui_chunks.h"
+#include "tui_model.h"
 
-static struct {
+struct TuiOptim {
     pthread_mutex_t mu;
     int wake_fd;
-    int state;          /* 0 idle, 1 running, 2 finished */
-    int thread_live, joined;
+    TuiOptState state;
+    int thread_live;        /* th is to be joined */
     pthread_t th;
-    atomic_int cancel;
-    atomic_int stop;
-    char *src;          /* the scenario to optimise (Lua source) */
+    atomic_int cancel;      /* the binding's cancel flag for the run */
+    atomic_int stop;        /* progress returns false */
+    char *src;              /* the scenario to optimise (Lua source) */
     char opts[512];
-    /* progress */
+    /* progress, under mu */
     long evals;
-    double best_range;  /* m, NaN if unknown */
+    double best_range;      /* m, NaN if unknown */
     double start_range;
-    double t0;
-    double elapsed;
-    int have_best;      /* best_sched holds the best schedule */
+    double t0, elapsed;
+    int have_best;          /* best_sched holds the best schedule */
     SjSchedule best_sched;
-    TuiRun *best_run;   /* newest best run, not yet taken */
+    TuiRun *best_run;       /* newest best run, not yet taken */
     char err[512];
     int finished;
-    /* the parameterisation sj.optimize uses, to fly the best x of a progress call */
+    int auto_pin;           /* the editor's run was pinned for the run */
+    /* the parameterisation sj.optimize uses, to fly the best x of a
+     * progress call (thread only) */
     int live;
-    int auto_pin;
     SjParam param;
     SjScenario base;
-} O = {.mu = PTHREAD_MUTEX_INITIALIZER, .wake_fd = -1};
+};
 
-static void wake(void)
+static void wake(TuiOptim *o)
 {
-    if (O.wake_fd >= 0) {
+    if (o->wake_fd >= 0) {
         char c = 'o';
-        ssize_t n = write(O.wake_fd, &c, 1);
+        ssize_t n = write(o->wake_fd, &c, 1);
         (void)n;
     }
 }
 
-void tui_optim_init(int wake_fd)
+TuiOptim *tui_optim_new(int wake_fd)
 {
-    O.wake_fd = wake_fd;
+    TuiOptim *o = calloc(1, sizeof *o);
+    if (!o) return NULL;
+    pthread_mutex_init(&o->mu, NULL);
+    o->wake_fd = wake_fd;
+    o->best_range = NAN;
+    return o;
 }
 
-int tui_optim_state(void)
+TuiOptState tui_optim_state(TuiOptim *o)
 {
-    pthread_mutex_lock(&O.mu);
-    int s = O.state;
-    pthread_mutex_unlock(&O.mu);
+    pthread_mutex_lock(&o->mu);
+    TuiOptState s = o->state;
+    pthread_mutex_unlock(&o->mu);
     return s;
 }
 
 void tui_optim_default_opts(Tui *t, char *buf, size_t n)
 {
-    lua_State *L = t->L;
-    tui_model_push(t);
-    lua_getfield(L, -1, "schedule");
-    int burns = lua_istable(L, -1) ? (int)luaL_len(L, -1) : 0;
-    lua_pop(L, 2);
-    if (burns < 1) burns = 15;
-    snprintf(buf, n, "burns=%d method=adaptive evals=20000 seed=1", burns);
+    int burns = tui_model_burns(t);
+    snprintf(buf, n, "burns=%d method=adaptive evals=20000 seed=1", burns < 1 ? 15 : burns);
+}
+
+/* {==== the optimiser's thread ====} */
+
+static void publish_run(TuiOptim *o, TuiRun *r, double range, const SjSchedule *s)
+{
+    if (r) snprintf(r->label, sizeof r->label, "optimised");
+    pthread_mutex_lock(&o->mu);
+    if (s) o->best_sched = *s, o->have_best = 1;
+    if (r) {
+        if (o->best_run) tui_run_unref(o->best_run);
+        o->best_run = r;
+        if (!isfinite(range) && r->rc >= 0) range = r->tr.sum.range;
+    }
+    if (isfinite(range)) o->best_range = range;
+    pthread_mutex_unlock(&o->mu);
+    wake(o);
 }
 
 /* the best scenario (index idx of the thread's state): its schedule and its run */
-static void publish_best(lua_State *L, int idx, double range)
+static void publish_best(TuiOptim *o, lua_State *L, int idx, double range)
 {
-    idx = lua_absindex(L, idx);
     SjScenario *sc = malloc(sizeof *sc);
     if (!sc) return;
     if (sjl_toscenario_msg(L, idx, sc) != 0) {
@@ -92,35 +111,20 @@ static void publish_best(lua_State *L, int idx, double range)
         free(sc);
         return;
     }
-    TuiRun *r = tui_run_simulate(sc, NULL);
-    if (r) snprintf(r->label, sizeof r->label, "optimised");
-    pthread_mutex_lock(&O.mu);
-    O.best_sched = sc->schedule;
-    O.have_best = 1;
-    if (r) {
-        if (O.best_run) tui_run_unref(O.best_run);
-        O.best_run = r;
-        if (!isfinite(range) && r->rc >= 0) range = r->tr.sum.range;
-    }
-    if (isfinite(range)) O.best_range = range;
-    pthread_mutex_unlock(&O.mu);
+    publish_run(o, tui_run_simulate(sc, NULL), range, &sc->schedule);
     free(sc);
-    wake();
 }
 
 /* prepare(sc, opts): the parameterisation of the run (only for the default
  * box: with bounds, horizon or burn limits given, progress shows numbers only) */
 static int l_prepare(lua_State *L)
 {
-    O.live = 0;
-    if (sjl_toscenario_msg(L, 1, &O.base) != 0) return 0;
+    TuiOptim *o = lua_touserdata(L, lua_upvalueindex(1));
+    o->live = 0;
+    if (sjl_toscenario_msg(L, 1, &o->base) != 0) return 0;
     static const char *const custom[] = {"bounds", "horizon", "burn_max", "burn_min", NULL};
-    for (int i = 0; custom[i]; i++) {
-        lua_getfield(L, 2, custom[i]);
-        int given = !lua_isnil(L, -1);
-        lua_pop(L, 1);
-        if (given) return 0;
-    }
+    for (int i = 0; custom[i]; i++)
+        if (lua_getfield(L, 2, custom[i]) != LUA_TNIL) return 0;
     SjSchedOptions so;
     sj_sched_options_init(&so);
     lua_getfield(L, 2, "burns");
@@ -128,40 +132,28 @@ static int l_prepare(lua_State *L)
     lua_getfield(L, 2, "param");
     SjErr err = {0};
     if (lua_isstring(L, -1) && sj_param_kind_parse(lua_tostring(L, -1), &so.param, "opts.param", &err) < 0) return 0;
-    lua_pop(L, 2);
-    if (sj_sched_param(&O.base, &so, &O.param, &err) < 0) return 0;
-    O.live = 1;
+    if (sj_sched_param(&o->base, &so, &o->param, &err) < 0) return 0;
+    o->live = 1;
     return 0;
 }
 
 /* flies the best point x of a progress call */
-static void fly_x(lua_State *L, int xidx, double range)
+static void fly_x(TuiOptim *o, lua_State *L, int xidx, double range)
 {
-    if (!O.live || !lua_istable(L, xidx) || (int)luaL_len(L, xidx) != O.param.dim) return;
+    if (!o->live || !lua_istable(L, xidx) || (int)luaL_len(L, xidx) != o->param.dim) return;
     double x[SJ_PARAM_MAX_DIM];
-    for (int i = 0; i < O.param.dim; i++) {
+    for (int i = 0; i < o->param.dim; i++) {
         lua_rawgeti(L, xidx, i + 1);
         x[i] = lua_tonumber(L, -1);
         lua_pop(L, 1);
     }
     SjScenario *sc = malloc(sizeof *sc);
     if (!sc) return;
-    *sc = O.base;
+    *sc = o->base;
     SjErr err = {0};
-    if (sj_param_to_schedule(&O.param, x, &sc->schedule, &err) < 0) {
-        free(sc);
-        return;
-    }
-    TuiRun *r = tui_run_simulate(sc, NULL);
+    if (sj_param_to_schedule(&o->param, x, &sc->schedule, &err) == 0)
+        publish_run(o, tui_run_simulate(sc, NULL), range, NULL);
     free(sc);
-    if (!r) return;
-    snprintf(r->label, sizeof r->label, "optimised");
-    pthread_mutex_lock(&O.mu);
-    if (O.best_run) tui_run_unref(O.best_run);
-    O.best_run = r;
-    if (isfinite(range)) O.best_range = range;
-    pthread_mutex_unlock(&O.mu);
-    wake();
 }
 
 static double numfield(lua_State *L, int idx, const char *k)
@@ -172,48 +164,44 @@ static double numfield(lua_State *L, int idx, const char *k)
     return v;
 }
 
-/* progress(p): p.evals, p.range / p.best_range / p.summary.range, and the
- * best scenario as p.best_scenario or p.scenario when given. Returns false
- * to stop the run. */
+/* the range a progress table reports: p.range, p.best_range or p.summary.range */
+static double progress_range(lua_State *L)
+{
+    double range = numfield(L, 1, "range");
+    if (!isfinite(range)) range = numfield(L, 1, "best_range");
+    if (!isfinite(range) && lua_getfield(L, 1, "summary") == LUA_TTABLE) range = numfield(L, -1, "range");
+    lua_settop(L, 1);
+    return range;
+}
+
+/* progress(p): the evaluations and the best so far; a better range is
+ * flown and shown. Returns false to stop the run. */
 static int l_progress(lua_State *L)
 {
+    TuiOptim *o = lua_touserdata(L, lua_upvalueindex(1));
     if (lua_istable(L, 1)) {
         double ev = numfield(L, 1, "evals");
-        double range = numfield(L, 1, "range");
-        if (!isfinite(range)) range = numfield(L, 1, "best_range");
-        if (!isfinite(range)) {
-            lua_getfield(L, 1, "summary");
-            if (lua_istable(L, -1)) range = numfield(L, -1, "range");
-            lua_pop(L, 1);
-        }
-        pthread_mutex_lock(&O.mu);
-        if (isfinite(ev)) O.evals = (long)ev;
-        int better = isfinite(range) && (!isfinite(O.best_range) || range > O.best_range);
-        if (isfinite(range) && !better && !isfinite(O.best_range)) O.best_range = range;
-        pthread_mutex_unlock(&O.mu);
-        const char *keys[] = {"best_scenario", "scenario"};
-        int pushed = 0;
-        for (int i = 0; i < 2 && !pushed; i++) {
-            lua_getfield(L, 1, keys[i]);
-            if (lua_istable(L, -1)) pushed = 1;
-            else lua_pop(L, 1);
-        }
-        if (pushed && (better || !isfinite(range))) publish_best(L, -1, range);
-        else if (better) {
+        double range = progress_range(L);
+        pthread_mutex_lock(&o->mu);
+        if (isfinite(ev)) o->evals = (long)ev;
+        int better = isfinite(range) && (!isfinite(o->best_range) || range > o->best_range);
+        if (isfinite(range) && !better && !isfinite(o->best_range)) o->best_range = range;
+        pthread_mutex_unlock(&o->mu);
+        int have_sc = lua_getfield(L, 1, "best_scenario") == LUA_TTABLE;
+        if (!have_sc) lua_pop(L, 1), have_sc = lua_getfield(L, 1, "scenario") == LUA_TTABLE;
+        if (have_sc && (better || !isfinite(range))) {
+            publish_best(o, L, lua_gettop(L), range);
+        } else if (better) {
             lua_getfield(L, 1, "x");
-            fly_x(L, lua_gettop(L), range);
-            lua_pop(L, 1);
-            pthread_mutex_lock(&O.mu);
-            O.best_range = range;
-            pthread_mutex_unlock(&O.mu);
+            fly_x(o, L, lua_gettop(L), range);
         }
-        if (pushed) lua_pop(L, 1);
+        lua_settop(L, 1);
     }
-    pthread_mutex_lock(&O.mu);
-    O.elapsed = sj_monotonic_s() - O.t0;
-    pthread_mutex_unlock(&O.mu);
-    wake();
-    lua_pushboolean(L, !O.stop);
+    pthread_mutex_lock(&o->mu);
+    o->elapsed = sj_monotonic_s() - o->t0;
+    pthread_mutex_unlock(&o->mu);
+    wake(o);
+    lua_pushboolean(L, !atomic_load(&o->stop));
     return 1;
 }
 
@@ -224,108 +212,102 @@ static int msgh(lua_State *L)
     return 1;
 }
 
-static const char runner[] =
-    "local src, opts, progress, prepare = ...\n"
-    "local sj = require 'skipjet'\n"
-    "local sc = sj.scenario(assert(load(src, '=scenario', 't', {}))())\n"
-    "local o = { progress = progress }\n"
-    "for k, v in opts:gmatch('([%w_]+)%s*=%s*([^%s]+)') do\n"
-    "  o[k] = tonumber(v) or (v == 'true' and true) or (v ~= 'false' and v) or false\n"
-    "end\n"
-    "prepare(sc, o)\n"
-    "local r = sj.optimize(sc, o)\n"
-    "local best = r.best_scenario or r.scenario\n"
-    "local range = r.trajectory and r.trajectory.summary and r.trajectory.summary.range\n"
-    "return best, range, r.evals\n";
-
-/* Esc stops the run through O.cancel; the best so far comes back as the
+/* Esc stops the run through o->cancel; the best so far comes back as the
  * result, and there is nothing of the console's to take back */
 static void keep_best(lua_State *L) { (void)L; }
 
-static void *opt_main(void *arg)
+static void set_error(TuiOptim *o, const char *m)
 {
-    (void)arg;
-    lua_State *L = sj_script_new();
-    if (!L) {
-        pthread_mutex_lock(&O.mu);
-        snprintf(O.err, sizeof O.err, "out of memory");
-        O.finished = 1;
-        pthread_mutex_unlock(&O.mu);
-        wake();
-        return NULL;
-    }
-    sjl_set_cancel(L, &O.cancel);
+    pthread_mutex_lock(&o->mu);
+    snprintf(o->err, sizeof o->err, "%s", m ? m : "error");
+    pthread_mutex_unlock(&o->mu);
+}
+
+/* The thread's Lua work, protected (lua.c's pmain): runs tui_optim.lua
+ * and publishes its best scenario. */
+static int p_run(lua_State *L)
+{
+    TuiOptim *o = lua_touserdata(L, 1);
+    sjl_set_cancel(L, &o->cancel);
     sjl_set_consume(L, keep_best);
     lua_pushcfunction(L, msgh);
-    int rc = luaL_loadbuffer(L, runner, sizeof runner - 1, "=optimise");
-    if (rc == LUA_OK) {
-        lua_pushstring(L, O.src);
-        lua_pushstring(L, O.opts);
-        lua_pushcfunction(L, l_progress);
-        lua_pushcfunction(L, l_prepare);
-        rc = lua_pcall(L, 4, 3, 1);
-    }
-    if (rc != LUA_OK) {
-        const char *m = lua_tostring(L, -1);
-        pthread_mutex_lock(&O.mu);
-        snprintf(O.err, sizeof O.err, "%s", m ? m : "error");
-        pthread_mutex_unlock(&O.mu);
+    int h = lua_gettop(L);
+    if (luaL_loadbufferx(L, tui_optim_lua, tui_optim_lua_len, "=tui_optim.lua", "t") != LUA_OK) return lua_error(L);
+    lua_pushstring(L, o->src);
+    lua_pushstring(L, o->opts);
+    lua_pushlightuserdata(L, o);
+    lua_pushcclosure(L, l_progress, 1);
+    lua_pushlightuserdata(L, o);
+    lua_pushcclosure(L, l_prepare, 1);
+    if (lua_pcall(L, 4, 3, h) != LUA_OK) return lua_error(L);
+    if (!lua_istable(L, -3)) return luaL_error(L, "sj.optimize returned no best_scenario");
+    double range = lua_isnumber(L, -2) ? lua_tonumber(L, -2) : NAN;
+    pthread_mutex_lock(&o->mu);
+    if (lua_isnumber(L, -1)) o->evals = (long)lua_tonumber(L, -1);
+    o->best_range = NAN; /* the final answer replaces the progress */
+    pthread_mutex_unlock(&o->mu);
+    publish_best(o, L, lua_absindex(L, -3), range);
+    return 0;
+}
+
+static void *opt_main(void *arg)
+{
+    TuiOptim *o = arg;
+    lua_State *L = sj_script_new();
+    if (!L) {
+        set_error(o, "out of memory");
     } else {
-        double range = lua_isnumber(L, -2) ? lua_tonumber(L, -2) : NAN;
-        if (lua_isnumber(L, -1)) {
-            pthread_mutex_lock(&O.mu);
-            O.evals = (long)lua_tonumber(L, -1);
-            pthread_mutex_unlock(&O.mu);
-        }
-        if (lua_istable(L, -3)) {
-            pthread_mutex_lock(&O.mu);
-            O.best_range = NAN; /* the final answer replaces the progress */
-            pthread_mutex_unlock(&O.mu);
-            publish_best(L, -3, range);
-        } else {
-            pthread_mutex_lock(&O.mu);
-            snprintf(O.err, sizeof O.err, "sj.optimize returned no best_scenario");
-            pthread_mutex_unlock(&O.mu);
-        }
+        lua_pushcfunction(L, p_run);
+        lua_pushlightuserdata(L, o);
+        if (lua_pcall(L, 1, 0, 0) != LUA_OK) set_error(o, lua_tostring(L, -1));
+        lua_close(L);
     }
-    lua_close(L);
-    pthread_mutex_lock(&O.mu);
-    O.finished = 1;
-    O.elapsed = sj_monotonic_s() - O.t0;
-    pthread_mutex_unlock(&O.mu);
-    wake();
+    pthread_mutex_lock(&o->mu);
+    o->finished = 1;
+    o->elapsed = sj_monotonic_s() - o->t0;
+    pthread_mutex_unlock(&o->mu);
+    wake(o);
     return NULL;
+}
+
+/* {==== the UI's side ====} */
+
+static void join(TuiOptim *o)
+{
+    if (o->thread_live) pthread_join(o->th, NULL);
+    o->thread_live = 0;
 }
 
 int tui_optim_start(Tui *t, const char *opts)
 {
-    if (tui_optim_state() != 0) return -1;
-    if (O.thread_live && !O.joined) pthread_join(O.th, NULL), O.joined = 1;
-    free(O.src);
-    O.src = tui_model_source(t);
-    if (!O.src) return -1;
-    snprintf(O.opts, sizeof O.opts, "%s", opts);
-    O.cancel = O.stop = 0;
-    O.evals = 0;
-    O.best_range = NAN;
-    O.start_range = t->run ? t->run->tr.sum.range : NAN;
-    O.t0 = sj_monotonic_s();
-    O.elapsed = 0;
-    O.err[0] = 0;
-    O.finished = 0;
-    O.have_best = 0;
-    O.state = 1;
-    if (pthread_create(&O.th, NULL, opt_main, NULL) != 0) {
-        O.state = 0;
+    TuiOptim *o = t->opt;
+    if (tui_optim_state(o) != OPT_IDLE) return -1;
+    join(o);
+    free(o->src);
+    o->src = tui_model_source(t);
+    if (!o->src) return -1;
+    snprintf(o->opts, sizeof o->opts, "%s", opts);
+    o->cancel = 0;
+    atomic_store(&o->stop, 0);
+    o->evals = 0;
+    o->best_range = NAN;
+    o->start_range = t->run ? t->run->tr.sum.range : NAN;
+    o->t0 = sj_monotonic_s();
+    o->elapsed = 0;
+    o->err[0] = 0;
+    o->finished = 0;
+    o->have_best = 0;
+    o->state = OPT_RUNNING;
+    if (pthread_create(&o->th, NULL, opt_main, o) != 0) {
+        o->state = OPT_IDLE;
         tui_msg(t, 1, "optimise: cannot start a thread");
         return -1;
     }
-    O.thread_live = 1;
-    O.joined = 0;
+    o->thread_live = 1;
     /* the editor's trajectory stays visible under the best one */
-    O.auto_pin = 0;
+    o->auto_pin = 0;
     if (!t->pin && t->run) {
-        O.auto_pin = 1;
+        o->auto_pin = 1;
         t->pin = tui_run_ref(t->run);
         snprintf(t->pin->label, sizeof t->pin->label, "%s", t->name);
     }
@@ -333,119 +315,97 @@ int tui_optim_start(Tui *t, const char *opts)
     return 0;
 }
 
-void tui_optim_stop(void)
+void tui_optim_stop(TuiOptim *o)
 {
-    O.stop = 1;
-    O.cancel = 1;
+    atomic_store(&o->stop, 1);
+    o->cancel = 1;
 }
 
 void tui_optim_poll(Tui *t)
 {
-    pthread_mutex_lock(&O.mu);
-    int fin = O.state == 1 && O.finished;
-    if (fin) O.state = 2;
+    TuiOptim *o = t->opt;
+    pthread_mutex_lock(&o->mu);
+    int fin = o->state == OPT_RUNNING && o->finished;
+    if (fin) o->state = o->have_best ? OPT_DONE : OPT_IDLE;
     char err[512];
-    snprintf(err, sizeof err, "%s", O.err);
-    int have = O.have_best;
-    double r = O.best_range;
-    pthread_mutex_unlock(&O.mu);
+    snprintf(err, sizeof err, "%s", o->err);
+    int have = o->have_best;
+    double r = o->best_range;
+    pthread_mutex_unlock(&o->mu);
     if (!fin) return;
-    pthread_join(O.th, NULL);
-    O.joined = 1;
-    if (!have) {
-        pthread_mutex_lock(&O.mu);
-        O.state = 0;
-        pthread_mutex_unlock(&O.mu);
-        tui_msg(t, 1, "optimise failed: %s", err[0] ? err : "no result");
-        return;
-    }
-    tui_msg(t, 0, "optimised: best range %.1f km (was %.1f). a accepts, d discards", r / 1e3, O.start_range / 1e3);
+    join(o);
+    if (!have) tui_msg(t, 1, "optimise failed: %s", err[0] ? err : "no result");
+    else tui_msg(t, 0, "optimised: best range %.1f km (was %.1f). a accepts, d discards", r / 1e3,
+                 o->start_range / 1e3);
 }
 
-int tui_optim_status(char *buf, size_t n)
+int tui_optim_status(TuiOptim *o, char *buf, size_t n)
 {
-    pthread_mutex_lock(&O.mu);
-    int s = O.state;
-    double el = s == 1 ? sj_monotonic_s() - O.t0 : O.elapsed;
-    if (s == 1)
-        snprintf(buf, n, "optimising: %ld evaluations, best %.1f km, %.1f s  (Esc stops and keeps the best)", O.evals,
-                 isfinite(O.best_range) ? O.best_range / 1e3 : 0.0, el);
-    else if (s == 2)
-        snprintf(buf, n, "optimised: %ld evaluations, best %.1f km (was %.1f), %.1f s  a accept, d discard", O.evals,
-                 O.best_range / 1e3, O.start_range / 1e3, el);
-    pthread_mutex_unlock(&O.mu);
-    return s != 0;
+    pthread_mutex_lock(&o->mu);
+    TuiOptState s = o->state;
+    double el = s == OPT_RUNNING ? sj_monotonic_s() - o->t0 : o->elapsed;
+    if (s == OPT_RUNNING)
+        snprintf(buf, n, "optimising: %ld evaluations, best %.1f km, %.1f s  (Esc stops and keeps the best)",
+                 o->evals, isfinite(o->best_range) ? o->best_range / 1e3 : 0.0, el);
+    else if (s == OPT_DONE)
+        snprintf(buf, n, "optimised: %ld evaluations, best %.1f km (was %.1f), %.1f s  a accept, d discard",
+                 o->evals, o->best_range / 1e3, o->start_range / 1e3, el);
+    pthread_mutex_unlock(&o->mu);
+    return s != OPT_IDLE;
 }
 
-TuiRun *tui_optim_take_run(void)
+TuiRun *tui_optim_take_run(TuiOptim *o)
 {
-    pthread_mutex_lock(&O.mu);
-    TuiRun *r = O.best_run;
-    O.best_run = NULL;
-    pthread_mutex_unlock(&O.mu);
+    pthread_mutex_lock(&o->mu);
+    TuiRun *r = o->best_run;
+    o->best_run = NULL;
+    pthread_mutex_unlock(&o->mu);
     return r;
 }
 
 static void unpin(Tui *t)
 {
-    if (O.auto_pin && t->pin) {
+    if (t->opt->auto_pin && t->pin) {
         tui_run_unref(t->pin);
         t->pin = NULL;
     }
-    O.auto_pin = 0;
+    t->opt->auto_pin = 0;
 }
 
 void tui_optim_accept(Tui *t)
 {
+    TuiOptim *o = t->opt;
     unpin(t);
-    pthread_mutex_lock(&O.mu);
-    int have = O.have_best;
     SjSchedule *s = malloc(sizeof *s);
-    if (s) *s = O.best_sched;
-    O.have_best = 0;
-    O.state = 0;
-    pthread_mutex_unlock(&O.mu);
-    if (!have || !s) {
-        free(s);
-        return;
-    }
-    /* scenario:with{schedule = {...}} */
-    lua_State *L = t->L;
-    tui_model_push(t);
-    lua_getfield(L, -1, "with");
-    lua_insert(L, -2);
-    lua_createtable(L, 0, 1);
-    sjl_pushschedule(L, s);
-    lua_setfield(L, -2, "schedule");
+    pthread_mutex_lock(&o->mu);
+    int have = o->have_best;
+    if (s) *s = o->best_sched;
+    o->have_best = 0;
+    o->state = OPT_IDLE;
+    pthread_mutex_unlock(&o->mu);
+    if (have && s && tui_model_take_schedule(t, s) == 0) tui_msg(t, 0, "optimised schedule accepted (u undoes it)");
     free(s);
-    if (lua_pcall(L, 2, 1, 0) == LUA_OK) {
-        if (tui_model_accept(t, 1) == 0) tui_msg(t, 0, "optimised schedule accepted (u undoes it)");
-    } else {
-        tui_msg(t, 1, "optimise: %s", lua_tostring(L, -1));
-        lua_pop(L, 1);
-    }
 }
 
 void tui_optim_discard(Tui *t)
 {
+    TuiOptim *o = t->opt;
     unpin(t);
-    pthread_mutex_lock(&O.mu);
-    O.have_best = 0;
-    O.state = 0;
-    pthread_mutex_unlock(&O.mu);
+    pthread_mutex_lock(&o->mu);
+    o->have_best = 0;
+    o->state = OPT_IDLE;
+    pthread_mutex_unlock(&o->mu);
     tui_msg(t, 0, "optimiser result discarded");
     tui_model_simulate(t);
 }
 
-void tui_optim_shutdown(void)
+void tui_optim_free(TuiOptim *o)
 {
-    if (O.thread_live && !O.joined) {
-        tui_optim_stop();
-        pthread_join(O.th, NULL);
-        O.joined = 1;
-    }
-    free(O.src);
-    O.src = NULL;
-    if (O.best_run) tui_run_unref(O.best_run);
-    O.best_run = NULL;
+    if (!o) return;
+    tui_optim_stop(o);
+    join(o);
+    free(o->src);
+    if (o->best_run) tui_run_unref(o->best_run);
+    pthread_mutex_destroy(&o->mu);
+    free(o);
 }

@@ -1,6 +1,7 @@
 /* Background optimisation from the TUI: sj.optimize (when the Lua module
  * has it) runs on a copy of the scenario in a separate Lua state on its own
- * thread; progress and the best trajectory so far come back to the UI. */
+ * thread (tui_optim.lua); progress and the best trajectory so far come back
+ * to the UI. */
 #ifndef SJ_TUI_OPTIM_H
 #define SJ_TUI_OPTIM_H
 
@@ -8,23 +9,30 @@
 
 #include "tui_app.h"
 
-void tui_optim_init(int wake_fd);
-/* 0 idle, 1 running, 2 finished (waiting for accept or discard) */
-int tui_optim_state(void);
+typedef enum {
+    OPT_IDLE,    /* nothing running, nothing waiting */
+    OPT_RUNNING,
+    OPT_DONE     /* finished: the result waits for accept or discard */
+} TuiOptState;
+
+/* NULL when out of memory. */
+TuiOptim *tui_optim_new(int wake_fd);
+/* Stops a run (keeping nothing) and frees. */
+void tui_optim_free(TuiOptim *o);
+TuiOptState tui_optim_state(TuiOptim *o);
 /* "burns=15 method=adaptive evals=20000 seed=1" for the current scenario */
 void tui_optim_default_opts(Tui *t, char *buf, size_t n);
 /* Starts a run with the options typed at the prompt (key=value ...). */
 int tui_optim_start(Tui *t, const char *opts);
 /* Esc: stops the run, keeping the best so far. */
-void tui_optim_stop(void);
+void tui_optim_stop(TuiOptim *o);
 /* Called by the loop: notices the end of a run. */
 void tui_optim_poll(Tui *t);
 /* One status line while running or finished; 0 when idle. */
-int tui_optim_status(char *buf, size_t n);
+int tui_optim_status(TuiOptim *o, char *buf, size_t n);
 /* A newer best run to show (a reference), or NULL. */
-TuiRun *tui_optim_take_run(void);
+TuiRun *tui_optim_take_run(TuiOptim *o);
 void tui_optim_accept(Tui *t);
 void tui_optim_discard(Tui *t);
-void tui_optim_shutdown(void);
 
 #endif

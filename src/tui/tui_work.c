@@ -47,20 +47,9 @@ TuiRun *tui_run_simulate(const SjScenario *sc, atomic_int *cancel)
     return r;
 }
 
-static int wake_fd = -1;
+/* {==== the workers' state ====} */
 
-static void wake(void)
-{
-    if (wake_fd >= 0) {
-        char c = 'w';
-        ssize_t n = write(wake_fd, &c, 1);
-        (void)n;
-    }
-}
-
-/* {==== simulation worker ====} */
-
-static struct {
+typedef struct SimWorker {
     pthread_t th;
     pthread_mutex_t mu;
     pthread_cond_t cv;
@@ -71,72 +60,9 @@ static struct {
     atomic_int cancel;
     int running;
     TuiRun *done;
-} S = {.mu = PTHREAD_MUTEX_INITIALIZER, .cv = PTHREAD_COND_INITIALIZER};
+} SimWorker;
 
-static void *sim_main(void *arg)
-{
-    (void)arg;
-    SjScenario *sc = malloc(sizeof *sc);
-    if (!sc) return NULL;
-    pthread_mutex_lock(&S.mu);
-    for (;;) {
-        while (!S.quit && !S.has_req) pthread_cond_wait(&S.cv, &S.mu);
-        if (S.quit) break;
-        *sc = S.req;
-        unsigned long gen = S.req_gen;
-        S.has_req = 0;
-        S.cancel = 0;
-        S.running = 1;
-        pthread_mutex_unlock(&S.mu);
-        TuiRun *r = tui_run_simulate(sc, &S.cancel);
-        pthread_mutex_lock(&S.mu);
-        S.running = 0;
-        if (!r) continue;
-        r->gen = gen;
-        if (S.has_req || S.quit) { /* superseded */
-            tui_run_unref(r);
-            continue;
-        }
-        if (S.done) tui_run_unref(S.done);
-        S.done = r;
-        wake();
-    }
-    pthread_mutex_unlock(&S.mu);
-    free(sc);
-    return NULL;
-}
-
-void tui_sim_request(const SjScenario *sc, unsigned long gen)
-{
-    pthread_mutex_lock(&S.mu);
-    S.req = *sc;
-    S.req_gen = gen;
-    S.has_req = 1;
-    S.cancel = 1; /* a newer change supersedes the running one */
-    pthread_cond_signal(&S.cv);
-    pthread_mutex_unlock(&S.mu);
-}
-
-TuiRun *tui_sim_take(void)
-{
-    pthread_mutex_lock(&S.mu);
-    TuiRun *r = S.done;
-    S.done = NULL;
-    pthread_mutex_unlock(&S.mu);
-    return r;
-}
-
-int tui_sim_busy(void)
-{
-    pthread_mutex_lock(&S.mu);
-    int b = S.running || S.has_req;
-    pthread_mutex_unlock(&S.mu);
-    return b;
-}
-
-/* {==== plot worker ====} */
-
-static struct {
+typedef struct PlotWorker {
     pthread_t th;
     pthread_mutex_t mu;
     pthread_cond_t cv;
@@ -144,9 +70,90 @@ static struct {
     int has_text, has_png;
     TuiPlotReq text, png;
     char png_path[1024];
-    unsigned long gen;
     TuiPlotOut *out_text, *out_png;
-} P = {.mu = PTHREAD_MUTEX_INITIALIZER, .cv = PTHREAD_COND_INITIALIZER};
+} PlotWorker;
+
+struct TuiWork {
+    int wake_fd;
+    SimWorker S;
+    PlotWorker P;
+};
+
+static void wake(TuiWork *w)
+{
+    if (w->wake_fd >= 0) {
+        char c = 'w';
+        ssize_t n = write(w->wake_fd, &c, 1);
+        (void)n;
+    }
+}
+
+/* {==== simulation worker ====} */
+
+static void *sim_main(void *arg)
+{
+    TuiWork *w = arg;
+    SimWorker *S = &w->S;
+    SjScenario *sc = malloc(sizeof *sc);
+    if (!sc) return NULL;
+    pthread_mutex_lock(&S->mu);
+    for (;;) {
+        while (!S->quit && !S->has_req) pthread_cond_wait(&S->cv, &S->mu);
+        if (S->quit) break;
+        *sc = S->req;
+        unsigned long gen = S->req_gen;
+        S->has_req = 0;
+        S->cancel = 0;
+        S->running = 1;
+        pthread_mutex_unlock(&S->mu);
+        TuiRun *r = tui_run_simulate(sc, &S->cancel);
+        pthread_mutex_lock(&S->mu);
+        S->running = 0;
+        if (!r) continue;
+        r->gen = gen;
+        if (S->has_req || S->quit) { /* superseded */
+            tui_run_unref(r);
+            continue;
+        }
+        if (S->done) tui_run_unref(S->done);
+        S->done = r;
+        wake(w);
+    }
+    pthread_mutex_unlock(&S->mu);
+    free(sc);
+    return NULL;
+}
+
+void tui_sim_request(TuiWork *w, const SjScenario *sc, unsigned long gen)
+{
+    SimWorker *S = &w->S;
+    pthread_mutex_lock(&S->mu);
+    S->req = *sc;
+    S->req_gen = gen;
+    S->has_req = 1;
+    S->cancel = 1; /* a newer change supersedes the running one */
+    pthread_cond_signal(&S->cv);
+    pthread_mutex_unlock(&S->mu);
+}
+
+TuiRun *tui_sim_take(TuiWork *w)
+{
+    pthread_mutex_lock(&w->S.mu);
+    TuiRun *r = w->S.done;
+    w->S.done = NULL;
+    pthread_mutex_unlock(&w->S.mu);
+    return r;
+}
+
+int tui_sim_busy(TuiWork *w)
+{
+    pthread_mutex_lock(&w->S.mu);
+    int b = w->S.running || w->S.has_req;
+    pthread_mutex_unlock(&w->S.mu);
+    return b;
+}
+
+/* {==== plot worker ====} */
 
 void tui_plot_out_free(TuiPlotOut *o)
 {
@@ -176,22 +183,11 @@ static void fill_cols(SjPlotColumn *c, const TuiRun *r, int bars)
     }
 }
 
-static TuiPlotOut *do_plot(SjPlotter *pl, const TuiPlotReq *rq)
+/* The series of a request: the pinned run first, so the current one is
+ * drawn over it. Returns how many. */
+static int fill_series(const TuiPlotReq *rq, SjPlotSeries *s, SjPlotColumn c[][SJ_NCOLS], char *pinlabel, size_t n)
 {
-    TuiPlotOut *o = calloc(1, sizeof *o);
-    if (!o) return NULL;
-    o->is_png = rq->png != NULL;
-    o->run_gen = rq->run ? rq->run->gen : 0;
-    o->w = rq->w;
-    o->h = rq->h;
-    static const char *const pan[TUI_NVIEWS][3] = {
-        {"L:H"}, {"t:V"}, {"t:theta"}, {"t:m"}, {"t:Q"}, {"t:H", "t:V", "t:theta"},
-    };
-    SjPlotColumn c[2][SJ_NCOLS];
-    SjPlotSeries s[2];
-    char pinlabel[96];
     int ns = 0;
-    /* the pinned run first, so the current one is drawn over it */
     const TuiRun *runs[2] = {rq->pin, rq->run};
     for (int i = 0; i < 2; i++) {
         const TuiRun *r = runs[i];
@@ -200,7 +196,7 @@ static TuiPlotOut *do_plot(SjPlotter *pl, const TuiPlotReq *rq)
         fill_cols(c[ns], r, bars);
         s[ns].label = r->label;
         if (i == 0) {
-            snprintf(pinlabel, sizeof pinlabel, "pinned %s", r->label);
+            snprintf(pinlabel, n, "pinned %s", r->label);
             s[ns].label = pinlabel;
         }
         s[ns].n = r->tr.n;
@@ -208,159 +204,189 @@ static TuiPlotOut *do_plot(SjPlotter *pl, const TuiPlotReq *rq)
         s[ns].cols = c[ns];
         ns++;
     }
+    return ns;
+}
+
+static void plot_spec(const TuiPlotReq *rq, int ns, SjPlotSpec *sp, char *title, size_t n)
+{
+    static const char *const pan[TUI_NVIEWS][3] = {
+        {"L:H"}, {"t:V"}, {"t:theta"}, {"t:m"}, {"t:Q"}, {"t:H", "t:V", "t:theta"},
+    };
+    memset(sp, 0, sizeof *sp);
+    sp->npanels = rq->view == TUI_VIEW_FIG8 ? 3 : 1;
+    sp->panels = pan[rq->view];
+    sp->no_engine = !rq->bars;
+    sp->no_key = ns < 2 && !rq->png;
+    if (rq->png) {
+        sp->term = SJ_PLOT_PNG;
+        sp->path = rq->png;
+        snprintf(title, n, "%s: %s", rq->run ? rq->run->label : "skipjet", tui_view_names[rq->view]);
+        sp->title = title;
+        sp->no_engine = 0;
+    } else {
+        sp->term = SJ_PLOT_TEXT;
+        sp->width = rq->w;
+        sp->height = rq->h;
+        sp->color = SJ_PLOT_MONO;
+    }
+}
+
+static void copy_lines(TuiPlotOut *o, const SjPlotResult *res)
+{
+    o->lines = calloc((size_t)(res->nlines > 0 ? res->nlines : 1), sizeof *o->lines);
+    if (!o->lines) return;
+    for (int i = 0; i < res->nlines; i++) {
+        o->lines[i] = strdup(res->lines[i]);
+        if (!o->lines[i]) break;
+        o->nlines = i + 1;
+    }
+}
+
+static TuiPlotOut *do_plot(SjPlotter *pl, const TuiPlotReq *rq)
+{
+    TuiPlotOut *o = calloc(1, sizeof *o);
+    if (!o) return NULL;
+    o->is_png = rq->png != NULL;
+    o->run_gen = rq->run ? rq->run->gen : 0;
+    SjPlotColumn c[2][SJ_NCOLS];
+    SjPlotSeries s[2];
+    char pinlabel[96], title[160];
+    int ns = fill_series(rq, s, c, pinlabel, sizeof pinlabel);
     o->nseries = ns;
     if (!ns) {
         o->rc = SJ_EINVAL;
         snprintf(o->msg, sizeof o->msg, "no trajectory to plot");
         return o;
     }
-    SjPlotSpec sp = {0};
-    sp.npanels = rq->view == TUI_VIEW_FIG8 ? 3 : 1;
-    sp.panels = pan[rq->view];
-    sp.no_engine = !rq->bars;
-    sp.no_key = ns < 2 && !rq->png;
-    char title[160];
-    if (rq->png) {
-        sp.term = SJ_PLOT_PNG;
-        sp.path = rq->png;
-        snprintf(title, sizeof title, "%s: %s", rq->run ? rq->run->label : "skipjet",
-                 tui_view_names[rq->view]);
-        sp.title = title;
-        sp.no_engine = 0;
-    } else {
-        sp.term = SJ_PLOT_TEXT;
-        sp.width = rq->w;
-        sp.height = rq->h;
-        sp.color = SJ_PLOT_MONO;
-    }
+    SjPlotSpec sp;
+    plot_spec(rq, ns, &sp, title, sizeof title);
     SjPlotResult res;
     SjErr err = {0};
     o->rc = sj_plot(pl, s, ns, &sp, &res, &err);
-    if (o->rc < 0) {
-        snprintf(o->msg, sizeof o->msg, "plot: %s", err.msg);
-        return o;
-    }
-    if (rq->png) {
-        snprintf(o->path, sizeof o->path, "%s", res.path ? res.path : rq->png);
-        return o;
-    }
-    o->lines = calloc((size_t)(res.nlines > 0 ? res.nlines : 1), sizeof *o->lines);
-    if (!o->lines) return o;
-    for (int i = 0; i < res.nlines; i++) {
-        o->lines[i] = strdup(res.lines[i]);
-        if (!o->lines[i]) break;
-        o->nlines = i + 1;
-    }
+    if (o->rc < 0) snprintf(o->msg, sizeof o->msg, "plot: %s", err.msg);
+    else if (rq->png) snprintf(o->path, sizeof o->path, "%s", res.path ? res.path : rq->png);
+    else copy_lines(o, &res);
     return o;
 }
 
 static void *plot_main(void *arg)
 {
-    (void)arg;
+    TuiWork *w = arg;
+    PlotWorker *P = &w->P;
     SjPlotter *pl = sj_plotter_new();
     if (pl) sj_plotter_set_timeout(pl, 8000);
-    pthread_mutex_lock(&P.mu);
+    pthread_mutex_lock(&P->mu);
     for (;;) {
-        while (!P.quit && !P.has_text && !P.has_png) pthread_cond_wait(&P.cv, &P.mu);
-        if (P.quit) break;
+        while (!P->quit && !P->has_text && !P->has_png) pthread_cond_wait(&P->cv, &P->mu);
+        if (P->quit) break;
         TuiPlotReq rq;
-        int png = P.has_png;
-        if (png) rq = P.png, P.has_png = 0;
-        else rq = P.text, P.has_text = 0;
-        unsigned long gen = ++P.gen;
-        P.running = 1;
-        pthread_mutex_unlock(&P.mu);
+        if (P->has_png) rq = P->png, P->has_png = 0;
+        else rq = P->text, P->has_text = 0;
+        P->running = 1;
+        pthread_mutex_unlock(&P->mu);
         TuiPlotOut *o = NULL;
         if (pl) o = do_plot(pl, &rq);
         else if ((o = calloc(1, sizeof *o))) o->rc = SJ_ENOMEM, snprintf(o->msg, sizeof o->msg, "plot: out of memory");
         req_release(&rq);
-        pthread_mutex_lock(&P.mu);
-        P.running = 0;
+        pthread_mutex_lock(&P->mu);
+        P->running = 0;
         if (o) {
-            o->gen = gen;
-            TuiPlotOut **slot = o->is_png ? &P.out_png : &P.out_text;
+            TuiPlotOut **slot = o->is_png ? &P->out_png : &P->out_text;
             tui_plot_out_free(*slot);
             *slot = o;
-            wake();
+            wake(w);
         }
     }
-    pthread_mutex_unlock(&P.mu);
+    pthread_mutex_unlock(&P->mu);
     sj_plotter_free(pl);
     return NULL;
 }
 
-void tui_plot_request(const TuiPlotReq *rq)
+void tui_plot_request(TuiWork *w, const TuiPlotReq *rq)
 {
-    pthread_mutex_lock(&P.mu);
-    TuiPlotReq *slot = rq->png ? &P.png : &P.text;
-    int *has = rq->png ? &P.has_png : &P.has_text;
+    PlotWorker *P = &w->P;
+    pthread_mutex_lock(&P->mu);
+    TuiPlotReq *slot = rq->png ? &P->png : &P->text;
+    int *has = rq->png ? &P->has_png : &P->has_text;
     if (*has) req_release(slot);
     *slot = *rq;
     tui_run_ref(slot->run);
     tui_run_ref(slot->pin);
     if (rq->png) {
-        snprintf(P.png_path, sizeof P.png_path, "%s", rq->png);
-        slot->png = P.png_path;
+        snprintf(P->png_path, sizeof P->png_path, "%s", rq->png);
+        slot->png = P->png_path;
     }
     *has = 1;
-    pthread_cond_signal(&P.cv);
-    pthread_mutex_unlock(&P.mu);
+    pthread_cond_signal(&P->cv);
+    pthread_mutex_unlock(&P->mu);
 }
 
-TuiPlotOut *tui_plot_take(void)
+TuiPlotOut *tui_plot_take(TuiWork *w)
 {
-    pthread_mutex_lock(&P.mu);
-    TuiPlotOut *o = P.out_png;
-    if (o) P.out_png = NULL;
-    else o = P.out_text, P.out_text = NULL;
-    pthread_mutex_unlock(&P.mu);
+    PlotWorker *P = &w->P;
+    pthread_mutex_lock(&P->mu);
+    TuiPlotOut *o = P->out_png;
+    if (o) P->out_png = NULL;
+    else o = P->out_text, P->out_text = NULL;
+    pthread_mutex_unlock(&P->mu);
     return o;
 }
 
-int tui_plot_busy(void)
+int tui_plot_busy(TuiWork *w)
 {
-    pthread_mutex_lock(&P.mu);
-    int b = P.running || P.has_text || P.has_png;
-    pthread_mutex_unlock(&P.mu);
+    PlotWorker *P = &w->P;
+    pthread_mutex_lock(&P->mu);
+    int b = P->running || P->has_text || P->has_png;
+    pthread_mutex_unlock(&P->mu);
     return b;
 }
 
 /* {==== start / stop ====} */
 
-int tui_work_start(int fd)
+TuiWork *tui_work_new(int fd)
 {
-    wake_fd = fd;
-    if (pthread_create(&S.th, NULL, sim_main, NULL)) return -1;
-    S.started = 1;
-    if (pthread_create(&P.th, NULL, plot_main, NULL)) return -1;
-    P.started = 1;
-    return 0;
+    TuiWork *w = calloc(1, sizeof *w);
+    if (!w) return NULL;
+    w->wake_fd = fd;
+    pthread_mutex_init(&w->S.mu, NULL);
+    pthread_cond_init(&w->S.cv, NULL);
+    pthread_mutex_init(&w->P.mu, NULL);
+    pthread_cond_init(&w->P.cv, NULL);
+    w->S.started = pthread_create(&w->S.th, NULL, sim_main, w) == 0;
+    w->P.started = w->S.started && pthread_create(&w->P.th, NULL, plot_main, w) == 0;
+    if (!w->P.started) {
+        tui_work_free(w);
+        return NULL;
+    }
+    return w;
 }
 
-void tui_work_stop(void)
+void tui_work_free(TuiWork *w)
 {
-    if (S.started) {
-        pthread_mutex_lock(&S.mu);
-        S.quit = 1;
-        S.cancel = 1;
-        pthread_cond_signal(&S.cv);
-        pthread_mutex_unlock(&S.mu);
-        pthread_join(S.th, NULL);
-        S.started = 0;
-        tui_run_unref(S.done);
-        S.done = NULL;
+    if (!w) return;
+    if (w->S.started) {
+        pthread_mutex_lock(&w->S.mu);
+        w->S.quit = 1;
+        w->S.cancel = 1;
+        pthread_cond_signal(&w->S.cv);
+        pthread_mutex_unlock(&w->S.mu);
+        pthread_join(w->S.th, NULL);
     }
-    if (P.started) {
-        pthread_mutex_lock(&P.mu);
-        P.quit = 1;
-        pthread_cond_signal(&P.cv);
-        pthread_mutex_unlock(&P.mu);
-        pthread_join(P.th, NULL);
-        P.started = 0;
-        if (P.has_text) req_release(&P.text);
-        if (P.has_png) req_release(&P.png);
-        tui_plot_out_free(P.out_text);
-        tui_plot_out_free(P.out_png);
-        P.out_text = P.out_png = NULL;
+    tui_run_unref(w->S.done);
+    if (w->P.started) {
+        pthread_mutex_lock(&w->P.mu);
+        w->P.quit = 1;
+        pthread_cond_signal(&w->P.cv);
+        pthread_mutex_unlock(&w->P.mu);
+        pthread_join(w->P.th, NULL);
     }
+    if (w->P.has_text) req_release(&w->P.text);
+    if (w->P.has_png) req_release(&w->P.png);
+    tui_plot_out_free(w->P.out_text);
+    tui_plot_out_free(w->P.out_png);
+    pthread_mutex_destroy(&w->S.mu);
+    pthread_cond_destroy(&w->S.cv);
+    pthread_mutex_destroy(&w->P.mu);
+    pthread_cond_destroy(&w->P.cv);
+    free(w);
 }

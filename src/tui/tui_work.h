@@ -33,14 +33,18 @@ extern const char *const tui_view_files[TUI_NVIEWS]; /* "HL", ... for file names
 
 /* {==== workers ====} */
 
-int tui_work_start(int wake_fd);
-void tui_work_stop(void);
+typedef struct TuiWork TuiWork;
+
+/* Starts both workers; NULL when they cannot start. */
+TuiWork *tui_work_new(int wake_fd);
+/* Stops and joins them, dropping what was not taken. */
+void tui_work_free(TuiWork *w);
 
 /* Simulation: the newest request wins. */
-void tui_sim_request(const SjScenario *sc, unsigned long gen);
+void tui_sim_request(TuiWork *w, const SjScenario *sc, unsigned long gen);
 /* The newest finished run not taken yet (a reference), or NULL. */
-TuiRun *tui_sim_take(void);
-int tui_sim_busy(void);
+TuiRun *tui_sim_take(TuiWork *w);
+int tui_sim_busy(TuiWork *w);
 
 /* Plot: text for the pane (w x h cells) or a PNG file. */
 typedef struct TuiPlotReq {
@@ -49,22 +53,21 @@ typedef struct TuiPlotReq {
     int bars;          /* engine-on shading */
     const char *png;   /* NULL: text */
 } TuiPlotReq;
-void tui_plot_request(const TuiPlotReq *rq);
+void tui_plot_request(TuiWork *w, const TuiPlotReq *rq);
 
 typedef struct TuiPlotOut {
     int is_png;
     int rc;
     char msg[SJ_ERRMSG_MAX + 64];
     char path[1024];
-    int w, h, nlines;
+    int nlines;
     char **lines;
-    unsigned long gen;
     unsigned long run_gen; /* gen of the run drawn */
     int nseries;           /* 2: pinned ('*') and current ('#') */
 } TuiPlotOut;
 /* A finished plot (caller frees with tui_plot_out_free), or NULL. */
-TuiPlotOut *tui_plot_take(void);
+TuiPlotOut *tui_plot_take(TuiWork *w);
 void tui_plot_out_free(TuiPlotOut *o);
-int tui_plot_busy(void);
+int tui_plot_busy(TuiWork *w);
 
 #endif

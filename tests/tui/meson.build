@@ -1,8 +1,12 @@
 # TUI tests: the real program driven through tmux (skipped without tmux),
-# and the key documentation checked against the key table.
+# the key documentation checked against the key table, and the TUI's Lua
+# chunks in a stock lua5.4.
 if curses.found()
   test('tui', find_program('bash'),
     args : [files('tui_test.sh'), skipjet_exe.full_path()],
+    depends : skipjet_exe, suite : ['skipjet', 'tui'], timeout : 300, protocol : 'tap')
+  test('tui-regress', find_program('bash'),
+    args : [files('regress.sh'), skipjet_exe.full_path()],
     depends : skipjet_exe, suite : ['skipjet', 'tui'], timeout : 300, protocol : 'tap')
   tui_keys_doc = executable('tui_keys_doc', 'keys_doc.c', tui_keys_sources,
     include_directories : tui_inc, dependencies : [curses])
@@ -10,4 +14,9 @@ if curses.found()
     args : [files('keys_doc_test.sh'), tui_keys_doc.full_path(),
             src_root / 'share' / 'doc' / 'tui.md'],
     depends : tui_keys_doc, suite : ['skipjet', 'tui'], protocol : 'tap')
+  if lua_interp.found()
+    test('tui-chunks', lua_interp,
+      args : [files('test_chunks.lua'), build_root / 'src/lua', src_root],
+      depends : skipjet_module, suite : ['skipjet', 'tui'], protocol : 'tap', timeout : 120)
+  endif
 endif

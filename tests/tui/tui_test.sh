@@ -1,79 +1,10 @@
 #!/usr/bin/env bash
-# TUI tests: drive the real skipjet program in tmux (a private server per
-# test, fixed size, LANG=C.UTF-8), send keys, poll capture-pane as a user
-# would look at the screen. TAP output (tests/lib/tap.sh); skipped without tmux.
+# TUI tests: drive the real skipjet program in tmux (tests/tui/lib.sh),
+# send keys, poll the screen as a user would look at it. TAP output.
+# Skips (77) without tmux.
 # Usage: tui_test.sh SKIPJET_EXE
-. "$(dirname "$0")/../lib/tap.sh"
 EXE=${1:?usage: tui_test.sh SKIPJET_EXE}
-case $EXE in /*) ;; *) EXE=$PWD/$EXE ;; esac
-command -v tmux >/dev/null 2>&1 || tap_skip_all "tmux is not installed"
-
-export LANG=C.UTF-8 LC_ALL=C.UTF-8
-unset NO_COLOR
-WORK=$(mktemp -d "${TMPDIR:-/tmp}/skipjet-tui-test.XXXXXX")
-export HOME=$WORK/home XDG_STATE_HOME=$WORK/state
-mkdir -p "$HOME"
-cd "$WORK" || exit 1
-SOCKS=()
-cleanup() {
-    for s in "${SOCKS[@]}"; do tmux -L "$s" kill-server >/dev/null 2>&1; done
-    rm -rf "$WORK" "$dir"
-}
-trap cleanup EXIT
-
-# check CMD...: one check named $DESC; a failure shows the screen
-check() {
-    if "$@"; then
-        ok 0 "$DESC"
-    else
-        ok 1 "$DESC"
-        if [ -n "${S:-}" ]; then tmux -L "$S" capture-pane -p -t "$S" 2>/dev/null | sed 's/^/# /'; fi
-    fi
-}
-
-# start [ENV=VALUE ...] [-- ARGS]: a new private server running skipjet,
-# wrapped so that its exit status shows on the screen afterwards
-start() {
-    S=sjtui$$-${n}-$RANDOM
-    SOCKS+=("$S")
-    local envs=() args=()
-    while [ $# -gt 0 ]; do
-        if [ "$1" = -- ]; then shift; args=("$@"); break; fi
-        envs+=("$1"); shift
-    done
-    local cmd
-    cmd="env ${envs[*]:-} '$EXE' ${args[*]:-}; echo \"[exit=\$?]\"; sleep 60"
-    tmux -L "$S" -f /dev/null new-session -d -s "$S" -x "${W:-80}" -y "${H:-24}" "$cmd"
-    tmux -L "$S" set-option -t "$S" -g status off >/dev/null 2>&1
-}
-stop() { tmux -L "$S" kill-server >/dev/null 2>&1; }
-screen() { tmux -L "$S" capture-pane -p -t "$S"; }
-keys() { tmux -L "$S" send-keys -t "$S" "$@"; }
-lit() { tmux -L "$S" send-keys -t "$S" -l -- "$@"; }
-# wait_for REGEX [SECONDS]: polls the screen
-wait_for() {
-    local i n=$(( ${2:-5} * 10 ))
-    for ((i = 0; i < n; i++)); do
-        screen | grep -Eq -- "$1" && return 0
-        sleep 0.1
-    done
-    return 1
-}
-wait_gone() {
-    local i n=$(( ${2:-5} * 10 ))
-    for ((i = 0; i < n; i++)); do
-        screen | grep -Eq -- "$1" || return 0
-        sleep 0.1
-    done
-    return 1
-}
-range_km() { screen | sed -n 's/.*range  *\([0-9][0-9.]*\) km.*/\1/p' | head -1; }
-ready() { wait_for 'range +[0-9.]+ km' 10 && wait_for 'L \[km\]' 10; }
-# the K row of the editor is the 7th row: name, vehicle, mass, fuel, diameter, cx, K
-goto_K() { keys g j j j j j j; }
-edit_K() { goto_K; keys Enter; wait_for 'vehicle.K = ' && keys C-u && lit "$1" && keys Enter; }
-# mass is the 3rd row
-edit_mass() { keys g j j; keys Enter; wait_for 'vehicle.mass \[kg\] = ' && keys C-u && lit "$1" && keys Enter; }
+. "$(dirname "$0")/lib.sh"
 
 
 # 1
@@ -174,7 +105,7 @@ check eval 'wait_for "saved .*saved.lua" && [ "$("$EXE" run -e "print(require(\"
 keys C-s; wait_for 'save scenario as: '
 keys C-u; lit "$WORK/plot.png"; keys Enter
 DESC="saving over another existing file asks first"
-check eval 'wait_for "exists. Overwrite" && keys n && wait_for "not saved" && [ "$(head -c 4 "$WORK/plot.png" | od -An -c | tr -d " ")" = "211PNG" ]'
+check eval 'wait_for "exists. Overwrite" && keys n && wait_for "not written: .*plot.png exists" && [ "$(head -c 4 "$WORK/plot.png" | od -An -c | tr -d " ")" = "211PNG" ]'
 stop
 
 # 19 quit with unsaved changes
@@ -234,4 +165,4 @@ stop
 DESC="without a terminal it says so, points to 'skipjet run' and exits 2"
 check eval '"$EXE" </dev/null >"$WORK/out" 2>&1; rc=$?; [ $rc = 2 ] && grep -q "skipjet run" "$WORK/out"'
 
-tap_done
+done_testing

@@ -1,0 +1,246 @@
+/* The Lua console (see tui_console.h). The user's code runs under
+ * sj_script_pcall (a traceback on error, Ctrl-C interrupts it); the TUI's
+ * work around it (setting `scenario` and `traj`, taking a changed
+ * `scenario` back) runs protected. */
+#define _POSIX_C_SOURCE 200809L
+#include "tui_console.h"
+
+#include <lauxlib.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "lskipjet.h"
+#include "script.h"
+#include "tui_draw.h"
+#include "tui_lua.h"
+#include "tui_model.h"
+
+/* {==== the output buffer ====} */
+
+static void con_push(Tui *t, const char *s, size_t n, int kind)
+{
+    TuiConsole *c = &t->con;
+    char *d = malloc(n + 1);
+    if (!d) return;
+    memcpy(d, s, n);
+    d[n] = 0;
+    for (char *p = d; *p; p++)
+        if (*p == '\t') *p = ' ';
+        else if ((unsigned char)*p < 32) *p = '?';
+    int idx;
+    if (c->n < TUI_CON_KEEP) {
+        idx = (c->first + c->n++) % TUI_CON_KEEP;
+    } else {
+        idx = c->first;
+        free(c->line[idx].text);
+        c->first = (c->first + 1) % TUI_CON_KEEP;
+    }
+    c->line[idx].text = d;
+    c->line[idx].kind = kind;
+    c->scroll = 0;
+}
+
+void tui_console_append(Tui *t, const char *s, size_t n, int kind)
+{
+    char *partial = t->con.partial;
+    for (size_t i = 0; i < n; i++) {
+        size_t pl = strlen(partial);
+        if (s[i] == '\n' || pl + 1 >= sizeof t->con.partial) {
+            con_push(t, partial, pl, kind);
+            partial[0] = 0;
+            if (s[i] == '\n') continue;
+            pl = 0;
+        }
+        if (s[i] == '\r') continue;
+        partial[pl] = s[i];
+        partial[pl + 1] = 0;
+    }
+}
+
+void tui_console_flush(Tui *t, int kind)
+{
+    if (t->con.partial[0]) {
+        con_push(t, t->con.partial, strlen(t->con.partial), kind);
+        t->con.partial[0] = 0;
+    }
+}
+
+void tui_console_line(Tui *t, const char *s, int kind)
+{
+    tui_console_flush(t, CL_OUT);
+    tui_console_append(t, s, strlen(s), kind);
+    tui_console_append(t, "\n", 1, kind);
+}
+
+void tui_console_clear(Tui *t)
+{
+    TuiConsole *c = &t->con;
+    for (int i = 0; i < c->n; i++) free(c->line[(c->first + i) % TUI_CON_KEEP].text);
+    c->n = c->first = 0;
+}
+
+/* {==== the editor's globals ====} */
+
+/* `scenario` (a copy, so that a change in place is seen) and `traj` */
+static void set_globals(lua_State *L, Tui *t)
+{
+    tui_model_push(L, t);
+    tui_lua_helper(L, t, "copy", 1, 1);
+    lua_setglobal(L, "scenario");
+    tui_lua_get(L, t, "traj");
+    lua_setglobal(L, "traj");
+}
+
+typedef struct {
+    Tui *t;
+    int changed, taken;
+} Sync;
+
+/* a `scenario` that differs from the editor's goes to the editor */
+static int p_sync(lua_State *L)
+{
+    Sync *c = lua_touserdata(L, 1);
+    lua_getglobal(L, "scenario");
+    luaL_getmetatable(L, SJL_SCENARIO);
+    int is_object = lua_getmetatable(L, -2) && lua_rawequal(L, -1, -2);
+    lua_settop(L, 2);
+    if (is_object) {
+        tui_lua_helper(L, c->t, "source", 1, 1);
+        tui_lua_get(L, c->t, "source");
+        c->changed = !lua_rawequal(L, -1, -2);
+        lua_pop(L, 2);
+        if (!c->changed) return 0;
+        lua_getglobal(L, "scenario");
+    }
+    c->changed = 1;
+    tui_model_accept_top(L, c->t, ACCEPT_EDIT);
+    c->taken = 1;
+    return 0;
+}
+
+static void sync_scenario(Tui *t)
+{
+    Sync c = {t, 0, 0};
+    if (tui_protect(t, p_sync, &c, "") == 0 && !c.changed) return;
+    if (c.taken) {
+        tui_console_line(t, "-- scenario accepted into the editor", CL_INFO);
+        tui_msg(t, 0, "scenario from the console accepted");
+    } else {
+        tui_console_line(t, t->msg, CL_ERR);
+        tui_console_line(t, "-- scenario not accepted; the editor keeps its own", CL_INFO);
+    }
+}
+
+/* {==== evaluation ====} */
+
+/* the values above base, printed tab-separated as lua.c does (their
+ * __tostring may raise: this runs protected) */
+static void print_results(lua_State *L, Tui *t, int base)
+{
+    int nr = lua_gettop(L) - base;
+    if (nr <= 0) return;
+    luaL_Buffer b;
+    luaL_buffinit(L, &b);
+    for (int i = 1; i <= nr; i++) {
+        if (i > 1) luaL_addchar(&b, '\t');
+        luaL_tolstring(L, base + i, NULL);
+        luaL_addvalue(&b);
+    }
+    luaL_pushresult(&b);
+    tui_console_line(t, lua_tostring(L, -1), CL_OUT);
+}
+
+/* a line as an expression first (its values printed), else a statement */
+static int run_chunk(lua_State *L, Tui *t, const char *line)
+{
+    size_t n = strlen(line);
+    lua_pushfstring(L, "return %s", line);
+    int rc = luaL_loadbuffer(L, lua_tostring(L, -1), lua_rawlen(L, -1), "=console");
+    lua_remove(L, -2);
+    if (rc != LUA_OK) {
+        lua_pop(L, 1);
+        rc = luaL_loadbuffer(L, line, n, "=console");
+    }
+    if (rc != LUA_OK) return rc;
+    int base = lua_gettop(L) - 1;
+    rc = sj_script_pcall(L, 0, LUA_MULTRET);
+    if (rc == LUA_OK) print_results(L, t, base);
+    return rc;
+}
+
+static int run_file(lua_State *L, Tui *t, const char *p)
+{
+    while (*p == ' ') p++;
+    if (!*p) {
+        tui_console_line(t, ":run needs a file: :run FILE.lua", CL_ERR);
+        return LUA_OK;
+    }
+    char *argv[1] = {(char *)p};
+    return sj_script_run_file(L, p, 1, argv, 0);
+}
+
+typedef struct {
+    Tui *t;
+    const char *line;
+    int is_run;
+} Eval;
+
+static int p_eval(lua_State *L)
+{
+    Eval *e = lua_touserdata(L, 1);
+    Tui *t = e->t;
+    set_globals(L, t);
+    t->lua_busy = 1;
+    int rc = e->is_run ? run_file(L, t, e->line + 4) : run_chunk(L, t, e->line);
+    t->lua_busy = 0;
+    if (rc != LUA_OK) {
+        const char *m = lua_tostring(L, -1);
+        tui_console_line(t, m ? m : "(error without a message)", CL_ERR);
+    }
+    return 0;
+}
+
+void tui_console_eval(Tui *t, const char *line)
+{
+    tui_console_flush(t, CL_OUT);
+    while (*line == ' ') line++;
+    if (!*line) return;
+    if (!strcmp(line, ":clear")) {
+        tui_console_clear(t);
+        return;
+    }
+    Eval e = {t, line, !strncmp(line, ":run", 4) && (line[4] == ' ' || !line[4])};
+    if (line[0] == ':' && !e.is_run) {
+        tui_console_line(t, "console commands: :run FILE, :clear (anything else is Lua)", CL_ERR);
+        return;
+    }
+    char keep[sizeof t->msg];
+    snprintf(keep, sizeof keep, "%s", t->msg);
+    if (tui_protect(t, p_eval, &e, "") != 0) {
+        tui_console_line(t, t->msg, CL_ERR);
+        snprintf(t->msg, sizeof t->msg, "%s", keep);
+    }
+    t->lua_busy = 0;
+    if (sj_script_interrupted()) sj_script_clear_interrupt();
+    lua_sethook(t->L, NULL, 0, 0);
+    fflush(stdout);
+    fflush(stderr);
+    tui_console_flush(t, CL_OUT);
+    sync_scenario(t);
+}
+
+void tui_console_submit(Tui *t)
+{
+    char text[TUI_LINE_MAX];
+    snprintf(text, sizeof text, "%s", t->con.input.buf);
+    tui_history_add(&t->con.hist, text);
+    tui_line_set(&t->con.input, "");
+    char echo[TUI_LINE_MAX + 4];
+    snprintf(echo, sizeof echo, "> %s", text);
+    tui_console_line(t, echo, CL_IN);
+    tui_msg(t, 0, "running... (Ctrl-C stops)");
+    tui_draw(t);
+    tui_console_eval(t, text);
+    if (!strcmp(t->msg, "running... (Ctrl-C stops)")) t->msg[0] = 0;
+}

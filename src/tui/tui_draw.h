@@ -1,0 +1,22 @@
+/* The TUI's screen: the layout of its panes for the terminal's size, the
+ * drawing of each pane (only these files draw), and the plot requests that
+ * follow a change of size or view. */
+#ifndef SJ_TUI_DRAW_H
+#define SJ_TUI_DRAW_H
+
+#include "tui_app.h"
+
+/* Lays the panes out for the terminal's size and the modes (t->lay). */
+void tui_layout(Tui *t);
+/* Redraws the whole screen. */
+void tui_draw(Tui *t);
+/* Asks the plot worker for the plot pane's text plot at its current size. */
+void tui_request_plot(Tui *t);
+
+/* tui_help.c: the help screen, drawn from the key table */
+void tui_draw_help(Tui *t);
+
+/* drawing helpers shared by tui_draw.c and tui_help.c */
+void tui_put_clip(int y, int x, int w, unsigned long attr, const char *s);
+
+#endif

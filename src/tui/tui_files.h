@@ -1,0 +1,13 @@
+/* The TUI's files: opening a scenario, saving it as Lua source, and the
+ * trajectory's CSV. Each returns 0, or -1 with the message in the status
+ * line (nothing of the session is lost). */
+#ifndef SJ_TUI_FILES_H
+#define SJ_TUI_FILES_H
+
+#include "tui_app.h"
+
+int tui_file_open(Tui *t, const char *path);
+int tui_file_save(Tui *t, const char *path);
+int tui_file_csv(Tui *t, const char *path);
+
+#endif

@@ -1,0 +1,90 @@
+/* The help screen: every key of the key table (tui_keys.c) by context,
+ * then notes on the console and the files. */
+#include <curses.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "tui_draw.h"
+#include "tui_term.h"
+
+#define A(pair, plain) ((attr_t)tui_attr(t, pair, plain))
+#define HELP_MAX 300
+#define HELP_W 160
+
+static const char *const help_extra[] = {
+    "",
+    "The Lua console",
+    "  The same API as mission scripts (skipjet run): sj = require \"skipjet\" (also the",
+    "  global skipjet). `scenario` is the editor's scenario (a copy: change it or assign",
+    "  scenario = ... and the editor takes it after validation); `traj` is the last",
+    "  trajectory: traj.summary.range, traj:column(\"H\"), traj.events, traj:csv(path).",
+    "  sc:with{[\"vehicle.K\"] = 2.5}, sj.fields(), sj.simulate(sc), sj.preset(\"fig5\").",
+    "  print and io.write show here; errors show with a traceback; Ctrl-C stops a",
+    "  long command. :run FILE runs a script, :clear clears the output.",
+    "  Lua API reference: share/doc/lua-api.md.",
+    "",
+    "Files",
+    "  Ctrl-S writes the scenario as Lua source (tostring(sc)); sj.load reads it back.",
+    "  The write is atomic (a temporary file renamed over the target).",
+    "  e writes ./<name>-<view>.png, c writes ./<name>.csv (paths are prompted).",
+    "  Console history: $XDG_STATE_HOME/skipjet/history (~/.local/state/skipjet/history).",
+    "  Documentation: share/doc/tui.md.",
+};
+
+/* one key's help, wrapped to tw columns after the keys column */
+static int key_lines(char lines[][HELP_W], int n, int max, const TuiKey *k, int tw)
+{
+    const char *h = k->help;
+    for (int first = 1; *h && n < max; first = 0) {
+        int len = (int)strlen(h);
+        if (len > tw) {
+            len = tw;
+            while (len > 0 && h[len] != ' ') len--;
+            if (len == 0) len = tw;
+        }
+        snprintf(lines[n++], HELP_W, "  %-16s %.*s", first ? k->label : "", len, h);
+        h += len;
+        while (*h == ' ') h++;
+    }
+    return n;
+}
+
+static int help_lines(char lines[][HELP_W], int max, int width)
+{
+    int n = 0;
+    int tw = width - 20; /* room for the text after the keys column */
+    if (tw < 20) tw = 20;
+    if (tw > 130) tw = 130;
+    for (int c = 0; c < TUI_NCTX && n < max; c++) {
+        if (c) lines[n++][0] = 0;
+        if (n < max) snprintf(lines[n++], HELP_W, "%s", tui_ctx_title[c]);
+        for (int i = 0; i < tui_nkeys && n < max; i++)
+            if (tui_keys[i].ctx == (TuiCtx)c) n = key_lines(lines, n, max, &tui_keys[i], tw);
+    }
+    for (size_t i = 0; i < sizeof help_extra / sizeof help_extra[0] && n < max; i++)
+        snprintf(lines[n++], HELP_W, "%s", help_extra[i]);
+    return n;
+}
+
+void tui_draw_help(Tui *t)
+{
+    static char lines[HELP_MAX][HELP_W]; /* 48 KB: not on the stack */
+    int n = help_lines(lines, HELP_MAX, COLS - 2);
+    erase();
+    attr_t a = A(C_HEAD, A_REVERSE);
+    attron(a);
+    mvhline(0, 0, ' ', COLS);
+    mvaddnstr(0, 0, " skipjet help: every key (j/k scroll, Esc closes)", COLS);
+    attroff(a);
+    int h = LINES - 2;
+    if (t->help_top > n - h) t->help_top = n - h;
+    if (t->help_top < 0) t->help_top = 0;
+    for (int i = 0; i < h && t->help_top + i < n; i++) {
+        const char *s = lines[t->help_top + i];
+        int title = s[0] && s[0] != ' ';
+        tui_put_clip(1 + i, 1, COLS - 2, title ? A(C_GROUP, A_BOLD) | A_BOLD : 0, s);
+    }
+    char foot[64];
+    snprintf(foot, sizeof foot, " %d-%d of %d ", t->help_top + 1, t->help_top + h < n ? t->help_top + h : n, n);
+    tui_put_clip(LINES - 1, 0, COLS, A(C_DIM, A_DIM), foot);
+}

@@ -1,0 +1,55 @@
+/* The TUI's model: the current scenario as a Lua scenario object in the
+ * TUI's Lua state (every change goes through the binding's validation),
+ * its undo stack, the saved state it is compared with, and the rows of the
+ * parameter editor. Each call returns 0, or -1 with the message in the
+ * status line (the old scenario stays). */
+#ifndef SJ_TUI_MODEL_H
+#define SJ_TUI_MODEL_H
+
+#include <lua.h>
+#include <stddef.h>
+
+#include "tui_app.h"
+
+/* Sets up the Lua state and loads `file` (or the fig7 preset). */
+int tui_model_init(Tui *t, const char *file, char *err, size_t n);
+void tui_model_free(Tui *t);
+
+/* The editor's operations on the selected row (see tui_model.lua). */
+typedef enum { OP_EDIT, OP_NUDGE, OP_CYCLE, OP_DEFAULT, OP_BURN_ADD, OP_BURN_DEL } TuiOpKind;
+typedef struct TuiOp {
+    TuiOpKind kind;
+    const char *path;
+    const char *text; /* OP_EDIT */
+    int burn, col, dir;
+} TuiOp;
+int tui_model_op(Tui *t, const TuiOp *op);
+int tui_model_undo(Tui *t);
+/* The text an edit prompt starts with ("" when there is none). */
+void tui_model_edit_text(Tui *t, const TuiRow *r, int col, char *buf, size_t n);
+/* Re-simulates the current scenario in the background. */
+void tui_model_simulate(Tui *t);
+/* The console's `traj`: the run on screen as a trajectory object. */
+void tui_model_set_traj(Tui *t);
+/* Lua source of the current scenario (malloc'd), NULL on failure. */
+char *tui_model_source(Tui *t);
+int tui_model_burns(Tui *t);
+int tui_model_can_optimize(Tui *t);
+/* Takes the schedule into the current scenario (an accepted optimum). */
+int tui_model_take_schedule(Tui *t, const SjSchedule *s);
+
+/* {==== inside protected work (tui_protect): these may raise ====} */
+
+typedef enum {
+    ACCEPT_EDIT, /* a new change: the old scenario goes on the undo list */
+    ACCEPT_UNDO, /* the scenario back from the undo list */
+    ACCEPT_FILE  /* opened from a file: undoable, and the new saved state */
+} TuiAccept;
+/* Validates the candidate at the top (popped) and makes it current: new
+ * rows, name and simulation. Returns 0 when it equals the current one. */
+int tui_model_accept_top(lua_State *L, Tui *t, TuiAccept how);
+/* The current state is the saved one (after a save). */
+void tui_model_mark_saved(lua_State *L, Tui *t);
+void tui_model_push(lua_State *L, Tui *t);
+
+#endif

@@ -1,0 +1,300 @@
+-- The TUI editor's model helpers: rows of the parameter editor, edits,
+-- nudges, burns, and the scenario's source. Every change goes through
+-- sc:with, so the binding validates it and names the field in its message.
+--
+-- Loaded once into the TUI's Lua state with the skipjet module as its
+-- argument (embedded in the program at build time); for tests, in a stock
+-- lua5.4 with skipjet.so: `local T = loadfile("src/tui/tui_model.lua")()`.
+--
+-- The console's user shares this Lua state and owns its globals: this file
+-- keeps every function it needs from the moment it is loaded, and after
+-- the prologue it reads no global at all (_ENV is nil).
+local sj = ... or require "skipjet"
+
+local function copy(t)
+  local c = {}
+  for k, v in pairs(t) do c[k] = v end
+  return c
+end
+local string, math, table = copy(string), copy(math), copy(table)
+local type, pairs, ipairs, tostring, tonumber, error, pcall, load, setmetatable =
+  type, pairs, ipairs, tostring, tonumber, error, pcall, load, setmetatable
+local fmt, smatch, slower = string.format, string.match, string.lower
+local scenario, load_file, preset, optimize = sj.scenario, sj.load, sj.preset, sj.optimize
+local fields = sj.fields()
+local _ENV <const> = nil
+
+local T = {}
+local byp = {}
+for _, f in ipairs(fields) do byp[f.path] = f end
+
+-- the editor's groups in order ('mode' and 'schedule' are rows of their own)
+local order = { 'vehicle', 'engine', 'boost', 'start', 'mode', 'schedule', 'integrator', 'stop', 'output' }
+-- nudge steps: fixed for these fields, by unit for the others, else 1 % rounded
+local steps = {
+  ['vehicle.mass'] = 10, ['vehicle.fuel'] = 5, ['vehicle.diameter'] = 0.01, ['vehicle.cx'] = 0.01,
+  ['vehicle.K'] = 0.1, ['engine.isp'] = 10, ['engine.L0'] = 0.1, ['engine.alpha'] = 0.05,
+  ['engine.capture'] = 0.01, ['boost.fuel'] = 10, ['boost.theta0'] = 1, ['boost.thrust_ratio'] = 0.5,
+  ['boost.isp'] = 10, ['boost.delay'] = 0.1, ['boost.ramjet_fuel'] = 5, ['boost.guide_speed'] = 1,
+  ['boost.dry_mass'] = 1, ['start.H'] = 500, ['start.V'] = 10, ['start.theta'] = 1,
+  ['start.L'] = 1000, ['start.t'] = 1, ['integrator.dt'] = 0.01, ['integrator.dt_max'] = 1,
+  ['stop.t_max'] = 1000, ['stop.V_min'] = 10, ['stop.theta_max'] = 1, ['output.dt'] = 0.5,
+  schedule = 1,
+}
+local factor = { ['integrator.rtol'] = 10, ['integrator.atol'] = 10, ['integrator.max_steps'] = 2 }
+local unitstep = { ['m/s'] = 10, deg = 1, s = 1, kg = 10, m = 100 }
+
+local function num(v) return fmt('%.12g', v) end
+
+local function show(v)
+  if math.type(v) == 'integer' then return tostring(v) end
+  if type(v) == 'number' then return fmt('%.6g', v) end
+  if v == nil then return '' end
+  if type(v) == 'table' then return 'custom table' end
+  return tostring(v)
+end
+
+local function get(sc, path)
+  local g, k = smatch(path, '^([^.]+)%.(.+)$')
+  if not g then return sc[path] end
+  local t = sc[g]
+  if type(t) ~= 'table' then return nil end
+  return t[k]
+end
+T.get = get
+
+-- the value shown for a field ('none' for the kind of an absent boost)
+local function value_of(sc, path)
+  if path == 'boost.kind' and sc.boost == nil then return 'none' end
+  return get(sc, path)
+end
+
+local function field_row(rows, sc, saved, f, top)
+  local v = value_of(sc, f.path)
+  local sv = saved and value_of(saved, f.path)
+  local unit = (f.unit ~= '-' and f.unit) or ''
+  if type(v) ~= 'number' then unit = '' end
+  rows[#rows + 1] = { kind = 'field', path = f.path, label = f.key, value = show(v), unit = unit,
+    type = f.type, modified = saved ~= nil and not (type(v) == type(sv) and v == sv), top = top }
+end
+
+local function schedule_rows(rows, sc, saved)
+  local s = sc.schedule or {}
+  local on = 0
+  for _, b in ipairs(s) do on = on + (b[2] - b[1]) end
+  rows[#rows + 1] = { kind = 'group', label = fmt('schedule  %d burns, %s s on', #s, show(on)) }
+  local ss = saved and saved.schedule or {}
+  for i, b in ipairs(s) do
+    local o = ss[i]
+    rows[#rows + 1] = { kind = 'burn', path = 'schedule', burn = i, on = show(b[1]), off = show(b[2]),
+      unit = 's', type = 'number', modified = saved ~= nil and not (o and o[1] == b[1] and o[2] == b[2]) }
+  end
+  rows[#rows + 1] = { kind = 'add', path = 'schedule', burn = #s + 1, label = '+ add burn' }
+end
+
+-- the editor's rows for sc; `modified` compares with saved
+function T.rows(sc, saved)
+  local rows = {}
+  field_row(rows, sc, saved, byp.name, true)
+  for _, g in ipairs(order) do
+    if g == 'mode' then
+      field_row(rows, sc, saved, byp.mode, true)
+    elseif g == 'schedule' then
+      schedule_rows(rows, sc, saved)
+    else
+      rows[#rows + 1] = { kind = 'group', label = g }
+      for _, f in ipairs(fields) do
+        if f.group == g then
+          local hide = (g == 'boost' and sc.boost == nil and f.key ~= 'kind')
+            or (f.type == 'isp_table' and get(sc, f.path) == nil)
+          if not hide then field_row(rows, sc, saved, f) end
+        end
+      end
+    end
+  end
+  return rows
+end
+
+local function set(sc, path, v)
+  if path == 'boost.kind' and v == 'none' then return sc:with { boost = false } end
+  return sc:with { [path] = v }
+end
+
+local env = setmetatable({}, { __index = math })
+local function tonum(text, path)
+  local v = tonumber(text)
+  if v == nil then
+    local f = load('return ' .. text, '=' .. path, 't', env)
+    local ok, r = false, nil
+    if f then ok, r = pcall(f) end
+    if not ok or type(r) ~= 'number' then error(path .. ': expected a number (got "' .. text .. '")', 0) end
+    v = r
+  end
+  return v
+end
+
+local function copy_sched(sc)
+  local s = {}
+  for i, b in ipairs(sc.schedule or {}) do s[i] = { b[1], b[2] } end
+  return s
+end
+
+local function edit_burn(sc, text, burn, col)
+  local s = copy_sched(sc)
+  if not s[burn] then error('schedule: no burn ' .. burn, 0) end
+  local a, b = smatch(text, '^(%S+)%s+(%S+)$')
+  if a then s[burn] = { tonum(a, 'schedule'), tonum(b, 'schedule') }
+  else s[burn][col + 1] = tonum(text, fmt('schedule[%d][%d]', burn, col + 1)) end
+  return sc:with { schedule = s }
+end
+
+local booleans = { ['true'] = true, yes = true, on = true, ['1'] = true,
+  ['false'] = false, no = false, off = false, ['0'] = false }
+
+-- The operations of the editor: op(sc, a) -> a new scenario, where a holds
+-- path, text (typed), dir (+1 or -1), burn (1-based) and col (0 on, 1 off).
+
+-- the text typed for a field (or a burn's on/off time)
+function T.edit(sc, a)
+  local path, burn, col = a.path, a.burn, a.col
+  local text = smatch(a.text, '^%s*(.-)%s*$')
+  if path == 'schedule' then return edit_burn(sc, text, burn, col) end
+  local f = byp[path]
+  local v
+  if f.type == 'number' then v = tonum(text, path)
+  elseif f.type == 'integer' then
+    v = math.tointeger(tonum(text, path))
+    if not v then error(path .. ': expected an integer (got "' .. text .. '")', 0) end
+  elseif f.type == 'boolean' then
+    v = booleans[slower(text)]
+    if v == nil then error(path .. ': expected true or false (got "' .. text .. '")', 0) end
+  elseif f.type == 'isp' then v = tonumber(text) or text
+  else v = text end
+  return set(sc, path, v)
+end
+
+local function values(f)
+  if f.path == 'boost.kind' then return { 'none', 'solid', 'hybrid' } end
+  if f.type == 'boolean' then return { false, true } end
+  if f.type == 'isp' then return { 'table', 'fit' } end
+  return f.values
+end
+
+local function cycle(sc, f, dir)
+  local vs = values(f)
+  local cur = value_of(sc, f.path)
+  local i = 0
+  for k, v in ipairs(vs) do if v == cur then i = k end end
+  i = (i - 1 + dir) % #vs + 1
+  return set(sc, f.path, vs[i])
+end
+
+local function stepof(path, f, v)
+  if steps[path] then return steps[path] end
+  if f and unitstep[f.unit] then return unitstep[f.unit] end
+  local a = math.abs(v) * 0.01
+  if a == 0 then return 0.01 end
+  local e = 10 ^ math.floor(math.log(a, 10))
+  return math.floor(a / e + 0.5) * e
+end
+
+-- one step up (dir 1) or down (-1); enums and booleans cycle
+function T.nudge(sc, a)
+  local path, dir, burn, col = a.path, a.dir, a.burn, a.col
+  if path == 'schedule' then
+    local s = copy_sched(sc)
+    if not s[burn] then error('schedule: no burn ' .. burn, 0) end
+    s[burn][col + 1] = tonumber(num(s[burn][col + 1] + dir * steps.schedule))
+    return sc:with { schedule = s }
+  end
+  local f = byp[path]
+  local v = get(sc, path)
+  if f.type == 'enum' or f.type == 'boolean' or (f.type == 'isp' and type(v) ~= 'number') then
+    return cycle(sc, f, dir)
+  end
+  if type(v) ~= 'number' then error(path .. ': cannot nudge this field (Enter edits it)', 0) end
+  if factor[path] then
+    local fa = factor[path]
+    v = dir > 0 and v * fa or v / fa
+    if f.type == 'integer' then v = math.max(1, math.floor(v + 0.5)) end
+  else
+    v = tonumber(num(v + dir * stepof(path, f, v)))
+  end
+  if f.type == 'integer' then v = math.tointeger(v) or v end
+  return set(sc, path, v)
+end
+
+function T.cycle(sc, a)
+  return cycle(sc, byp[a.path], a.dir)
+end
+
+function T.default(sc, a)
+  local path = a.path
+  local f = byp[path]
+  if not f or path == 'schedule' then error('no default for ' .. path, 0) end
+  if f.path == 'boost.kind' then return sc:with { boost = false } end
+  return set(sc, path, f.default)
+end
+
+-- a new burn after burn i: in the middle of the gap to the next one, or one
+-- period after the last
+function T.burn_add(sc, a)
+  local i = a.burn
+  local s = copy_sched(sc)
+  local p, n = s[i], s[i + 1]
+  local b
+  if not p then
+    local last = s[#s]
+    if last then p = last; i = #s end
+  end
+  if not p then b = { 0, 60 }
+  elseif n then
+    local gap = n[1] - p[2]
+    b = { tonumber(num(p[2] + gap / 3)), tonumber(num(p[2] + 2 * gap / 3)) }
+  else
+    local q = s[i - 1]
+    local period = q and (p[1] - q[1]) or 2 * (p[2] - p[1])
+    b = { p[1] + period, p[1] + period + (p[2] - p[1]) }
+  end
+  table.insert(s, i + 1, b)
+  return sc:with { schedule = s }
+end
+
+function T.burn_del(sc, a)
+  local i = a.burn
+  local s = copy_sched(sc)
+  if not s[i] then error('schedule: no burn ' .. i, 0) end
+  table.remove(s, i)
+  return sc:with { schedule = s }
+end
+
+-- the text an edit prompt starts with
+function T.edit_text(sc, a)
+  local path, burn, col = a.path, a.burn, a.col
+  if path == 'schedule' then
+    local b = (sc.schedule or {})[burn]
+    return b and num(b[col + 1]) or ''
+  end
+  local v = value_of(sc, path)
+  if type(v) == 'number' and math.type(v) ~= 'integer' then return num(v) end
+  if v == nil then return '' end
+  return tostring(v)
+end
+
+-- a candidate (scenario object or table) -> the validated scenario object
+-- and its source (tostring(sc), which sj.load reads back)
+function T.accept(v)
+  if type(v) ~= 'table' then error('scenario: expected a scenario (got ' .. type(v) .. ')', 0) end
+  local sc = scenario(v)
+  return sc, tostring(sc)
+end
+
+function T.source(sc) return tostring(sc) end
+function T.load(path) return load_file(path) end
+function T.preset(name) return preset(name) end
+function T.copy(sc) return sc:copy() end
+T.can_optimize = optimize ~= nil
+
+function T.burns(sc) return #(sc.schedule or {}) end
+
+return T

@@ -1,0 +1,122 @@
+/* Prompts and their answers (see tui_prompt.h). */
+#define _POSIX_C_SOURCE 200809L
+#include "tui_prompt.h"
+
+#include <stdio.h>
+#include <string.h>
+#include <sys/stat.h>
+
+#include "tui_files.h"
+#include "tui_model.h"
+#include "tui_optim.h"
+
+void tui_prompt(Tui *t, TuiPrompt kind, const char *label, const char *text)
+{
+    t->back_mode = t->mode == MODE_PROMPT ? t->back_mode : t->mode;
+    t->mode = MODE_PROMPT;
+    t->prompt = kind;
+    snprintf(t->prompt_label, sizeof t->prompt_label, "%.150s", label);
+    tui_line_set(&t->pline, text ? text : "");
+}
+
+int tui_prompt_is_question(TuiPrompt kind)
+{
+    return kind == PR_OVERWRITE_CONFIRM || kind == PR_QUIT_CONFIRM || kind == PR_OPEN_CONFIRM;
+}
+
+void tui_prompt_cancel(Tui *t)
+{
+    t->mode = t->back_mode;
+    tui_msg(t, 0, "cancelled");
+}
+
+/* {==== files ====} */
+
+static void export_png(Tui *t, const char *path)
+{
+    if (!t->run) {
+        tui_msg(t, 1, "export: no trajectory yet");
+        return;
+    }
+    TuiPlotReq rq = {t->run, t->pin, t->view, 0, 0, 1, path};
+    tui_plot_request(t->work, &rq);
+    tui_msg(t, 0, "exporting %s ...", path);
+}
+
+/* writes the file a prompt of this kind names */
+static void write_file(Tui *t, TuiPrompt kind, const char *path)
+{
+    switch (kind) {
+    case PR_SAVE: tui_file_save(t, path); break;
+    case PR_PNG: export_png(t, path); break;
+    case PR_CSV: tui_file_csv(t, path); break;
+    default: break;
+    }
+}
+
+/* the one overwrite check: an existing file (other than the scenario's
+ * own, when saving) is written only after a yes */
+static void write_or_confirm(Tui *t, TuiPrompt kind, const char *path)
+{
+    struct stat st;
+    if (!*path) return;
+    if (stat(path, &st) != 0 || (kind == PR_SAVE && !strcmp(path, t->file))) {
+        write_file(t, kind, path);
+        return;
+    }
+    snprintf(t->pending_path, sizeof t->pending_path, "%s", path);
+    t->confirm_for = kind;
+    char label[sizeof t->prompt_label];
+    snprintf(label, sizeof label, "%.120s exists. Overwrite? (y/n) ", path);
+    tui_prompt(t, PR_OVERWRITE_CONFIRM, label, "");
+}
+
+/* {==== answers ====} */
+
+static void answer_edit(Tui *t, const char *text)
+{
+    if (t->sel >= t->nrows) return;
+    TuiRow r = t->rows[t->sel];
+    TuiOp op = {OP_EDIT, r.path, text, r.burn, t->col, 0};
+    if (tui_model_op(t, &op) != 0) return;
+    if (r.kind == ROW_BURN) tui_msg(t, 0, "schedule[%d] set", r.burn);
+    else if (t->sel < t->nrows) tui_msg(t, 0, "%s = %s", r.path, t->rows[t->sel].value);
+}
+
+static void answer_question(Tui *t, TuiPrompt kind, int yes)
+{
+    switch (kind) {
+    case PR_QUIT_CONFIRM:
+        if (yes) t->quit = 1;
+        break;
+    case PR_OPEN_CONFIRM:
+        if (yes) tui_prompt(t, PR_OPEN, "open scenario: ", t->file[0] ? t->file : "./");
+        break;
+    case PR_OVERWRITE_CONFIRM:
+        if (yes) write_file(t, t->confirm_for, t->pending_path);
+        else tui_msg(t, 0, "not written: %s exists", t->pending_path);
+        break;
+    default: break;
+    }
+}
+
+void tui_prompt_answer(Tui *t, int yes, const char *text)
+{
+    TuiPrompt kind = t->prompt;
+    t->mode = t->back_mode;
+    if (tui_prompt_is_question(kind)) {
+        answer_question(t, kind, yes);
+        return;
+    }
+    switch (kind) {
+    case PR_EDIT: answer_edit(t, text); break;
+    case PR_OPEN:
+        if (*text) tui_file_open(t, text);
+        break;
+    case PR_SAVE:
+    case PR_PNG:
+    case PR_CSV: write_or_confirm(t, kind, text); break;
+    case PR_OPTIM: tui_optim_start(t, text); break;
+    default: break;
+    }
+}

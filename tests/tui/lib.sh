@@ -1,0 +1,103 @@
+# Helpers for the TUI tests (sourced): the real skipjet program driven in
+# tmux (a private server per session, LANG=C.UTF-8), keys sent, the screen
+# polled with capture-pane as a user would look at it. TAP output.
+# Set EXE before sourcing; W and H give the window size (default 80x24).
+# Every wait polls with a generous limit (scaled up in sanitizer builds):
+# nothing relies on a fixed sleep.
+# shellcheck shell=bash
+set -u
+case $EXE in /*) ;; *) EXE=$PWD/$EXE ;; esac
+command -v tmux >/dev/null 2>&1 || { echo "1..0 # SKIP tmux is not installed"; exit 77; }
+
+export LANG=C.UTF-8 LC_ALL=C.UTF-8
+unset NO_COLOR
+W=${W:-80} H=${H:-24}
+SLOW=1
+[ "${SKIPJET_SANITIZED:-}" = 1 ] && SLOW=3
+WORK=$(mktemp -d "${TMPDIR:-/tmp}/skipjet-tui-test.XXXXXX")
+export HOME=$WORK/home XDG_STATE_HOME=$WORK/state
+mkdir -p "$HOME"
+cd "$WORK" || exit 1
+SOCKS=()
+tui_cleanup() {
+    for s in "${SOCKS[@]}"; do tmux -L "$s" kill-server >/dev/null 2>&1; done
+    rm -rf "$WORK"
+}
+trap tui_cleanup EXIT
+
+N=0 FAILED=0 S=
+ok() { N=$((N + 1)); echo "ok $N - $1"; }
+not_ok() {
+    N=$((N + 1)); FAILED=$((FAILED + 1)); echo "not ok $N - $1"
+    if [ -n "${S:-}" ]; then tmux -L "$S" capture-pane -p -t "$S" 2>/dev/null | sed 's/^/# /'; fi
+}
+check() { if "$@"; then ok "$DESC"; else not_ok "$DESC"; fi; }
+skip() { N=$((N + 1)); echo "ok $N - $1 # SKIP $2"; }
+done_testing() { echo "1..$N"; [ "$FAILED" = 0 ]; }
+
+# start [ENV=VALUE ...] [-- ARGS]: a new private server running skipjet,
+# wrapped so that its exit status shows on the screen afterwards
+start() {
+    S=sjtui$$-${N}-$RANDOM
+    SOCKS+=("$S")
+    local envs=() args=() a
+    while [ $# -gt 0 ]; do
+        if [ "$1" = -- ]; then shift; args=("$@"); break; fi
+        envs+=("$1"); shift
+    done
+    local cmd="env ${envs[*]:-} '$EXE'"
+    for a in "${args[@]}"; do cmd+=" '$a'"; done
+    cmd+="; echo \"[exit=\$?]\"; sleep 600"
+    tmux -L "$S" -f /dev/null new-session -d -s "$S" -x "$W" -y "$H" "$cmd"
+    tmux -L "$S" set-option -t "$S" -g status off >/dev/null 2>&1
+}
+stop() { tmux -L "$S" kill-server >/dev/null 2>&1; }
+screen() { tmux -L "$S" capture-pane -p -t "$S"; }
+keys() { tmux -L "$S" send-keys -t "$S" "$@"; }
+lit() { tmux -L "$S" send-keys -t "$S" -l -- "$@"; }
+# the pid of skipjet in the session (the wrapper shell's child)
+tui_pid() {
+    local sh
+    sh=$(tmux -L "$S" list-panes -t "$S" -F '#{pane_pid}' 2>/dev/null | head -1)
+    [ -n "$sh" ] && pgrep -P "$sh" -x skipjet | head -1
+}
+# wait_for REGEX [SECONDS]: polls the screen
+wait_for() {
+    local i n=$(( ${2:-10} * 10 * SLOW ))
+    for ((i = 0; i < n; i++)); do
+        screen | grep -Eq -- "$1" && return 0
+        sleep 0.1
+    done
+    return 1
+}
+wait_gone() {
+    local i n=$(( ${2:-10} * 10 * SLOW ))
+    for ((i = 0; i < n; i++)); do
+        screen | grep -Eq -- "$1" || return 0
+        sleep 0.1
+    done
+    return 1
+}
+# wait_file PATH [SECONDS]: until the file exists
+wait_file() {
+    local i n=$(( ${2:-10} * 10 * SLOW ))
+    for ((i = 0; i < n; i++)); do
+        [ -e "$1" ] && return 0
+        sleep 0.1
+    done
+    return 1
+}
+range_km() { screen | sed -n 's/.*range  *\([0-9][0-9.]*\) km.*/\1/p' | head -1; }
+# ready: results and a plot on the screen (the plot only where it fits)
+ready() {
+    wait_for 'range +[0-9.]+ km' 20 || return 1
+    [ "$H" -lt 20 ] && return 0
+    wait_for '(L|t) \[(km|s)\]' 20
+}
+# the K row of the editor is the 7th row: name, vehicle, mass, fuel, diameter, cx, K
+goto_K() { keys g j j j j j j; }
+edit_K() { goto_K; keys Enter; wait_for 'vehicle.K = ' && keys C-u && lit "$1" && keys Enter; }
+# mass is the 3rd row
+edit_mass() { keys g j j; keys Enter; wait_for 'vehicle.mass \[kg\] = ' && keys C-u && lit "$1" && keys Enter; }
+# console LINE: types a line into the (open) console and runs it
+console() { lit "$1"; keys Enter; }

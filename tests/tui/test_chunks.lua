@@ -1,0 +1,83 @@
+-- The TUI's Lua chunks (src/tui/tui_model.lua and tui_optim.lua) in a
+-- stock lua5.4 with skipjet.so: the editor's rows and operations, their
+-- messages, independence from globals, and the optimiser's runner.
+-- usage: lua5.4 tests/tui/test_chunks.lua BUILD/src/lua SRC_ROOT
+package.path = (arg[0]:match("^(.*)/") or ".") .. "/../lua/?.lua;" .. package.path
+local T = require "tap"
+if os.getenv("SKIPJET_SANITIZED") == "1" then
+  T.skip("the TUI's chunks in a stock lua5.4", "sanitizer build")
+  T.done()
+end
+package.cpath = arg[1] .. "/?.so;" .. package.cpath
+local src = arg[2] .. "/src/tui/"
+local sj = require "skipjet"
+local M = assert(loadfile(src .. "tui_model.lua"))(sj)
+
+local fig7 = sj.preset("fig7")
+local rows = M.rows(fig7, fig7)
+local by = {}
+local nburn, nfield = 0, 0
+for _, r in ipairs(rows) do
+  if r.kind == "burn" then nburn = nburn + 1 end
+  if r.kind == "field" then nfield = nfield + 1; by[r.path] = r end
+end
+T.ok(nburn == #fig7.schedule, "a row per burn: " .. nburn)
+T.ok(by["vehicle.K"] and by["vehicle.K"].value == "3.5" and by["vehicle.mass"].unit == "kg",
+  "field rows show value and unit")
+T.ok(by["boost.kind"] and by["boost.kind"].value == "none" and not by["boost.fuel"],
+  "without a boost only boost.kind = none is shown")
+local modified = 0
+for _, r in ipairs(rows) do if r.modified then modified = modified + 1 end end
+T.ok(modified == 0, "nothing is modified against itself")
+
+local a = M.nudge(fig7, { path = "vehicle.K", dir = 1 })
+T.ok(a.vehicle.K == 3.6, "nudge K: 3.5 -> " .. a.vehicle.K)
+local changed = {}
+for _, r in ipairs(M.rows(a, fig7)) do if r.modified then changed[#changed + 1] = r.path end end
+T.ok(#changed == 1 and changed[1] == "vehicle.K", "only K is modified: " .. table.concat(changed, ","))
+T.ok(M.edit(fig7, { path = "vehicle.K", text = " 2*1.25 " }).vehicle.K == 2.5, "edit takes a Lua expression")
+T.ok(M.edit(fig7, { path = "vehicle.mass", text = "sqrt(360000)" }).vehicle.mass == 600, "edit: sqrt works")
+T.raises(function() M.edit(fig7, { path = "vehicle.K", text = "-1" }) end, "vehicle.K: must be >= 0",
+  "a bad value raises the binding's message")
+T.raises(function() M.edit(fig7, { path = "vehicle.K", text = "abc" }) end,
+  'vehicle.K: expected a number (got "abc")', "text that is no number is refused")
+T.ok(M.cycle(fig7, { path = "mode", dir = 1 }).mode ~= "skip", "cycle changes an enum")
+T.ok(M.default(a, { path = "vehicle.K" }).vehicle.K == 3.5, "default restores the default")
+local b = M.burn_add(fig7, { burn = 1 })
+T.ok(#b.schedule == #fig7.schedule + 1 and b.schedule[2][1] > fig7.schedule[1][2]
+  and b.schedule[2][2] < fig7.schedule[2][1], "burn_add puts a burn into the gap after burn 1")
+T.ok(#M.burn_del(fig7, { burn = 1 }).schedule == #fig7.schedule - 1, "burn_del removes one")
+T.ok(M.nudge(fig7, { path = "schedule", burn = 1, col = 1, dir = 1 }).schedule[1][2] == fig7.schedule[1][2] + 1,
+  "nudge a burn's off time by 1 s")
+T.ok(M.edit_text(fig7, { path = "vehicle.K" }) == "3.5", "edit text of K")
+local sc, source = M.accept({ vehicle = { K = 3 } })
+T.ok(sc.vehicle.K == 3 and source == tostring(sc), "accept validates a table and gives its source")
+T.raises(function() M.accept(5) end, "scenario: expected a scenario (got number)", "accept refuses a number")
+
+-- the helpers keep what they need: a console user may remove globals
+local saved = {}
+for _, k in ipairs { "tostring", "tonumber", "type", "pairs", "ipairs", "error", "pcall", "load", "string",
+  "math", "table", "setmetatable", "require" } do
+  saved[k] = _G[k]; _G[k] = nil
+end
+local ok, r = saved.pcall(M.nudge, fig7, { path = "vehicle.K", dir = -1 })
+local ok2, r2 = saved.pcall(M.rows, fig7, fig7)
+local ok3, r3 = saved.pcall(M.edit, fig7, { path = "vehicle.K", text = "pi" })
+for k, v in saved.pairs(saved) do _G[k] = v end
+T.ok(ok and r.vehicle.K == 3.4, "nudge with the globals gone: " .. tostring(ok and r.vehicle.K or r))
+T.ok(ok2 and #r2 == #rows, "rows with the globals gone: " .. tostring(ok2 or r2))
+T.ok(ok3 and math.abs(r3.vehicle.K - math.pi) < 1e-12, "expressions with the globals gone: " .. tostring(ok3 or r3))
+
+-- the optimiser's runner
+local run = assert(loadfile(src .. "tui_optim.lua"))
+local calls, prepared = 0, nil
+local best, range, evals = run(tostring(fig7), "burns=3 evals=300 seed=1 method=adaptive",
+  function(p) calls = calls + 1; return true end,
+  function(s, o) prepared = o end)
+T.ok(getmetatable(best) == getmetatable(fig7) and #best.schedule == 3, "the runner returns the best scenario")
+T.ok(type(range) == "number" and range > 0 and math.abs(range - sj.simulate(best).summary.range) < 1e-6,
+  ("the range it returns is the best scenario's (%.1f km)"):format((range or 0) / 1e3))
+T.ok(evals and evals > 0 and evals <= 300 + 50 and calls > 0, ("evaluations %s, progress calls %d"):format(evals, calls))
+T.ok(prepared and prepared.burns == 3 and prepared.seed == 1 and prepared.method == "adaptive",
+  "the options typed reach sj.optimize")
+T.done()
