@@ -16,8 +16,6 @@
 #include <unistd.h>
 
 #include "lskipjet.h"
-#include "param.h"
-#include "schedule_opt.h"
 #include "script.h"
 #include "sj_clock.h"
 #include "tui_chunks.h"
@@ -44,11 +42,6 @@ struct TuiOptim {
     char err[512];
     int finished;
     int auto_pin;           /* the editor's run was pinned for the run */
-    /* the parameterisation sj.optimize uses, to fly the best x of a
-     * progress call (thread only) */
-    int live;
-    SjParam param;
-    SjScenario base;
 };
 
 static void wake(TuiOptim *o)
@@ -115,47 +108,6 @@ static void publish_best(TuiOptim *o, lua_State *L, int idx, double range)
     free(sc);
 }
 
-/* prepare(sc, opts): the parameterisation of the run (only for the default
- * box: with bounds, horizon or burn limits given, progress shows numbers only) */
-static int l_prepare(lua_State *L)
-{
-    TuiOptim *o = lua_touserdata(L, lua_upvalueindex(1));
-    o->live = 0;
-    if (sjl_toscenario_msg(L, 1, &o->base) != 0) return 0;
-    static const char *const custom[] = {"bounds", "horizon", "burn_max", "burn_min", NULL};
-    for (int i = 0; custom[i]; i++)
-        if (lua_getfield(L, 2, custom[i]) != LUA_TNIL) return 0;
-    SjSchedOptions so;
-    sj_sched_options_init(&so);
-    lua_getfield(L, 2, "burns");
-    if (lua_isnumber(L, -1)) so.burns = (int)lua_tointeger(L, -1);
-    lua_getfield(L, 2, "param");
-    SjErr err = {0};
-    if (lua_isstring(L, -1) && sj_param_kind_parse(lua_tostring(L, -1), &so.param, "opts.param", &err) < 0) return 0;
-    if (sj_sched_param(&o->base, &so, &o->param, &err) < 0) return 0;
-    o->live = 1;
-    return 0;
-}
-
-/* flies the best point x of a progress call */
-static void fly_x(TuiOptim *o, lua_State *L, int xidx, double range)
-{
-    if (!o->live || !lua_istable(L, xidx) || (int)luaL_len(L, xidx) != o->param.dim) return;
-    double x[SJ_PARAM_MAX_DIM];
-    for (int i = 0; i < o->param.dim; i++) {
-        lua_rawgeti(L, xidx, i + 1);
-        x[i] = lua_tonumber(L, -1);
-        lua_pop(L, 1);
-    }
-    SjScenario *sc = malloc(sizeof *sc);
-    if (!sc) return;
-    *sc = o->base;
-    SjErr err = {0};
-    if (sj_param_to_schedule(&o->param, x, &sc->schedule, &err) == 0)
-        publish_run(o, tui_run_simulate(sc, NULL), range, NULL);
-    free(sc);
-}
-
 static double numfield(lua_State *L, int idx, const char *k)
 {
     lua_getfield(L, idx, k);
@@ -164,42 +116,19 @@ static double numfield(lua_State *L, int idx, const char *k)
     return v;
 }
 
-/* the range a progress table reports: p.range, p.best_range or p.summary.range */
-static double progress_range(lua_State *L)
-{
-    double range = numfield(L, 1, "range");
-    if (!isfinite(range)) range = numfield(L, 1, "best_range");
-    if (!isfinite(range) && lua_getfield(L, 1, "summary") == LUA_TTABLE) range = numfield(L, -1, "range");
-    lua_settop(L, 1);
-    return range;
-}
-
-/* progress(p): the evaluations and the best so far; a better range is
- * flown and shown. Returns false to stop the run. */
-static int l_progress(lua_State *L)
+/* show(p, best): the evaluations and the best range so far; the scenario
+ * of a new best point, when given, is flown and shown. Returns false to
+ * stop the run. */
+static int l_show(lua_State *L)
 {
     TuiOptim *o = lua_touserdata(L, lua_upvalueindex(1));
-    if (lua_istable(L, 1)) {
-        double ev = numfield(L, 1, "evals");
-        double range = progress_range(L);
-        pthread_mutex_lock(&o->mu);
-        if (isfinite(ev)) o->evals = (long)ev;
-        int better = isfinite(range) && (!isfinite(o->best_range) || range > o->best_range);
-        if (isfinite(range) && !better && !isfinite(o->best_range)) o->best_range = range;
-        pthread_mutex_unlock(&o->mu);
-        int have_sc = lua_getfield(L, 1, "best_scenario") == LUA_TTABLE;
-        if (!have_sc) lua_pop(L, 1), have_sc = lua_getfield(L, 1, "scenario") == LUA_TTABLE;
-        if (have_sc && (better || !isfinite(range))) {
-            publish_best(o, L, lua_gettop(L), range);
-        } else if (better) {
-            lua_getfield(L, 1, "x");
-            fly_x(o, L, lua_gettop(L), range);
-        }
-        lua_settop(L, 1);
-    }
+    double ev = numfield(L, 1, "evals"), range = numfield(L, 1, "range");
     pthread_mutex_lock(&o->mu);
+    if (isfinite(ev)) o->evals = (long)ev;
+    if (isfinite(range)) o->best_range = range;
     o->elapsed = sj_monotonic_s() - o->t0;
     pthread_mutex_unlock(&o->mu);
+    if (lua_istable(L, 2)) publish_best(o, L, 2, range);
     wake(o);
     lua_pushboolean(L, !atomic_load(&o->stop));
     return 1;
@@ -236,10 +165,8 @@ static int p_run(lua_State *L)
     lua_pushstring(L, o->src);
     lua_pushstring(L, o->opts);
     lua_pushlightuserdata(L, o);
-    lua_pushcclosure(L, l_progress, 1);
-    lua_pushlightuserdata(L, o);
-    lua_pushcclosure(L, l_prepare, 1);
-    if (lua_pcall(L, 4, 3, h) != LUA_OK) return lua_error(L);
+    lua_pushcclosure(L, l_show, 1);
+    if (lua_pcall(L, 3, 3, h) != LUA_OK) return lua_error(L);
     if (!lua_istable(L, -3)) return luaL_error(L, "sj.optimize returned no best_scenario");
     double range = lua_isnumber(L, -2) ? lua_tonumber(L, -2) : NAN;
     pthread_mutex_lock(&o->mu);

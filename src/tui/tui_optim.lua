@@ -2,18 +2,28 @@
 -- given as Lua source, in a Lua state of its own on the optimiser's thread
 -- (embedded in the program at build time; testable in a stock lua5.4 with
 -- skipjet.so). Arguments: the scenario's source, the options typed at the
--- prompt ("key=value ..."), the progress function and a `prepare(sc, o)`
--- hook called with the scenario and the options before the run.
+-- prompt ("key=value ..."), and show(p, best): called with each progress
+-- table p of sj.optimize, and with the scenario of a new best point (its
+-- schedule is p.schedule) when there is one; it returns false to stop.
 -- Returns the best scenario, its range (m) and the number of evaluations.
-local src, opts, progress, prepare = ...
+local src, opts, show = ...
 local sj = require "skipjet"
 
 local sc = sj.scenario(assert(load(src, "=scenario", "t", {}))())
-local o = { progress = progress }
+local o = {}
 for k, v in opts:gmatch("([%w_]+)%s*=%s*([^%s]+)") do
   o[k] = tonumber(v) or (v == "true" and true) or (v ~= "false" and v) or false
 end
-if prepare then prepare(sc, o) end
+-- the objective is minimised: a smaller one is a new best to show
+local shown = math.huge
+function o.progress(p)
+  local best
+  if p.schedule and p.objective and p.objective < shown then
+    local ok, s = pcall(sc.with, sc, { schedule = p.schedule })
+    if ok then best, shown = s, p.objective end
+  end
+  return show(p, best)
+end
 local r = sj.optimize(sc, o)
 local best = r.best_scenario or r.scenario
 local range = r.trajectory and r.trajectory.summary and r.trajectory.summary.range

@@ -68,16 +68,27 @@ T.ok(ok and r.vehicle.K == 3.4, "nudge with the globals gone: " .. tostring(ok a
 T.ok(ok2 and #r2 == #rows, "rows with the globals gone: " .. tostring(ok2 or r2))
 T.ok(ok3 and math.abs(r3.vehicle.K - math.pi) < 1e-12, "expressions with the globals gone: " .. tostring(ok3 or r3))
 
--- the optimiser's runner
+-- the optimiser's runner: progress with the scenario of each new best
 local run = assert(loadfile(src .. "tui_optim.lua"))
-local calls, prepared = 0, nil
+local calls, bests, last = 0, 0, nil
 local best, range, evals = run(tostring(fig7), "burns=3 evals=300 seed=1 method=adaptive",
-  function(p) calls = calls + 1; return true end,
-  function(s, o) prepared = o end)
+  function(p, b)
+    calls = calls + 1
+    if b then
+      bests = bests + 1
+      last = { range = p.range, sc = b }
+    end
+    return true
+  end)
 T.ok(getmetatable(best) == getmetatable(fig7) and #best.schedule == 3, "the runner returns the best scenario")
 T.ok(type(range) == "number" and range > 0 and math.abs(range - sj.simulate(best).summary.range) < 1e-6,
   ("the range it returns is the best scenario's (%.1f km)"):format((range or 0) / 1e3))
-T.ok(evals and evals > 0 and evals <= 300 + 50 and calls > 0, ("evaluations %s, progress calls %d"):format(evals, calls))
-T.ok(prepared and prepared.burns == 3 and prepared.seed == 1 and prepared.method == "adaptive",
-  "the options typed reach sj.optimize")
+T.ok(evals and evals > 0 and evals <= 350 and calls > 0, ("evaluations %s, progress calls %d"):format(evals, calls))
+T.ok(bests >= 1 and #last.sc.schedule == 3 and last.sc.vehicle.K == fig7.vehicle.K,
+  ("a new best comes with its scenario (%d of %d calls)"):format(bests, calls))
+T.ok(last and math.abs(sj.simulate(last.sc).summary.range - last.range) <= 1e-6 * last.range,
+  "the best scenario flies the range the progress reports")
+local stops = 0
+run(tostring(fig7), "burns=3 evals=100000 seed=1", function() stops = stops + 1; return false end)
+T.ok(stops == 1, "returning false stops the run at the first progress call")
 T.done()
