@@ -55,7 +55,7 @@ static void take_run(Tui *t, TuiRun *r)
 
 static void take_plot(Tui *t, TuiPlotOut *p)
 {
-    if (p->is_png) {
+    if (p->is_file) {
         if (p->rc < 0) tui_msg(t, 1, "%s", p->msg);
         else tui_msg(t, 0, "wrote %s", p->path);
         tui_plot_out_free(p);
@@ -191,6 +191,7 @@ int sj_tui_main(const char *file)
     }
     int rc = session_start(t, file);
     if (rc == 0) loop(t);
+    if (rc == 0 && t->quit_signal) rc = 128 + t->quit_signal;
     session_free(t);
     return rc;
 }

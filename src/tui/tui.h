@@ -6,7 +6,8 @@
 /* Runs the TUI on the scenario file `file`, or on the fig7 preset when
  * NULL. Returns the program's exit status: 0 after a normal quit, 1 when
  * the scenario cannot be loaded, 2 when stdin or stdout is not a terminal
- * (with a one-line message on stderr pointing to `skipjet run`). */
+ * (with a one-line message on stderr pointing to `skipjet run`), 128 + the
+ * signal after SIGTERM or SIGHUP. */
 int sj_tui_main(const char *file);
 
 #endif

@@ -221,9 +221,25 @@ static TuiRedo act_opt_result(Tui *t, TuiAction a)
 
 /* {==== files, modes, screen ====} */
 
+/* the scenario's name as a file name: letters, digits, '.', '_' and '-'
+ * (others become '_'), no leading dot, "scenario" when empty */
+static void file_stem(const char *name, char *buf, size_t n)
+{
+    size_t k = 0;
+    for (const char *p = name; *p && k + 1 < n; p++) {
+        char c = *p;
+        int ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' || c == '-'
+              || (c == '.' && k > 0);
+        buf[k++] = ok ? c : '_';
+    }
+    buf[k] = 0;
+    if (!k) snprintf(buf, n, "scenario");
+}
+
 static TuiRedo act_file(Tui *t, TuiAction a)
 {
-    char buf[1200];
+    char buf[1200], stem[64];
+    file_stem(t->name, stem, sizeof stem);
     switch (a) {
     case ACT_OPEN:
         if (t->dirty) tui_prompt(t, PR_OPEN_CONFIRM, "Unsaved changes. Open another file anyway? (y/n) ", "");
@@ -231,30 +247,37 @@ static TuiRedo act_file(Tui *t, TuiAction a)
         break;
     case ACT_SAVE:
         if (t->file[0]) snprintf(buf, sizeof buf, "%s", t->file);
-        else snprintf(buf, sizeof buf, "./%s.lua", t->name);
+        else snprintf(buf, sizeof buf, "./%s.lua", stem);
         tui_prompt(t, PR_SAVE, "save scenario as: ", buf);
         break;
     case ACT_PNG:
-        snprintf(buf, sizeof buf, "./%s-%s.png", t->name, tui_view_files[t->view]);
-        tui_prompt(t, PR_PNG, "export plot to PNG: ", buf);
+        snprintf(buf, sizeof buf, "./%s-%s.png", stem, tui_view_files[t->view]);
+        tui_prompt(t, PR_PNG, "export plot (png, svg, pdf): ", buf);
         break;
     default:
-        snprintf(buf, sizeof buf, "./%s.csv", t->name);
+        snprintf(buf, sizeof buf, "./%s.csv", stem);
         tui_prompt(t, PR_CSV, "export trajectory to CSV: ", buf);
         break;
     }
     return REDO_NONE;
 }
 
+/* q asks when anything would be lost: unsaved changes, an optimisation
+ * running, an optimum not accepted (vim's :q on a modified buffer) */
 static TuiRedo act_quit(Tui *t, TuiAction a)
 {
     (void)a;
-    char buf[200];
-    if (!t->dirty) {
+    TuiOptState os = tui_optim_state(t->opt);
+    if (!t->dirty && os == OPT_IDLE) {
         t->quit = 1;
         return REDO_NONE;
     }
-    snprintf(buf, sizeof buf, "Unsaved changes to %.60s. Quit without saving? (y/n) ", t->name);
+    char what[160] = "", buf[240];
+    if (t->dirty) snprintf(what, sizeof what, "Unsaved changes to %.60s", t->name);
+    const char *opt = os == OPT_RUNNING ? "an optimisation running" : os == OPT_DONE ? "an optimum not accepted" : "";
+    if (*opt) snprintf(what + strlen(what), sizeof what - strlen(what), "%s%s", t->dirty ? ", " : "", opt);
+    if (!t->dirty) what[0] = (char)(what[0] - 'a' + 'A');
+    snprintf(buf, sizeof buf, "%s. %s? (y/n) ", what, os == OPT_IDLE ? "Quit without saving" : "Quit anyway");
     tui_prompt(t, PR_QUIT_CONFIRM, buf, "");
     return REDO_NONE;
 }

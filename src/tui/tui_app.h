@@ -125,7 +125,8 @@ typedef struct Tui {
     TuiTerm term;
     TuiLayout lay;
     int W, H;               /* the size the layout was made for */
-    volatile sig_atomic_t quit; /* 1 quit, 2 a terminating signal */
+    volatile sig_atomic_t quit;        /* the loop ends */
+    volatile sig_atomic_t quit_signal; /* SIGTERM or SIGHUP ended it */
 } Tui;
 
 /* status line message (printf-like) */

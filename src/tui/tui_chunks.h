@@ -1,5 +1,5 @@
-/* The TUI's Lua chunks, embedded at build time from src/tui/tui_model.lua
- * and src/tui/tui_optim.lua (see embed_lua.c). */
+/* The TUI's Lua chunks, embedded at build time from src/tui/tui_model.lua,
+ * tui_optim.lua and tui_options.lua (see embed_lua.c). */
 #ifndef SJ_TUI_CHUNKS_H
 #define SJ_TUI_CHUNKS_H
 
@@ -9,5 +9,7 @@ extern const char tui_model_lua[];
 extern const size_t tui_model_lua_len;
 extern const char tui_optim_lua[];
 extern const size_t tui_optim_lua_len;
+extern const char tui_options_lua[];
+extern const size_t tui_options_lua_len;
 
 #endif

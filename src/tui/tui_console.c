@@ -16,6 +16,19 @@
 #include "tui_lua.h"
 #include "tui_model.h"
 
+const char *const tui_console_help[] = {
+    "The Lua console",
+    "  The same API as mission scripts (skipjet run): sj = require \"skipjet\" (also the",
+    "  globals sj and skipjet). `scenario` is the editor's scenario (a copy: change it or",
+    "  assign scenario = ... and the editor takes it after validation); `traj` is the",
+    "  trajectory on screen: traj.summary.range, traj:column(\"H\"), traj.events, traj:csv(path).",
+    "  sc:with{[\"vehicle.K\"] = 2.5}, sj.fields(), sj.simulate(sc), sj.preset(\"fig5\").",
+    "  print and io.write show here; errors show with a traceback; Ctrl-C stops a",
+    "  long command. :run FILE runs a script, :clear clears the output, ? shows this.",
+    "  Lua API reference: share/doc/lua-api.md.",
+    NULL,
+};
+
 /* {==== the output buffer ====} */
 
 static void con_push(Tui *t, const char *s, size_t n, int kind)
@@ -210,9 +223,13 @@ void tui_console_eval(Tui *t, const char *line)
         tui_console_clear(t);
         return;
     }
+    if (!strcmp(line, "?") || !strcmp(line, ":help")) {
+        for (int i = 0; tui_console_help[i]; i++) tui_console_line(t, tui_console_help[i], CL_INFO);
+        return;
+    }
     Eval e = {t, line, !strncmp(line, ":run", 4) && (line[4] == ' ' || !line[4])};
     if (line[0] == ':' && !e.is_run) {
-        tui_console_line(t, "console commands: :run FILE, :clear (anything else is Lua)", CL_ERR);
+        tui_console_line(t, "console commands: :run FILE, :clear, :help or ? (anything else is Lua)", CL_ERR);
         return;
     }
     char keep[sizeof t->msg];

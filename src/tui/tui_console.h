@@ -15,6 +15,9 @@ void tui_console_flush(Tui *t, int kind);
 /* One whole line of the given kind. */
 void tui_console_line(Tui *t, const char *s, int kind);
 void tui_console_clear(Tui *t);
+/* The console's help (NULL-terminated lines): `?` in the console and the
+ * help screen show it. */
+extern const char *const tui_console_help[];
 /* Evaluates a typed line (an expression, a statement, :run FILE, :clear);
  * a changed `scenario` goes to the editor after validation. */
 void tui_console_eval(Tui *t, const char *line);

@@ -18,7 +18,7 @@
 
 #define A(pair, plain) ((attr_t)tui_attr(t, pair, plain))
 
-/* draws s (UTF-8) clipped to w columns */
+/* draws s (UTF-8) clipped to w columns; a control character shows as '?' */
 void tui_put_clip(int y, int x, int w, unsigned long attr, const char *s)
 {
     if (w <= 0) return;
@@ -29,7 +29,8 @@ void tui_put_clip(int y, int x, int w, unsigned long attr, const char *s)
     const unsigned char *p = (const unsigned char *)s;
     while (*p && col < w) {
         int len = *p < 0x80 ? 1 : *p < 0xE0 ? 2 : *p < 0xF0 ? 3 : 4;
-        addnstr((const char *)p, len);
+        if (*p < 32 || *p == 127) addch('?');
+        else addnstr((const char *)p, len);
         p += len;
         col++;
     }

@@ -4,6 +4,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "tui_console.h"
 #include "tui_draw.h"
 #include "tui_term.h"
 
@@ -11,22 +12,12 @@
 #define HELP_MAX 300
 #define HELP_W 160
 
-static const char *const help_extra[] = {
-    "",
-    "The Lua console",
-    "  The same API as mission scripts (skipjet run): sj = require \"skipjet\" (also the",
-    "  global skipjet). `scenario` is the editor's scenario (a copy: change it or assign",
-    "  scenario = ... and the editor takes it after validation); `traj` is the last",
-    "  trajectory: traj.summary.range, traj:column(\"H\"), traj.events, traj:csv(path).",
-    "  sc:with{[\"vehicle.K\"] = 2.5}, sj.fields(), sj.simulate(sc), sj.preset(\"fig5\").",
-    "  print and io.write show here; errors show with a traceback; Ctrl-C stops a",
-    "  long command. :run FILE runs a script, :clear clears the output.",
-    "  Lua API reference: share/doc/lua-api.md.",
+static const char *const help_files[] = {
     "",
     "Files",
     "  Ctrl-S writes the scenario as Lua source (tostring(sc)); sj.load reads it back.",
     "  The write is atomic (a temporary file renamed over the target).",
-    "  e writes ./<name>-<view>.png, c writes ./<name>.csv (paths are prompted).",
+    "  e writes ./<name>-<view>.png (or .svg, .pdf), c writes ./<name>.csv (paths prompted).",
     "  Console history: $XDG_STATE_HOME/skipjet/history (~/.local/state/skipjet/history).",
     "  Documentation: share/doc/tui.md.",
 };
@@ -61,8 +52,10 @@ static int help_lines(char lines[][HELP_W], int max, int width)
         for (int i = 0; i < tui_nkeys && n < max; i++)
             if (tui_keys[i].ctx == (TuiCtx)c) n = key_lines(lines, n, max, &tui_keys[i], tw);
     }
-    for (size_t i = 0; i < sizeof help_extra / sizeof help_extra[0] && n < max; i++)
-        snprintf(lines[n++], HELP_W, "%s", help_extra[i]);
+    if (n < max) lines[n++][0] = 0;
+    for (int i = 0; tui_console_help[i] && n < max; i++) snprintf(lines[n++], HELP_W, "%s", tui_console_help[i]);
+    for (size_t i = 0; i < sizeof help_files / sizeof help_files[0] && n < max; i++)
+        snprintf(lines[n++], HELP_W, "%s", help_files[i]);
     return n;
 }
 

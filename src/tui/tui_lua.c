@@ -108,6 +108,12 @@ static int p_open(lua_State *L)
     luaL_requiref(L, "skipjet", luaopen_skipjet, 0);
     lua_call(L, 1, 1);
     lua_setfield(L, -2, "T");
+    if (luaL_loadbufferx(L, tui_options_lua, tui_options_lua_len, "=tui_options.lua", "t") != LUA_OK) lua_error(L);
+    lua_call(L, 0, 1);
+    lua_setfield(L, -2, "options");
+    /* the console's names for the module, as in mission scripts */
+    luaL_requiref(L, "skipjet", luaopen_skipjet, 0);
+    lua_setglobal(L, "sj");
     t->model_ref = luaL_ref(L, LUA_REGISTRYINDEX);
     return 0;
 }

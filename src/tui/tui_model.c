@@ -357,6 +357,45 @@ int tui_model_take_schedule(Tui *t, const SjSchedule *s)
     return tui_protect(t, p_take_schedule, &c, "optimise");
 }
 
+typedef struct {
+    Tui *t;
+    SjScenario *out;
+} Current;
+
+static int p_current(lua_State *L)
+{
+    Current *c = lua_touserdata(L, 1);
+    tui_model_push(L, c->t);
+    sjl_checkscenario(L, -1, c->out);
+    return 0;
+}
+
+int tui_model_current(Tui *t, SjScenario *out)
+{
+    Current c = {t, out};
+    return tui_protect(t, p_current, &c, "");
+}
+
+typedef struct {
+    Tui *t;
+    const char *text;
+} Options;
+
+static int p_check_options(lua_State *L)
+{
+    Options *c = lua_touserdata(L, 1);
+    tui_lua_get(L, c->t, "options");
+    lua_pushstring(L, c->text);
+    lua_call(L, 1, 1);
+    return 0;
+}
+
+int tui_model_check_options(Tui *t, const char *text)
+{
+    Options c = {t, text};
+    return tui_protect(t, p_check_options, &c, "optimise");
+}
+
 /* {==== setup ====} */
 
 typedef struct {

@@ -37,6 +37,10 @@ int tui_model_burns(Tui *t);
 int tui_model_can_optimize(Tui *t);
 /* Takes the schedule into the current scenario (an accepted optimum). */
 int tui_model_take_schedule(Tui *t, const SjSchedule *s);
+/* The current scenario as the core's struct. */
+int tui_model_current(Tui *t, SjScenario *out);
+/* Checks the optimiser's options as typed (tui_options.lua). */
+int tui_model_check_options(Tui *t, const char *text);
 
 /* {==== inside protected work (tui_protect): these may raise ====} */
 

@@ -19,7 +19,8 @@ end
 local string, math, table = copy(string), copy(math), copy(table)
 local type, pairs, ipairs, tostring, tonumber, error, pcall, load, setmetatable =
   type, pairs, ipairs, tostring, tonumber, error, pcall, load, setmetatable
-local fmt, smatch, slower = string.format, string.match, string.lower
+local fmt, smatch, slower, gmatch = string.format, string.match, string.lower, string.gmatch
+local sethook = debug.sethook
 local scenario, load_file, preset, optimize = sj.scenario, sj.load, sj.preset, sj.optimize
 local fields = sj.fields()
 local _ENV <const> = nil
@@ -120,17 +121,52 @@ local function set(sc, path, v)
   return sc:with { [path] = v }
 end
 
-local env = setmetatable({}, { __index = math })
-local function tonum(text, path)
-  local v = tonumber(text)
-  if v == nil then
-    local f = load('return ' .. text, '=' .. path, 't', env)
-    local ok, r = false, nil
-    if f then ok, r = pcall(f) end
-    if not ok or type(r) ~= 'number' then error(path .. ': expected a number (got "' .. text .. '")', 0) end
-    v = r
+-- Numbers as typed: a Lua expression each ("2*3.5", "pi", "math.pi",
+-- "sqrt(2)"), evaluated with only the math library in reach, under an
+-- instruction budget, from text without quotes, brackets or colons (so no
+-- string can be made and no method called).
+local env = setmetatable({ math = math }, { __index = math })
+local NUMBER_CHARS = '^[%w%s%.%+%-%*/%^%%(),_]*$'
+local function budget() error('takes too long to evaluate', 0) end
+local function eval(text, path)
+  if not smatch(text, NUMBER_CHARS) then return nil end
+  local f = load('return ' .. text, '=' .. path, 't', env)
+  if not f then return nil end
+  sethook(budget, '', 1000000)
+  local r = table.pack(pcall(f))
+  sethook()
+  if not r[1] then return nil end
+  local vs = {}
+  for i = 2, r.n do
+    if type(r[i]) ~= 'number' then return nil end
+    vs[#vs + 1] = r[i]
   end
-  return v
+  return vs
+end
+
+-- the numbers a text stands for: "a, b", "a b" or one expression
+local function numbers(text, path)
+  local v = tonumber(text)
+  if v then return { v } end
+  local vs = eval(text, path)
+  if vs then return vs end
+  vs = {}
+  for w in gmatch(text, '%S+') do
+    local x = eval(w, path)
+    if not x or #x ~= 1 then return nil end
+    vs[#vs + 1] = x[1]
+  end
+  return #vs > 0 and vs or nil
+end
+
+local function one_number(text, path)
+  local vs = numbers(text, path)
+  if vs and #vs == 1 then return vs[1] end
+  if vs and #vs > 1 then
+    local hint = smatch(text, '^%d*%.?%d+,%d+$') and "; the decimal separator is '.'" or ''
+    error(fmt('%s: one number expected (got "%s"%s)', path, text, hint), 0)
+  end
+  error(fmt('%s: expected a number (got "%s")', path, text), 0)
 end
 
 local function copy_sched(sc)
@@ -139,12 +175,15 @@ local function copy_sched(sc)
   return s
 end
 
+-- a burn's on or off time, or both as "on, off"
 local function edit_burn(sc, text, burn, col)
   local s = copy_sched(sc)
   if not s[burn] then error('schedule: no burn ' .. burn, 0) end
-  local a, b = smatch(text, '^(%S+)%s+(%S+)$')
-  if a then s[burn] = { tonum(a, 'schedule'), tonum(b, 'schedule') }
-  else s[burn][col + 1] = tonum(text, fmt('schedule[%d][%d]', burn, col + 1)) end
+  local path = fmt('schedule[%d]', burn)
+  local vs = numbers(text, path)
+  if vs and #vs == 2 then s[burn] = { vs[1], vs[2] }
+  elseif vs and #vs == 1 then s[burn][col + 1] = vs[1]
+  else error(fmt('%s: expected a time in s, or "on, off" (got "%s")', path, text), 0) end
   return sc:with { schedule = s }
 end
 
@@ -161,9 +200,9 @@ function T.edit(sc, a)
   if path == 'schedule' then return edit_burn(sc, text, burn, col) end
   local f = byp[path]
   local v
-  if f.type == 'number' then v = tonum(text, path)
+  if f.type == 'number' then v = one_number(text, path)
   elseif f.type == 'integer' then
-    v = math.tointeger(tonum(text, path))
+    v = math.tointeger(one_number(text, path))
     if not v then error(path .. ': expected an integer (got "' .. text .. '")', 0) end
   elseif f.type == 'boolean' then
     v = booleans[slower(text)]

@@ -19,6 +19,7 @@
 #include "script.h"
 #include "sj_clock.h"
 #include "tui_chunks.h"
+#include "tui_draw.h"
 #include "tui_model.h"
 
 struct TuiOptim {
@@ -30,7 +31,8 @@ struct TuiOptim {
     atomic_int cancel;      /* the binding's cancel flag for the run */
     atomic_int stop;        /* progress returns false */
     char *src;              /* the scenario to optimise (Lua source) */
-    char opts[512];
+    char opts[TUI_LINE_MAX];
+    int stale_shown;        /* the result applied to the since-edited scenario was shown */
     /* progress, under mu */
     long evals;
     double best_range;      /* m, NaN if unknown */
@@ -74,7 +76,7 @@ TuiOptState tui_optim_state(TuiOptim *o)
 void tui_optim_default_opts(Tui *t, char *buf, size_t n)
 {
     int burns = tui_model_burns(t);
-    snprintf(buf, n, "burns=%d method=adaptive evals=20000 seed=1", burns < 1 ? 15 : burns);
+    snprintf(buf, n, "burns=%d, method=\"adaptive\", evals=20000, seed=1", burns < 1 ? 15 : burns);
 }
 
 /* {==== the optimiser's thread ====} */
@@ -164,9 +166,12 @@ static int p_run(lua_State *L)
     if (luaL_loadbufferx(L, tui_optim_lua, tui_optim_lua_len, "=tui_optim.lua", "t") != LUA_OK) return lua_error(L);
     lua_pushstring(L, o->src);
     lua_pushstring(L, o->opts);
+    if (luaL_loadbufferx(L, tui_options_lua, tui_options_lua_len, "=tui_options.lua", "t") != LUA_OK)
+        return lua_error(L);
+    lua_call(L, 0, 1);
     lua_pushlightuserdata(L, o);
     lua_pushcclosure(L, l_show, 1);
-    if (lua_pcall(L, 3, 3, h) != LUA_OK) return lua_error(L);
+    if (lua_pcall(L, 4, 3, h) != LUA_OK) return lua_error(L);
     if (!lua_istable(L, -3)) return luaL_error(L, "sj.optimize returned no best_scenario");
     double range = lua_isnumber(L, -2) ? lua_tonumber(L, -2) : NAN;
     pthread_mutex_lock(&o->mu);
@@ -208,7 +213,7 @@ static void join(TuiOptim *o)
 int tui_optim_start(Tui *t, const char *opts)
 {
     TuiOptim *o = t->opt;
-    if (tui_optim_state(o) != OPT_IDLE) return -1;
+    if (tui_optim_state(o) != OPT_IDLE || tui_model_check_options(t, opts) != 0) return -1;
     join(o);
     free(o->src);
     o->src = tui_model_source(t);
@@ -224,6 +229,7 @@ int tui_optim_start(Tui *t, const char *opts)
     o->err[0] = 0;
     o->finished = 0;
     o->have_best = 0;
+    o->stale_shown = 0;
     o->state = OPT_RUNNING;
     if (pthread_create(&o->th, NULL, opt_main, o) != 0) {
         o->state = OPT_IDLE;
@@ -299,9 +305,48 @@ static void unpin(Tui *t)
     t->opt->auto_pin = 0;
 }
 
+static int scenario_changed(Tui *t)
+{
+    char *now = tui_model_source(t);
+    int changed = !now || strcmp(now, t->opt->src);
+    free(now);
+    return changed;
+}
+
+/* the best schedule applied to the scenario as it is now: shown, with the
+ * range it gives, before a second `a` takes it */
+static void show_stale(Tui *t)
+{
+    TuiOptim *o = t->opt;
+    SjScenario *sc = malloc(sizeof *sc);
+    if (!sc || tui_model_current(t, sc) != 0) {
+        free(sc);
+        return;
+    }
+    pthread_mutex_lock(&o->mu);
+    sc->schedule = o->best_sched;
+    double found = o->best_range;
+    pthread_mutex_unlock(&o->mu);
+    TuiRun *r = tui_run_simulate(sc, NULL);
+    free(sc);
+    if (!r) return;
+    snprintf(r->label, sizeof r->label, "optimised, on the edited scenario");
+    double now = r->rc >= 0 ? r->tr.sum.range : NAN;
+    tui_run_unref(t->run);
+    t->run = r;
+    tui_request_plot(t);
+    o->stale_shown = 1;
+    tui_msg(t, 1, "scenario changed since the run started: now %.1f km, found %.1f; a takes it", now / 1e3,
+            found / 1e3);
+}
+
 void tui_optim_accept(Tui *t)
 {
     TuiOptim *o = t->opt;
+    if (!o->stale_shown && scenario_changed(t)) {
+        show_stale(t);
+        return;
+    }
     unpin(t);
     SjSchedule *s = malloc(sizeof *s);
     pthread_mutex_lock(&o->mu);

@@ -20,9 +20,10 @@ TuiOptim *tui_optim_new(int wake_fd);
 /* Stops a run (keeping nothing) and frees. */
 void tui_optim_free(TuiOptim *o);
 TuiOptState tui_optim_state(TuiOptim *o);
-/* "burns=15 method=adaptive evals=20000 seed=1" for the current scenario */
+/* 'burns=15, method="adaptive", evals=20000, seed=1' for the current scenario */
 void tui_optim_default_opts(Tui *t, char *buf, size_t n);
-/* Starts a run with the options typed at the prompt (key=value ...). */
+/* Starts a run with the options typed at the prompt: the inside of a Lua
+ * table constructor, as sj.optimize takes them. */
 int tui_optim_start(Tui *t, const char *opts);
 /* Esc: stops the run, keeping the best so far. */
 void tui_optim_stop(TuiOptim *o);

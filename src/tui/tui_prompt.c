@@ -4,6 +4,7 @@
 
 #include <stdio.h>
 #include <string.h>
+#include <strings.h>
 #include <sys/stat.h>
 
 #include "tui_files.h"
@@ -32,13 +33,33 @@ void tui_prompt_cancel(Tui *t)
 
 /* {==== files ====} */
 
-static void export_png(Tui *t, const char *path)
+/* the terminal a file's extension asks for (-1: none skipjet writes) */
+static int export_term(const char *path)
 {
+    static const struct {
+        const char *ext;
+        SjPlotTerm term;
+    } known[] = {{"png", SJ_PLOT_PNG}, {"svg", SJ_PLOT_SVG}, {"pdf", SJ_PLOT_PDF}};
+    const char *dot = strrchr(path, '.'), *slash = strrchr(path, '/');
+    if (!dot || (slash && dot < slash)) return -1;
+    for (size_t i = 0; i < sizeof known / sizeof known[0]; i++)
+        if (!strcasecmp(dot + 1, known[i].ext)) return (int)known[i].term;
+    return -1;
+}
+
+static void export_plot(Tui *t, const char *path)
+{
+    int term = export_term(path);
+    if (term < 0) {
+        const char *dot = strrchr(path, '.');
+        tui_msg(t, 1, "export: unknown file type '%.20s' (known: png, svg, pdf)", dot ? dot : path);
+        return;
+    }
     if (!t->run) {
         tui_msg(t, 1, "export: no trajectory yet");
         return;
     }
-    TuiPlotReq rq = {t->run, t->pin, t->view, 0, 0, 1, path};
+    TuiPlotReq rq = {t->run, t->pin, t->view, 0, 0, 1, path, (SjPlotTerm)term};
     tui_plot_request(t->work, &rq);
     tui_msg(t, 0, "exporting %s ...", path);
 }
@@ -48,7 +69,7 @@ static void write_file(Tui *t, TuiPrompt kind, const char *path)
 {
     switch (kind) {
     case PR_SAVE: tui_file_save(t, path); break;
-    case PR_PNG: export_png(t, path); break;
+    case PR_PNG: export_plot(t, path); break;
     case PR_CSV: tui_file_csv(t, path); break;
     default: break;
     }
@@ -60,6 +81,10 @@ static void write_or_confirm(Tui *t, TuiPrompt kind, const char *path)
 {
     struct stat st;
     if (!*path) return;
+    if (kind == PR_PNG && export_term(path) < 0) {
+        export_plot(t, path); /* says which types there are */
+        return;
+    }
     if (stat(path, &st) != 0 || (kind == PR_SAVE && !strcmp(path, t->file))) {
         write_file(t, kind, path);
         return;
@@ -79,8 +104,9 @@ static void answer_edit(Tui *t, const char *text)
     TuiRow r = t->rows[t->sel];
     TuiOp op = {OP_EDIT, r.path, text, r.burn, t->col, 0};
     if (tui_model_op(t, &op) != 0) return;
-    if (r.kind == ROW_BURN) tui_msg(t, 0, "schedule[%d] set", r.burn);
-    else if (t->sel < t->nrows) tui_msg(t, 0, "%s = %s", r.path, t->rows[t->sel].value);
+    const TuiRow *n = t->sel < t->nrows ? &t->rows[t->sel] : NULL;
+    if (n && n->kind == ROW_BURN) tui_msg(t, 0, "schedule[%d] = %s - %s s", n->burn, n->on, n->off);
+    else if (n) tui_msg(t, 0, "%s = %s", r.path, n->value);
 }
 
 static void answer_question(Tui *t, TuiPrompt kind, int yes)

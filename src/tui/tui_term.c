@@ -45,9 +45,9 @@ static void on_sigint(int sig)
 
 static void on_term(int sig)
 {
-    (void)sig;
     int e = errno;
-    sig_tui->quit = 2;
+    sig_tui->quit = 1;
+    sig_tui->quit_signal = sig;
     if (sig_tui->lua_busy) sj_script_interrupt();
     wake(sig_tui, WAKE_QUIT);
     errno = e;

@@ -67,10 +67,10 @@ typedef struct PlotWorker {
     pthread_mutex_t mu;
     pthread_cond_t cv;
     int started, quit, running;
-    int has_text, has_png;
-    TuiPlotReq text, png;
-    char png_path[1024];
-    TuiPlotOut *out_text, *out_png;
+    int has_text, has_file;
+    TuiPlotReq text, pfile;
+    char file_path[1024];
+    TuiPlotOut *out_text, *out_file;
 } PlotWorker;
 
 struct TuiWork {
@@ -216,10 +216,10 @@ static void plot_spec(const TuiPlotReq *rq, int ns, SjPlotSpec *sp, char *title,
     sp->npanels = rq->view == TUI_VIEW_FIG8 ? 3 : 1;
     sp->panels = pan[rq->view];
     sp->no_engine = !rq->bars;
-    sp->no_key = ns < 2 && !rq->png;
-    if (rq->png) {
-        sp->term = SJ_PLOT_PNG;
-        sp->path = rq->png;
+    sp->no_key = ns < 2 && !rq->file;
+    if (rq->file) {
+        sp->term = rq->term;
+        sp->path = rq->file;
         snprintf(title, n, "%s: %s", rq->run ? rq->run->label : "skipjet", tui_view_names[rq->view]);
         sp->title = title;
         sp->no_engine = 0;
@@ -246,7 +246,7 @@ static TuiPlotOut *do_plot(SjPlotter *pl, const TuiPlotReq *rq)
 {
     TuiPlotOut *o = calloc(1, sizeof *o);
     if (!o) return NULL;
-    o->is_png = rq->png != NULL;
+    o->is_file = rq->file != NULL;
     o->run_gen = rq->run ? rq->run->gen : 0;
     SjPlotColumn c[2][SJ_NCOLS];
     SjPlotSeries s[2];
@@ -263,8 +263,8 @@ static TuiPlotOut *do_plot(SjPlotter *pl, const TuiPlotReq *rq)
     SjPlotResult res;
     SjErr err = {0};
     o->rc = sj_plot(pl, s, ns, &sp, &res, &err);
-    if (o->rc < 0) snprintf(o->msg, sizeof o->msg, "plot: %s", err.msg);
-    else if (rq->png) snprintf(o->path, sizeof o->path, "%s", res.path ? res.path : rq->png);
+    if (o->rc < 0) snprintf(o->msg, sizeof o->msg, "%s%s", strncmp(err.msg, "plot:", 5) ? "plot: " : "", err.msg);
+    else if (rq->file) snprintf(o->path, sizeof o->path, "%s", res.path ? res.path : rq->file);
     else copy_lines(o, &res);
     return o;
 }
@@ -277,10 +277,10 @@ static void *plot_main(void *arg)
     if (pl) sj_plotter_set_timeout(pl, 8000);
     pthread_mutex_lock(&P->mu);
     for (;;) {
-        while (!P->quit && !P->has_text && !P->has_png) pthread_cond_wait(&P->cv, &P->mu);
+        while (!P->quit && !P->has_text && !P->has_file) pthread_cond_wait(&P->cv, &P->mu);
         if (P->quit) break;
         TuiPlotReq rq;
-        if (P->has_png) rq = P->png, P->has_png = 0;
+        if (P->has_file) rq = P->pfile, P->has_file = 0;
         else rq = P->text, P->has_text = 0;
         P->running = 1;
         pthread_mutex_unlock(&P->mu);
@@ -291,7 +291,7 @@ static void *plot_main(void *arg)
         pthread_mutex_lock(&P->mu);
         P->running = 0;
         if (o) {
-            TuiPlotOut **slot = o->is_png ? &P->out_png : &P->out_text;
+            TuiPlotOut **slot = o->is_file ? &P->out_file : &P->out_text;
             tui_plot_out_free(*slot);
             *slot = o;
             wake(w);
@@ -306,15 +306,15 @@ void tui_plot_request(TuiWork *w, const TuiPlotReq *rq)
 {
     PlotWorker *P = &w->P;
     pthread_mutex_lock(&P->mu);
-    TuiPlotReq *slot = rq->png ? &P->png : &P->text;
-    int *has = rq->png ? &P->has_png : &P->has_text;
+    TuiPlotReq *slot = rq->file ? &P->pfile : &P->text;
+    int *has = rq->file ? &P->has_file : &P->has_text;
     if (*has) req_release(slot);
     *slot = *rq;
     tui_run_ref(slot->run);
     tui_run_ref(slot->pin);
-    if (rq->png) {
-        snprintf(P->png_path, sizeof P->png_path, "%s", rq->png);
-        slot->png = P->png_path;
+    if (rq->file) {
+        snprintf(P->file_path, sizeof P->file_path, "%s", rq->file);
+        slot->file = P->file_path;
     }
     *has = 1;
     pthread_cond_signal(&P->cv);
@@ -325,8 +325,8 @@ TuiPlotOut *tui_plot_take(TuiWork *w)
 {
     PlotWorker *P = &w->P;
     pthread_mutex_lock(&P->mu);
-    TuiPlotOut *o = P->out_png;
-    if (o) P->out_png = NULL;
+    TuiPlotOut *o = P->out_file;
+    if (o) P->out_file = NULL;
     else o = P->out_text, P->out_text = NULL;
     pthread_mutex_unlock(&P->mu);
     return o;
@@ -336,7 +336,7 @@ int tui_plot_busy(TuiWork *w)
 {
     PlotWorker *P = &w->P;
     pthread_mutex_lock(&P->mu);
-    int b = P->running || P->has_text || P->has_png;
+    int b = P->running || P->has_text || P->has_file;
     pthread_mutex_unlock(&P->mu);
     return b;
 }
@@ -381,9 +381,9 @@ void tui_work_free(TuiWork *w)
         pthread_join(w->P.th, NULL);
     }
     if (w->P.has_text) req_release(&w->P.text);
-    if (w->P.has_png) req_release(&w->P.png);
+    if (w->P.has_file) req_release(&w->P.pfile);
     tui_plot_out_free(w->P.out_text);
-    tui_plot_out_free(w->P.out_png);
+    tui_plot_out_free(w->P.out_file);
     pthread_mutex_destroy(&w->S.mu);
     pthread_cond_destroy(&w->S.cv);
     pthread_mutex_destroy(&w->P.mu);

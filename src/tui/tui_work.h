@@ -8,6 +8,7 @@
 #include <stdatomic.h>
 
 #include "flight.h"
+#include "sj_plot.h"
 
 /* A finished run, shared read-only between threads by reference count. */
 typedef struct TuiRun {
@@ -46,17 +47,18 @@ void tui_sim_request(TuiWork *w, const SjScenario *sc, unsigned long gen);
 TuiRun *tui_sim_take(TuiWork *w);
 int tui_sim_busy(TuiWork *w);
 
-/* Plot: text for the pane (w x h cells) or a PNG file. */
+/* Plot: text for the pane (w x h cells) or a file (PNG, SVG, PDF). */
 typedef struct TuiPlotReq {
     TuiRun *run, *pin; /* references taken by the request */
     int view, w, h;
     int bars;          /* engine-on shading */
-    const char *png;   /* NULL: text */
+    const char *file;  /* NULL: text */
+    SjPlotTerm term;   /* the file's terminal */
 } TuiPlotReq;
 void tui_plot_request(TuiWork *w, const TuiPlotReq *rq);
 
 typedef struct TuiPlotOut {
-    int is_png;
+    int is_file;
     int rc;
     char msg[SJ_ERRMSG_MAX + 64];
     char path[1024];

@@ -5,9 +5,11 @@ if curses.found()
   test('tui', find_program('bash'),
     args : [files('tui_test.sh'), skipjet_exe.full_path()],
     depends : skipjet_exe, suite : ['skipjet', 'tui'], timeout : 300, protocol : 'tap')
-  test('tui-regress', find_program('bash'),
-    args : [files('regress.sh'), skipjet_exe.full_path()],
-    depends : skipjet_exe, suite : ['skipjet', 'tui'], timeout : 300, protocol : 'tap')
+  foreach t : ['regress', 'bugs']
+    test('tui-' + t, find_program('bash'),
+      args : [files(t + '.sh'), skipjet_exe.full_path()],
+      depends : skipjet_exe, suite : ['skipjet', 'tui'], timeout : 600, protocol : 'tap')
+  endforeach
   tui_keys_doc = executable('tui_keys_doc', 'keys_doc.c', tui_keys_sources,
     include_directories : tui_inc, dependencies : [curses])
   test('tui-keys-doc', find_program('bash'),

@@ -68,10 +68,34 @@ T.ok(ok and r.vehicle.K == 3.4, "nudge with the globals gone: " .. tostring(ok a
 T.ok(ok2 and #r2 == #rows, "rows with the globals gone: " .. tostring(ok2 or r2))
 T.ok(ok3 and math.abs(r3.vehicle.K - math.pi) < 1e-12, "expressions with the globals gone: " .. tostring(ok3 or r3))
 
+-- numbers as typed
+T.raises(function() M.edit(fig7, { path = "vehicle.K", text = "3,5" }) end,
+  [[vehicle.K: one number expected (got "3,5"; the decimal separator is '.')]], "a decimal comma is refused")
+T.raises(function() M.edit(fig7, { path = "vehicle.K", text = "1, 2" }) end,
+  [[vehicle.K: one number expected (got "1, 2")]], "two numbers for one field are refused")
+T.ok(M.edit(fig7, { path = "vehicle.K", text = "math.pi" }).vehicle.K == math.pi, "math.pi works as pi does")
+T.raises(function() M.edit(fig7, { path = "vehicle.K", text = "(function() while true do end end)()" }) end,
+  'vehicle.K: expected a number', "an endless expression is stopped by its budget")
+T.raises(function() M.edit(fig7, { path = "vehicle.K", text = "#('x'):rep(1e9)" }) end,
+  'vehicle.K: expected a number', "no strings in expressions (no string methods in reach)")
+local function burn1(text) return M.edit(fig7, { path = "schedule", text = text, burn = 1, col = 0 }).schedule[1] end
+T.ok(burn1("150, 200")[1] == 150 and burn1("150, 200")[2] == 200, "a burn takes \"on, off\"")
+T.ok(burn1("150 200")[1] == 150 and burn1("150 200")[2] == 200, "a burn takes \"on off\"")
+T.ok(burn1("10")[1] == 10 and burn1("10")[2] == fig7.schedule[1][2], "one number sets the selected time")
+
+-- the optimiser's options: the inside of a table constructor
+local options = assert(loadfile(src .. "tui_options.lua"))()
+local o = options('burns = 3, method = "adaptive", constraints = { theta_max_basic = 10, theta_min_basic = -10 }')
+T.ok(o.burns == 3 and o.method == "adaptive" and o.constraints.theta_min_basic == -10, "options with a table")
+T.raises(function() options("burns=") end, "optimiser options:1:", "a syntax error names the options, not a chunk")
+T.raises(function() options("x = (function() while true do end end)()") end, "take too long",
+  "an endless option is stopped by its budget")
+T.raises(function() options("x = os.exit()") end, "optimiser options:1:", "no globals in reach")
+
 -- the optimiser's runner: progress with the scenario of each new best
 local run = assert(loadfile(src .. "tui_optim.lua"))
 local calls, bests, last = 0, 0, nil
-local best, range, evals = run(tostring(fig7), "burns=3 evals=300 seed=1 method=adaptive",
+local best, range, evals = run(tostring(fig7), 'burns=3, evals=300, seed=1, method="adaptive"', options,
   function(p, b)
     calls = calls + 1
     if b then
@@ -89,6 +113,8 @@ T.ok(bests >= 1 and #last.sc.schedule == 3 and last.sc.vehicle.K == fig7.vehicle
 T.ok(last and math.abs(sj.simulate(last.sc).summary.range - last.range) <= 1e-6 * last.range,
   "the best scenario flies the range the progress reports")
 local stops = 0
-run(tostring(fig7), "burns=3 evals=100000 seed=1", function() stops = stops + 1; return false end)
+run(tostring(fig7), "burns=3, evals=100000, seed=1", options, function() stops = stops + 1; return false end)
 T.ok(stops == 1, "returning false stops the run at the first progress call")
+local ok5, err5 = pcall(run, tostring(fig7), 'burns=3, method="nope"', options, function() return true end)
+T.ok(not ok5 and err5:find("^optimize: opts.method") ~= nil, "sj.optimize's message without a chunk position: " .. tostring(err5))
 T.done()

@@ -86,7 +86,7 @@ stop
 # 16 PNG export
 start; ready
 keys e
-wait_for 'export plot to PNG: '
+wait_for 'export plot \(png, svg, pdf\): '
 keys C-u; lit "$WORK/plot.png"; keys Enter
 DESC="e exports the plot to a PNG file"
 check eval 'wait_for "wrote .*plot.png" 15 && [ "$(head -c 4 "$WORK/plot.png" | od -An -c | tr -d " ")" = "211PNG" ]'
@@ -151,7 +151,7 @@ start; ready
 if "$EXE" run -e 'os.exit(require("skipjet").optimize and 0 or 1)' >/dev/null 2>&1; then
     keys o
     wait_for 'optimise \(Enter starts\)'
-    keys C-u; lit 'burns=15 evals=100000 seed=1'; keys Enter
+    keys C-u; lit 'burns=15, evals=100000, seed=1'; keys Enter
     DESC="o runs the optimiser in the background with progress; Esc stops, a accepts the best"
     check eval 'wait_for "optimising: [0-9]+ evaluations, best [0-9.]+ km" 20 && sleep 1 && keys Escape && wait_for "optimised: " 20 && keys a && wait_for "optimised schedule accepted" && wait_for "modified"'
 else
