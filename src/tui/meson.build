@@ -22,6 +22,7 @@ tui_sources = files(
   'tui_model.c',
   'tui_optim.c',
   'tui_prompt.c',
+  'tui_recover.c',
   'tui_term.c',
   'tui_work.c',
 ) + [tui_lua_chunks]

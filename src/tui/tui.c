@@ -31,6 +31,7 @@
 #include "tui_model.h"
 #include "tui_optim.h"
 #include "tui_prompt.h"
+#include "tui_recover.h"
 #include "tui_term.h"
 
 void tui_msg(Tui *t, int err, const char *fmt, ...)
@@ -74,6 +75,7 @@ static void take_results(Tui *t)
     TuiRun *r = tui_sim_take(t->work);
     if (r && r->gen == t->gen) {
         snprintf(r->label, sizeof r->label, "%s", t->name);
+        if (r->rc < 0) tui_msg(t, 1, "%s", r->err);
         take_run(t, r);
         tui_model_set_traj(t);
     } else if (r) {
@@ -116,7 +118,8 @@ static void loop(Tui *t)
         int cap = t->term.cap[0];
         struct pollfd fds[3] = {{0, POLLIN, 0}, {t->term.wake[0], POLLIN, 0}, {cap, POLLIN, 0}};
         int busy = tui_sim_busy(t->work) || tui_plot_busy(t->work) || tui_optim_state(t->opt) == OPT_RUNNING;
-        int pr = poll(fds, cap >= 0 ? 3 : 2, busy ? 100 : 1000);
+        int wait = busy ? 100 : 1000, due = tui_recover_tick(t);
+        int pr = poll(fds, cap >= 0 ? 3 : 2, due >= 0 && due < wait ? due : wait);
         if (pr < 0 && errno != EINTR) break;
         if (fds[1].revents & POLLIN) drain(t, t->term.wake[0], 0);
         if (cap >= 0 && (fds[2].revents & POLLIN)) drain(t, cap, 1);
@@ -190,7 +193,11 @@ int sj_tui_main(const char *file)
         return 1;
     }
     int rc = session_start(t, file);
-    if (rc == 0) loop(t);
+    if (rc == 0) {
+        tui_recover_start(t, 1);
+        loop(t);
+        tui_recover_finish(t);
+    }
     if (rc == 0 && t->quit_signal) rc = 128 + t->quit_signal;
     session_free(t);
     return rc;

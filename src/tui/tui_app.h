@@ -59,7 +59,7 @@ typedef enum { MODE_NORMAL, MODE_CONSOLE, MODE_PROMPT, MODE_HELP } TuiMode;
 /* What a prompt's answer is for. Yes/no questions end in _CONFIRM. */
 typedef enum {
     PR_EDIT, PR_OPEN, PR_SAVE, PR_PNG, PR_CSV, PR_OPTIM,
-    PR_OVERWRITE_CONFIRM, PR_QUIT_CONFIRM, PR_OPEN_CONFIRM
+    PR_OVERWRITE_CONFIRM, PR_QUIT_CONFIRM, PR_OPEN_CONFIRM, PR_RECOVER_CONFIRM
 } TuiPrompt;
 
 typedef struct TuiBox {
@@ -70,6 +70,14 @@ typedef struct TuiLayout {
     int small; /* below the minimum size: only a notice is drawn */
     TuiBox head, edit, plot, res, con, status;
 } TuiLayout;
+
+/* the recovery file (tui_recover.c) */
+typedef struct TuiRecover {
+    char path[8192];       /* "" when there is none for this session */
+    double due;            /* monotonic s of the next write, 0: none */
+    unsigned long written; /* Tui.changes when it was last written */
+    int exists;            /* written (or found) and not removed since */
+} TuiRecover;
 
 /* {==== the terminal ====} */
 
@@ -88,6 +96,7 @@ typedef struct Tui {
     int model_ref;          /* registry: {T, scenario, source, saved, ...} */
     SjScenario *scbuf;      /* scratch for conversions to the C scenario */
     int dirty;
+    unsigned long changes;  /* accepted changes of the scenario so far */
     char file[1024];        /* the scenario file, "" for a preset */
     char name[64];
     TuiRow *rows;
@@ -122,6 +131,7 @@ typedef struct Tui {
     char msg[512];
     int msg_err;
 
+    TuiRecover recover;
     TuiTerm term;
     TuiLayout lay;
     int W, H;               /* the size the layout was made for */

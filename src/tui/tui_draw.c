@@ -165,17 +165,29 @@ static void draw_wrapped(int y, int x, int w, int ymax, attr_t a, const char *m)
     }
 }
 
+/* why the plot pane shows no plot, and the one key that would show it */
+static const char *plot_note(Tui *t, const TuiBox *b)
+{
+    int zoomed = tui_zoomed_plot_rows(t);
+    if (t->view == TUI_VIEW_FIG8 && b->h < 21)
+        return zoomed >= 21 && !t->zoom ? "Fig. 8 needs 21 rows: z zooms the plot" : "Fig. 8 needs 21 rows: v shows another view";
+    if (b->h < 8) {
+        if (t->mode == MODE_CONSOLE || t->con.open) return "plot hidden: Esc closes the console";
+        return zoomed >= 8 ? "plot hidden: z shows it" : "plot hidden: too few rows";
+    }
+    if (!t->plot) return t->run ? "plotting..." : "simulating...";
+    return NULL;
+}
+
 static void draw_plot(Tui *t)
 {
     TuiBox b = t->lay.plot;
     for (int i = 0; i < b.h; i++) mvhline(b.y + i, b.x, ' ', b.w);
-    const char *note = NULL;
     const TuiPlotOut *o = t->plot;
-    if (t->view == TUI_VIEW_FIG8 && b.h < 21) note = "Fig. 8 needs 21 rows: z zooms the plot";
-    else if (b.h < 8) note = "(plot hidden: too few rows; Esc closes the console)";
-    else if (!o) note = t->run ? "plotting..." : "simulating...";
+    const char *note = plot_note(t, &b);
     if (note) {
-        tui_put_clip(b.y + b.h / 2, b.x + 2, b.w - 4, A(C_DIM, A_DIM), note);
+        int len = (int)strlen(note), x = len + 2 < b.w ? (b.w - len) / 2 : 1;
+        tui_put_clip(b.y + b.h / 2, b.x + x, b.w - x, A(C_DIM, A_DIM), note);
         return;
     }
     if (o->rc < 0) {
@@ -217,24 +229,49 @@ static int result_items(const TuiRun *r, ResItem *it)
     ITEM("H", "%.1f / %.1f km", s->H_min / 1e3, s->H_max / 1e3);
     ITEM("theta", "%+.1f/%+.1f deg", s->theta_min / SJ_DEG, s->theta_max / SJ_DEG);
     ITEM("V max", "%.0f m/s", s->V_max);
+    if (r->sc.mode == SJ_MODE_CRUISE) ITEM("thrott.", "%.2f max", s->tau_max);
     ITEM("end", "%s", s->end_reason < SJ_NENDS ? sj_end_names[s->end_reason] : "?");
 #undef ITEM
     return n;
 }
 
-/* the `!` line: a failed run, the Isp envelope left, or too little thrust */
-static int result_warning(const TuiRun *r, char *w, size_t n)
+/* how a flight that did not reach the ground after its boost ended */
+static void end_warning(const TuiRun *r, char *w, size_t n)
 {
     const SjSummary *s = &r->tr.sum;
-    if (r->rc < 0) snprintf(w, n, "! run failed: %s", r->err);
-    else if (s->envelope_exits > 0)
-        snprintf(w, n, "! off the Isp table %dx, %.0f s: M %.1f-%.1f, H %.0f-%.0f km", s->envelope_exits,
-                 s->envelope_time, s->envelope_M_min, s->envelope_M_max, s->envelope_H_min / 1e3,
-                 s->envelope_H_max / 1e3);
-    else if (s->tau_max > 1)
-        snprintf(w, n, "! thrust short: throttle %.2f needed, %.0f s", s->tau_max, s->thrust_short_time);
-    else return 0;
-    return 1;
+    const SjScenario *sc = &r->sc;
+    if (s->end_segment == SJ_SEG_BOOST && s->end_reason == SJ_END_GROUND)
+        snprintf(w, n, "! impact during the boost at t = %.1f s: no range", s->t_end);
+    else if (s->end_segment == SJ_SEG_BOOST)
+        snprintf(w, n, "! the flight ended during the boost (%s) at t = %.1f s", sj_end_names[s->end_reason], s->t_end);
+    else if (s->end_reason == SJ_END_T_MAX)
+        snprintf(w, n, "! stopped at stop.t_max = %.0f s, %.1f km up", sc->stop.t_max, s->H_end / 1e3);
+    else if (s->end_reason == SJ_END_V_MIN)
+        snprintf(w, n, "! stopped: V below stop.V_min = %.0f m/s at t = %.0f s", sc->stop.V_min, s->t_end);
+    else if (s->end_reason == SJ_END_THETA_MAX)
+        snprintf(w, n, "! stopped: |theta| above stop.theta_max = %.0f deg at t = %.0f s", sc->stop.theta_max / SJ_DEG,
+                 s->t_end);
+    else if (s->end_reason == SJ_END_MAX_STEPS)
+        snprintf(w, n, "! stopped: integrator.max_steps = %ld used up at t = %.0f s", sc->integrator.max_steps,
+                 s->t_end);
+    else snprintf(w, n, "! the flight ended (%s) at t = %.0f s", sj_end_names[s->end_reason], s->t_end);
+}
+
+int tui_result_warnings(const TuiRun *r, char (*w)[TUI_WARN_W], int max)
+{
+    const SjSummary *s = &r->tr.sum;
+    int n = 0;
+    if (r->rc < 0 && n < max) snprintf(w[n++], TUI_WARN_W, "! run failed: %s", r->err);
+    if (r->rc >= 0 && (s->end_segment == SJ_SEG_BOOST || s->end_reason != SJ_END_GROUND) && n < max)
+        end_warning(r, w[n++], TUI_WARN_W);
+    if (r->rc >= 0 && s->envelope_exits > 0 && n < max)
+        snprintf(w[n++], TUI_WARN_W, "! off the Isp table %dx, %.0f s: M %.1f-%.1f, H %.0f-%.0f km",
+                 s->envelope_exits, s->envelope_time, s->envelope_M_min, s->envelope_M_max,
+                 s->envelope_H_min / 1e3, s->envelope_H_max / 1e3);
+    if (r->rc >= 0 && s->tau_max > 1 && n < max)
+        snprintf(w[n++], TUI_WARN_W, "! thrust short: throttle %.2f needed, %.0f s", s->tau_max,
+                 s->thrust_short_time);
+    return n;
 }
 
 static void draw_results(Tui *t)
@@ -250,11 +287,15 @@ static void draw_results(Tui *t)
     }
     ResItem it[16];
     int n = result_items(r, it);
-    char warn[320];
+    char warn[TUI_WARN_MAX][TUI_WARN_W];
     int ncols = b.w / 24 < 1 ? 1 : b.w / 24;
     if (ncols > 3) ncols = 3;
     int cw = b.w / ncols, rows = b.h - 1;
-    int warn_rows = result_warning(r, warn, sizeof warn) && rows > 1 ? 1 : 0;
+    int nwarn = tui_result_warnings(r, warn, TUI_WARN_MAX);
+    /* the warnings take the rows the items leave, at least one */
+    int item_rows = (n + ncols - 1) / ncols;
+    int warn_rows = nwarn < rows - item_rows ? nwarn : rows - item_rows;
+    if (warn_rows < 1 && nwarn > 0 && rows > 1) warn_rows = 1;
     for (int i = 0; i < n && i / ncols < rows - warn_rows; i++) {
         int y = b.y + 1 + i / ncols, x = b.x + (i % ncols) * cw;
         char lb[16];
@@ -264,7 +305,8 @@ static void draw_results(Tui *t)
         if (i == n - 1 && r->tr.sum.end_reason != SJ_END_GROUND) va = A(C_WARN, A_BOLD) | A_BOLD;
         tui_put_clip(y, x + 8, cw - 8, va, it[i].value);
     }
-    if (warn_rows) tui_put_clip(b.y + b.h - 1, b.x + 1, b.w - 1, A(C_WARN, A_BOLD) | A_BOLD, warn);
+    for (int i = 0; i < warn_rows; i++)
+        tui_put_clip(b.y + b.h - warn_rows + i, b.x + 1, b.w - 1, A(C_WARN, A_BOLD) | A_BOLD, warn[i]);
 }
 
 /* {==== console and status line ====} */

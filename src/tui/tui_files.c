@@ -12,6 +12,7 @@
 
 #include "tui_lua.h"
 #include "tui_model.h"
+#include "tui_recover.h"
 
 typedef struct {
     Tui *t;
@@ -33,12 +34,14 @@ int tui_file_open(Tui *t, const char *path)
     if (tui_protect(t, p_open, &c, "open") != 0) return -1;
     snprintf(t->file, sizeof t->file, "%s", path);
     tui_msg(t, 0, "opened %s", path);
+    tui_recover_start(t, 1);
     return 0;
 }
 
 /* writes text to path through a temporary file in the same folder renamed
- * over it: the file is written whole or not at all */
-static int write_atomic(const char *path, const char *head, const char *text, int *err)
+ * over it: the file is written whole or not at all; mode < 0 keeps the
+ * temporary file's 0600 */
+static int write_atomic(const char *path, const char *head, const char *text, int mode, int *err)
 {
     char tmp[1100];
     const char *slash = strrchr(path, '/');
@@ -49,7 +52,7 @@ static int write_atomic(const char *path, const char *head, const char *text, in
         *err = errno;
         return -1;
     }
-    fchmod(fd, 0644);
+    if (mode >= 0) fchmod(fd, (mode_t)mode);
     FILE *f = fdopen(fd, "w");
     int ok = f != NULL;
     if (ok) {
@@ -75,6 +78,12 @@ static int p_saved(lua_State *L)
     return 0;
 }
 
+int tui_file_write_private(const char *path, const char *head, const char *text)
+{
+    int e = 0;
+    return write_atomic(path, head, text, -1, &e);
+}
+
 int tui_file_save(Tui *t, const char *path)
 {
     char *src = tui_model_source(t);
@@ -85,14 +94,16 @@ int tui_file_save(Tui *t, const char *path)
     char head[200];
     snprintf(head, sizeof head, "-- skipjet scenario \"%s\" (saved from the TUI; load with sj.load)\n", t->name);
     int e = 0;
-    int rc = write_atomic(path, head, src, &e);
+    int rc = write_atomic(path, head, src, 0644, &e);
     free(src);
     if (rc != 0) {
         tui_msg(t, 1, "save: cannot write '%s': %s", path, strerror(e));
         return -1;
     }
+    int renamed = strcmp(t->file, path) != 0;
     snprintf(t->file, sizeof t->file, "%s", path);
     tui_protect(t, p_saved, t, "save");
+    if (renamed) tui_recover_start(t, 0);
     tui_msg(t, 0, "saved %s", path);
     return 0;
 }

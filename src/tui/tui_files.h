@@ -9,5 +9,8 @@
 int tui_file_open(Tui *t, const char *path);
 int tui_file_save(Tui *t, const char *path);
 int tui_file_csv(Tui *t, const char *path);
+/* head and text into path, whole or not at all, readable by the user
+ * only (recovery files). 0 or -1. */
+int tui_file_write_private(const char *path, const char *head, const char *text);
 
 #endif

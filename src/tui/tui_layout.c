@@ -7,9 +7,9 @@
 #include "tui_draw.h"
 
 /* the console's rows: small when closed, larger with the focus, 2/3 with F2 */
-static int console_rows(const Tui *t, int H)
+static int console_rows(const Tui *t, int zoom, int H)
 {
-    if (t->zoom && t->mode != MODE_CONSOLE) return 0;
+    if (zoom && t->mode != MODE_CONSOLE) return 0;
     int ch = t->con.big ? (H - 2) * 2 / 3 : (H / 5 < 4 ? 4 : H / 5);
     if (t->mode == MODE_CONSOLE && !t->con.big && ch < 8) ch = 8;
     if (t->mode != MODE_CONSOLE && !t->con.open && !t->con.big && H < 30) ch = 3;
@@ -28,7 +28,7 @@ void tui_layout(Tui *t)
     }
     lay->head = (TuiBox){0, 0, 1, W};
     lay->status = (TuiBox){H - 1, 0, 1, W};
-    int ch = console_rows(t, H);
+    int ch = console_rows(t, t->zoom, H);
     lay->con = (TuiBox){H - 1 - ch, 0, ch, W};
     int mh = H - 2 - ch;
     if (t->zoom) {
@@ -40,11 +40,18 @@ void tui_layout(Tui *t)
     int rx = lw + 1, rw = W - rx;
     int ncols = rw / 24 < 1 ? 1 : rw / 24;
     if (ncols > 3) ncols = 3;
-    int items = 12;
-    int rh = 1 + (items + ncols - 1) / ncols + 1;
+    int items = t->run && t->run->sc.mode == SJ_MODE_CRUISE ? 13 : 12; /* a cruise shows its throttle */
+    char warn[TUI_WARN_MAX][TUI_WARN_W];
+    int nwarn = t->run ? tui_result_warnings(t->run, warn, TUI_WARN_MAX) : 1;
+    int rh = 1 + (items + ncols - 1) / ncols + (nwarn > 0 ? nwarn : 1);
     if (rh > mh / 2) rh = mh / 2;
     lay->res = (TuiBox){1 + mh - rh, rx, rh, rw};
     lay->plot = (TuiBox){1, rx, mh - rh, rw};
+}
+
+int tui_zoomed_plot_rows(const Tui *t)
+{
+    return LINES - 2 - console_rows(t, 1, LINES);
 }
 
 void tui_request_plot(Tui *t)

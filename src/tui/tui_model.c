@@ -131,6 +131,7 @@ int tui_model_accept_top(lua_State *L, Tui *t, TuiAccept how)
         return 0;
     }
     if (how != ACCEPT_UNDO) list_push(L, t, "undo");
+    t->changes++;
     tui_lua_set(L, t, "source");
     tui_lua_set(L, t, "scenario");
     if (how == ACCEPT_FILE) tui_model_mark_saved(L, t);
@@ -359,6 +360,11 @@ int tui_model_take_schedule(Tui *t, const SjSchedule *s)
 
 typedef struct {
     Tui *t;
+    const char *path;
+} FileCall;
+
+typedef struct {
+    Tui *t;
     SjScenario *out;
 } Current;
 
@@ -394,6 +400,21 @@ int tui_model_check_options(Tui *t, const char *text)
 {
     Options c = {t, text};
     return tui_protect(t, p_check_options, &c, "optimise");
+}
+
+static int p_recover(lua_State *L)
+{
+    FileCall *c = lua_touserdata(L, 1);
+    lua_pushstring(L, c->path);
+    tui_lua_helper(L, c->t, "load", 1, 1);
+    tui_model_accept_top(L, c->t, ACCEPT_EDIT);
+    return 0;
+}
+
+int tui_model_recover(Tui *t, const char *path)
+{
+    FileCall c = {t, path};
+    return tui_protect(t, p_recover, &c, "recover");
 }
 
 /* {==== setup ====} */

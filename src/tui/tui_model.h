@@ -39,6 +39,8 @@ int tui_model_can_optimize(Tui *t);
 int tui_model_take_schedule(Tui *t, const SjSchedule *s);
 /* The current scenario as the core's struct. */
 int tui_model_current(Tui *t, SjScenario *out);
+/* Takes the scenario of a recovery file as a change (undoable). */
+int tui_model_recover(Tui *t, const char *path);
 /* Checks the optimiser's options as typed (tui_options.lua). */
 int tui_model_check_options(Tui *t, const char *text);
 

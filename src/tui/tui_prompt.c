@@ -10,6 +10,7 @@
 #include "tui_files.h"
 #include "tui_model.h"
 #include "tui_optim.h"
+#include "tui_recover.h"
 
 void tui_prompt(Tui *t, TuiPrompt kind, const char *label, const char *text)
 {
@@ -22,7 +23,8 @@ void tui_prompt(Tui *t, TuiPrompt kind, const char *label, const char *text)
 
 int tui_prompt_is_question(TuiPrompt kind)
 {
-    return kind == PR_OVERWRITE_CONFIRM || kind == PR_QUIT_CONFIRM || kind == PR_OPEN_CONFIRM;
+    return kind == PR_OVERWRITE_CONFIRM || kind == PR_QUIT_CONFIRM || kind == PR_OPEN_CONFIRM ||
+           kind == PR_RECOVER_CONFIRM;
 }
 
 void tui_prompt_cancel(Tui *t)
@@ -122,6 +124,7 @@ static void answer_question(Tui *t, TuiPrompt kind, int yes)
         if (yes) write_file(t, t->confirm_for, t->pending_path);
         else tui_msg(t, 0, "not written: %s exists", t->pending_path);
         break;
+    case PR_RECOVER_CONFIRM: tui_recover_answer(t, yes); break;
     default: break;
     }
 }

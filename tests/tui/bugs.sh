@@ -55,6 +55,25 @@ else
     skip "q while the optimiser runs" "no sj.optimize"; skip "q with an optimum" "no sj.optimize"
 fi
 
+# 4. A flight that ends in its boost, or is stopped before the ground, says
+# so in the results instead of showing a bare summary.
+start; ready
+keys :; wait_for 'Lua console  Enter runs'
+console 'scenario = scenario:with{boost = {kind = "solid", theta0 = 10, fuel = 50}, start = {H = 0, V = 0}}'
+DESC="a flight that ends in its boost shows '! impact during the boost at t = ...'"
+check wait_for '! impact during the boost at t = [0-9.]+ s'
+console 'scenario = sj.preset("fig7"):with{stop = {t_max = 500}}'
+DESC="a flight stopped at stop.t_max shows a ! line naming it"
+check wait_for '! stopped at stop.t_max = 500 s'
+stop
+
+# 9. A scenario whose rows would not fit is refused before it runs.
+start; ready
+keys G k Enter; wait_for 'output.dt \[s\] = '; keys C-u; lit '0.001'; keys Enter
+DESC="output.dt = 0.001 is refused with a message naming the fields; the TUI stays responsive"
+check eval 'wait_for "output.dt: 0.001 s gives up to 3e\+07 rows" 20 && keys u && wait_for "dt +1 s" && ! screen | grep -q "exit="'
+stop
+
 # 6. The export honours the file's extension.
 start; ready
 export_as() { keys e; wait_for 'export plot \(png, svg, pdf\): ' && keys C-u && lit "$1" && keys Enter; }

@@ -36,11 +36,16 @@ skip() { N=$((N + 1)); echo "ok $N - $1 # SKIP $2"; }
 done_testing() { echo "1..$N"; [ "$FAILED" = 0 ]; }
 
 # start [ENV=VALUE ...] [-- ARGS]: a new private server running skipjet,
-# wrapped so that its exit status shows on the screen afterwards
+# wrapped so that its exit status shows on the screen afterwards. Each
+# session gets a state folder of its own ($STATE: history, recovery files)
+# unless SHARED_STATE=1, so a session killed with unsaved changes leaves no
+# recovery question for the next test.
 start() {
     S=sjtui$$-${N}-$RANDOM
     SOCKS+=("$S")
-    local envs=() args=() a
+    STATE=$XDG_STATE_HOME
+    [ "${SHARED_STATE:-}" = 1 ] || STATE=$WORK/state-$S
+    local envs=("XDG_STATE_HOME=$STATE") args=() a
     while [ $# -gt 0 ]; do
         if [ "$1" = -- ]; then shift; args=("$@"); break; fi
         envs+=("$1"); shift

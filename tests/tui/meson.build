@@ -5,10 +5,16 @@ if curses.found()
   test('tui', find_program('bash'),
     args : [files('tui_test.sh'), skipjet_exe.full_path()],
     depends : skipjet_exe, suite : ['skipjet', 'tui'], timeout : 300, protocol : 'tap')
-  foreach t : ['regress', 'bugs']
-    test('tui-' + t, find_program('bash'),
-      args : [files(t + '.sh'), skipjet_exe.full_path()],
+  # the bugs' checks at 120x40, where their messages fit whole
+  foreach t : [['regress', '80', '24'], ['bugs', '120', '40'], ['recover', '80', '24']]
+    test('tui-' + t[0], find_program('bash'),
+      args : [files(t[0] + '.sh'), skipjet_exe.full_path()], env : ['W=' + t[1], 'H=' + t[2]],
       depends : skipjet_exe, suite : ['skipjet', 'tui'], timeout : 600, protocol : 'tap')
+  endforeach
+  foreach sz : [['120', '40'], ['80', '24'], ['60', '15']]
+    test('tui-size-' + sz[0] + 'x' + sz[1], find_program('bash'),
+      args : [files('sizes.sh'), skipjet_exe.full_path()], env : ['W=' + sz[0], 'H=' + sz[1]],
+      depends : skipjet_exe, suite : ['skipjet', 'tui'], timeout : 300, protocol : 'tap')
   endforeach
   tui_keys_doc = executable('tui_keys_doc', 'keys_doc.c', tui_keys_sources,
     include_directories : tui_inc, dependencies : [curses])

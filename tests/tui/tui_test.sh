@@ -64,7 +64,7 @@ DESC=":run FILE runs a script in the console (io.write shows, its scenario reach
 check eval 'wait_for "^from script$" && wait_for "fuel +300 kg"'
 keys Escape
 DESC="the console history is kept in \$XDG_STATE_HOME/skipjet/history"
-check grep -qx 'print(2+3)' "$XDG_STATE_HOME/skipjet/history"
+check grep -qx 'print(2+3)' "$STATE/skipjet/history"
 stop
 
 # 12-13 help, views
