@@ -83,7 +83,8 @@ static void say_row(Tui *t, const char *suffix)
     const TuiRow *n = sel_row(t);
     if (!n) return;
     if (n->kind == ROW_BURN) tui_msg(t, 0, "schedule[%d] = %s - %s s", n->burn, n->on, n->off);
-    else tui_msg(t, 0, "%s = %s%s", n->path, n->value, suffix);
+    else tui_msg(t, 0, "%s = %s%s%s%s%s", n->path, n->value, suffix, t->op_note[0] ? " (" : "", t->op_note,
+                 t->op_note[0] ? ")" : "");
 }
 
 static TuiRedo act_edit(Tui *t, TuiAction a)

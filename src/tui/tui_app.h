@@ -101,6 +101,7 @@ typedef struct Tui {
     char name[64];
     TuiRow *rows;
     int nrows, sel, col, top; /* col: 0 on, 1 off in burn rows */
+    char op_note[160];      /* what the last operation changed besides its field */
 
     /* runs */
     TuiWork *work;

@@ -225,7 +225,7 @@ static int result_items(const TuiRun *r, ResItem *it)
     ITEM("fuel", "%.1f kg used", s->fuel_used);
     ITEM("mean V", "%.1f m/s", s->mean_speed);
     ITEM("Q", "%.3e J/m^2", s->Q);
-    ITEM("q max", "%.1f kPa", s->q_max / 1e3);
+    ITEM("q max", "%.0f Pa", s->q_max); /* SI, as report.summary and the CSV headers */
     ITEM("H", "%.1f / %.1f km", s->H_min / 1e3, s->H_max / 1e3);
     ITEM("theta", "%+.1f/%+.1f deg", s->theta_min / SJ_DEG, s->theta_max / SJ_DEG);
     ITEM("V max", "%.0f m/s", s->V_max);

@@ -175,7 +175,9 @@ static int p_op(lua_State *L)
     lua_setfield(L, -2, "col");
     lua_pushinteger(L, op->dir);
     lua_setfield(L, -2, "dir");
-    tui_lua_helper(L, c->t, op_names[op->kind], 2, 1);
+    tui_lua_helper(L, c->t, op_names[op->kind], 2, 2);
+    if (lua_type(L, -1) == LUA_TSTRING) snprintf(c->t->op_note, sizeof c->t->op_note, "%s", lua_tostring(L, -1));
+    lua_pop(L, 1);
     tui_model_accept_top(L, c->t, ACCEPT_EDIT);
     return 0;
 }
@@ -183,6 +185,7 @@ static int p_op(lua_State *L)
 int tui_model_op(Tui *t, const TuiOp *op)
 {
     OpCall c = {t, op};
+    t->op_note[0] = 0;
     return tui_protect(t, p_op, &c, "");
 }
 

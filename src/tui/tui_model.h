@@ -23,6 +23,7 @@ typedef struct TuiOp {
     const char *text; /* OP_EDIT */
     int burn, col, dir;
 } TuiOp;
+/* A note on what else changed goes to t->op_note. */
 int tui_model_op(Tui *t, const TuiOp *op);
 int tui_model_undo(Tui *t);
 /* The text an edit prompt starts with ("" when there is none). */

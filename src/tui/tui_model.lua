@@ -29,8 +29,6 @@ local T = {}
 local byp = {}
 for _, f in ipairs(fields) do byp[f.path] = f end
 
--- the editor's groups in order ('mode' and 'schedule' are rows of their own)
-local order = { 'vehicle', 'engine', 'boost', 'start', 'mode', 'schedule', 'integrator', 'stop', 'output' }
 -- nudge steps: fixed for these fields, by unit for the others, else 1 % rounded
 local steps = {
   ['vehicle.mass'] = 10, ['vehicle.fuel'] = 5, ['vehicle.diameter'] = 0.01, ['vehicle.cx'] = 0.01,
@@ -64,9 +62,14 @@ local function get(sc, path)
 end
 T.get = get
 
--- the value shown for a field ('none' for the kind of an absent boost)
+-- A group with a `kind` field may be absent (no boost): its kind shows as
+-- 'none', and choosing 'none' removes the group.
+local function is_switch(f) return f.key == 'kind' and f.group ~= '' end
+
+-- the value shown for a field ('none' for the kind of an absent group)
 local function value_of(sc, path)
-  if path == 'boost.kind' and sc.boost == nil then return 'none' end
+  local f = byp[path]
+  if f and is_switch(f) and sc[f.group] == nil then return 'none' end
   return get(sc, path)
 end
 
@@ -93,31 +96,54 @@ local function schedule_rows(rows, sc, saved)
   rows[#rows + 1] = { kind = 'add', path = 'schedule', burn = #s + 1, label = '+ add burn' }
 end
 
--- the editor's rows for sc; `modified` compares with saved
+-- The editor's rows for sc, in the order of the scenario's schema
+-- (sj.fields()): top-level fields, then each group under its name, the
+-- schedule as a row per burn; `modified` compares with saved. An absent
+-- group shows only its kind; an absent isp_table is not shown.
 function T.rows(sc, saved)
-  local rows = {}
-  field_row(rows, sc, saved, byp.name, true)
-  for _, g in ipairs(order) do
-    if g == 'mode' then
-      field_row(rows, sc, saved, byp.mode, true)
-    elseif g == 'schedule' then
+  local rows, group = {}, nil
+  for _, f in ipairs(fields) do
+    if f.type == 'schedule' then
       schedule_rows(rows, sc, saved)
+      group = nil
+    elseif f.group == '' then
+      field_row(rows, sc, saved, f, true)
+      group = nil
     else
-      rows[#rows + 1] = { kind = 'group', label = g }
-      for _, f in ipairs(fields) do
-        if f.group == g then
-          local hide = (g == 'boost' and sc.boost == nil and f.key ~= 'kind')
-            or (f.type == 'isp_table' and get(sc, f.path) == nil)
-          if not hide then field_row(rows, sc, saved, f) end
-        end
+      if f.group ~= group then
+        rows[#rows + 1] = { kind = 'group', label = f.group }
+        group = f.group
       end
+      local hide = (sc[f.group] == nil and not is_switch(f)) or (f.type == 'isp_table' and get(sc, f.path) == nil)
+      if not hide then field_row(rows, sc, saved, f) end
     end
   end
   return rows
 end
 
+-- A group added by choosing its kind (a boost): its defaults, with the
+-- booster's fuel (and a hybrid's ramjet fuel) made to fit the vehicle when
+-- the defaults do not; else the binding's message, which names the field.
+local function add_group(sc, f, kind)
+  local ok, r = pcall(sc.with, sc, { [f.group] = { kind = kind } })
+  if ok then return r end
+  if f.group ~= 'boost' then error(r, 0) end
+  local v = sc.vehicle
+  local room = v.mass - v.fuel - byp['boost.dry_mass'].default
+  local b = { kind = kind, fuel = math.floor(room / 2) }
+  if kind == 'hybrid' then b.ramjet_fuel = math.max(1, math.floor(v.fuel / 10)) end
+  local ok2, r2 = pcall(sc.with, sc, { boost = b })
+  if not ok2 then error(r, 0) end
+  return r2, fmt('boost.fuel %d kg to fit vehicle.mass%s', b.fuel,
+    b.ramjet_fuel and fmt(', boost.ramjet_fuel %d kg', b.ramjet_fuel) or '')
+end
+
 local function set(sc, path, v)
-  if path == 'boost.kind' and v == 'none' then return sc:with { boost = false } end
+  local f = byp[path]
+  if f and is_switch(f) then
+    if v == 'none' then return sc:with { [f.group] = false } end
+    if sc[f.group] == nil then return add_group(sc, f, v) end
+  end
   return sc:with { [path] = v }
 end
 
@@ -190,8 +216,9 @@ end
 local booleans = { ['true'] = true, yes = true, on = true, ['1'] = true,
   ['false'] = false, no = false, off = false, ['0'] = false }
 
--- The operations of the editor: op(sc, a) -> a new scenario, where a holds
--- path, text (typed), dir (+1 or -1), burn (1-based) and col (0 on, 1 off).
+-- The operations of the editor: op(sc, a) -> a new scenario (and a note on
+-- what else changed), where a holds path, text (typed), dir (+1 or -1),
+-- burn (1-based) and col (0 on, 1 off).
 
 -- the text typed for a field (or a burn's on/off time)
 function T.edit(sc, a)
@@ -213,7 +240,7 @@ function T.edit(sc, a)
 end
 
 local function values(f)
-  if f.path == 'boost.kind' then return { 'none', 'solid', 'hybrid' } end
+  if is_switch(f) then return { 'none', table.unpack(f.values) } end
   if f.type == 'boolean' then return { false, true } end
   if f.type == 'isp' then return { 'table', 'fit' } end
   return f.values
@@ -270,8 +297,8 @@ end
 function T.default(sc, a)
   local path = a.path
   local f = byp[path]
-  if not f or path == 'schedule' then error('no default for ' .. path, 0) end
-  if f.path == 'boost.kind' then return sc:with { boost = false } end
+  if not f or f.type == 'schedule' then error('no default for ' .. path, 0) end
+  if is_switch(f) then return sc:with { [f.group] = false } end
   return set(sc, path, f.default)
 end
 

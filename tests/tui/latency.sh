@@ -16,7 +16,7 @@ tmux -L "$S" -f /dev/null new-session -d -s "$S" -x 100 -y 32 "cd '$WORK' && '$E
 hdr() { tmux -L "$S" capture-pane -p -t "$S" | head -1; }
 wait_hdr() { for _ in $(seq 100); do hdr | grep -Eq "$1" && return 0; sleep 0.05; done; return 1; }
 wait_hdr 'run [0-9]+ ms' || { echo "tui latency: the TUI did not start" >&2; exit 1; }
-tmux -L "$S" send-keys -t "$S" g j j j j j j
+tmux -L "$S" send-keys -t "$S" g j j j j j j j
 vals=()
 for i in 1 2 3 4 5; do
     before=$(hdr)

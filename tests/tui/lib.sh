@@ -99,10 +99,10 @@ ready() {
     [ "$H" -lt 20 ] && return 0
     wait_for '(L|t) \[(km|s)\]' 20
 }
-# the K row of the editor is the 7th row: name, vehicle, mass, fuel, diameter, cx, K
-goto_K() { keys g j j j j j j; }
+# the K row of the editor is the 8th row: name, mode, vehicle, mass, fuel, diameter, cx, K
+goto_K() { keys g j j j j j j j; }
 edit_K() { goto_K; keys Enter; wait_for 'vehicle.K = ' && keys C-u && lit "$1" && keys Enter; }
-# mass is the 3rd row
-edit_mass() { keys g j j; keys Enter; wait_for 'vehicle.mass \[kg\] = ' && keys C-u && lit "$1" && keys Enter; }
+# mass is the 4th row
+edit_mass() { keys g j j j; keys Enter; wait_for 'vehicle.mass \[kg\] = ' && keys C-u && lit "$1" && keys Enter; }
 # console LINE: types a line into the (open) console and runs it
 console() { lit "$1"; keys Enter; }
