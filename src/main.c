@@ -69,7 +69,12 @@ static int cmd_run(int argc, char **argv)
         for (int i = 0; i < argc; i++) lua_pushstring(L, argv[i]), lua_rawseti(L, -2, i - 3);
         lua_setglobal(L, "arg");
         rc = luaL_loadbuffer(L, argv[3], strlen(argv[3]), "=(command line)");
-        if (rc == LUA_OK) rc = sj_script_pcall(L, 0, 0);
+        /* the ARGS after the chunk are its `...` too, as for a script */
+        if (rc == LUA_OK && !lua_checkstack(L, argc)) rc = LUA_ERRMEM, lua_pushliteral(L, "too many arguments");
+        if (rc == LUA_OK) {
+            for (int i = 4; i < argc; i++) lua_pushstring(L, argv[i]);
+            rc = sj_script_pcall(L, argc - 4, 0);
+        }
     } else {
         rc = sj_script_run_file(L, argv[2], argc, argv, 2);
     }

@@ -34,14 +34,38 @@
 #include "tui_recover.h"
 #include "tui_term.h"
 
+static void log_add(Tui *t, const char *s)
+{
+    TuiLog *g = &t->log;
+    int last = (g->first + g->n - 1) % TUI_LOG_KEEP;
+    if (g->n && !strcmp(g->line[last], s)) return;
+    char *d = strdup(s);
+    if (!d) return;
+    if (g->n < TUI_LOG_KEEP) {
+        g->line[(g->first + g->n++) % TUI_LOG_KEEP] = d;
+    } else {
+        free(g->line[g->first]);
+        g->line[g->first] = d;
+        g->first = (g->first + 1) % TUI_LOG_KEEP;
+    }
+}
+
+void tui_log_free(Tui *t)
+{
+    for (int i = 0; i < t->log.n; i++) free(t->log.line[(t->log.first + i) % TUI_LOG_KEEP]);
+    t->log.n = t->log.first = 0;
+}
+
 void tui_msg(Tui *t, int err, const char *fmt, ...)
 {
+    char full[2048];
     va_list ap;
     va_start(ap, fmt);
-    vsnprintf(t->msg, sizeof t->msg, fmt, ap);
+    vsnprintf(full, sizeof full, fmt, ap);
     va_end(ap);
-    /* one line: the first line of a multi-line message */
-    t->msg[strcspn(t->msg, "\n")] = 0;
+    if (full[0]) log_add(t, full);
+    /* the status line: the first line of a multi-line message */
+    snprintf(t->msg, sizeof t->msg, "%.*s", (int)strcspn(full, "\n"), full);
     t->msg_err = err;
 }
 
@@ -141,6 +165,7 @@ static void session_free(Tui *t)
     tui_plot_out_free(t->plot);
     tui_history_free(&t->con.hist);
     tui_console_clear(t);
+    tui_log_free(t);
     tui_model_free(t);
     tui_term_close(t);
     free(t);

@@ -5,6 +5,9 @@
 #ifndef _XOPEN_SOURCE_EXTENDED
 #define _XOPEN_SOURCE_EXTENDED 1
 #endif
+#ifndef _GNU_SOURCE
+#define _GNU_SOURCE /* strcasestr */
+#endif
 #include "tui_actions.h"
 
 #include <curses.h>
@@ -129,8 +132,40 @@ static TuiRedo act_nudge(Tui *t, TuiAction a)
 
 static TuiRedo act_undo(Tui *t, TuiAction a)
 {
-    (void)a;
-    tui_model_undo(t);
+    if (a == ACT_REDO) tui_model_redo(t);
+    else tui_model_undo(t);
+    return REDO_NONE;
+}
+
+/* {==== search ====} */
+
+static int row_matches(const TuiRow *r, const char *q)
+{
+    return (r->path[0] && strcasestr(r->path, q)) || (r->label[0] && strcasestr(r->label, q));
+}
+
+void tui_search(Tui *t, int dir)
+{
+    if (!t->search[0]) {
+        tui_msg(t, 0, "no search yet (/ searches the fields)");
+        return;
+    }
+    for (int k = 1; k <= t->nrows; k++) {
+        int i = ((t->sel + dir * k) % t->nrows + t->nrows) % t->nrows;
+        if (row_matches(&t->rows[i], t->search)) {
+            if ((dir > 0 && i <= t->sel) || (dir < 0 && i >= t->sel)) tui_msg(t, 0, "search wrapped: /%s", t->search);
+            else tui_msg(t, 0, "/%s", t->search);
+            t->sel = i;
+            return;
+        }
+    }
+    tui_msg(t, 1, "no field matches \"%s\"", t->search);
+}
+
+static TuiRedo act_search(Tui *t, TuiAction a)
+{
+    if (a == ACT_SEARCH) tui_prompt(t, PR_SEARCH, "/", "");
+    else tui_search(t, a == ACT_SEARCH_NEXT ? 1 : -1);
     return REDO_NONE;
 }
 
@@ -152,6 +187,9 @@ static TuiRedo act_burn(Tui *t, TuiAction a)
     if (a == ACT_BURN_ADD) {
         TuiOp op = {OP_BURN_ADD, "schedule", NULL, b, 0, 0};
         if (tui_model_op(t, &op) == 0) move_sel(t, 1), tui_msg(t, 0, "burn added");
+    } else if (r->kind == ROW_BURN && (a == ACT_BURN_EARLIER || a == ACT_BURN_LATER)) {
+        TuiOp op = {OP_BURN_SHIFT, "schedule", NULL, b, 0, a == ACT_BURN_LATER ? 1 : -1};
+        if (tui_model_op(t, &op) == 0) say_row(t, "");
     } else if (r->kind == ROW_BURN) {
         TuiOp op = {OP_BURN_DEL, "schedule", NULL, b, 0, 0};
         if (tui_model_op(t, &op) == 0) tui_msg(t, 0, "burn %d deleted", b);
@@ -176,10 +214,11 @@ static TuiRedo act_pin(Tui *t, TuiAction a)
     if (t->pin) {
         tui_run_unref(t->pin);
         t->pin = NULL;
+        tui_model_pin(t);
         tui_msg(t, 0, "unpinned");
     } else if (t->run) {
         t->pin = tui_run_ref(t->run);
-        snprintf(t->pin->label, sizeof t->pin->label, "%s", t->name);
+        tui_model_pin(t);
         tui_msg(t, 0, "pinned: the next runs are drawn against this one (p unpins)");
     }
     return REDO_PLOT;
@@ -287,7 +326,8 @@ static TuiRedo act_help(Tui *t, TuiAction a)
 {
     int page = LINES - 3;
     switch (a) {
-    case ACT_HELP: t->mode = MODE_HELP, t->help_top = 0; break;
+    case ACT_HELP: t->mode = MODE_HELP, t->help_top = 0, t->help_log = 0; break;
+    case ACT_MESSAGES: t->mode = MODE_HELP, t->help_top = INT_MAX / 2, t->help_log = 1; break;
     case ACT_HELP_DOWN: t->help_top++; break;
     case ACT_HELP_UP: t->help_top--; break;
     case ACT_HELP_PGDN: t->help_top += page; break;
@@ -350,6 +390,13 @@ static TuiRedo act_line_edit(Tui *t, TuiAction a)
     return REDO_NONE;
 }
 
+static TuiRedo act_line_complete(Tui *t, TuiAction a)
+{
+    (void)a;
+    if (t->mode == MODE_PROMPT) tui_prompt_complete(t);
+    return REDO_NONE;
+}
+
 static TuiRedo act_line_history(Tui *t, TuiAction a)
 {
     if (t->mode == MODE_CONSOLE) tui_history_move(&t->con.hist, &t->con.input, a == ACT_LE_PREV ? -1 : 1);
@@ -372,6 +419,7 @@ static TuiRedo act_line_accept(Tui *t, TuiAction a)
 static TuiRedo act_line_cancel(Tui *t, TuiAction a)
 {
     (void)a;
+    if (t->mode == MODE_CONSOLE && tui_console_drop_chunk(t)) return REDO_NONE;
     if (t->mode == MODE_CONSOLE) return close_console(t);
     tui_prompt_cancel(t);
     return REDO_NONE;
@@ -384,7 +432,9 @@ static const TuiHandler handlers[ACT_COUNT] = {
     [ACT_TOP] = act_move, [ACT_BOTTOM] = act_move,
     [ACT_GROUP_NEXT] = act_group, [ACT_GROUP_PREV] = act_group,
     [ACT_EDIT] = act_edit, [ACT_INC] = act_nudge, [ACT_DEC] = act_nudge,
-    [ACT_UNDO] = act_undo, [ACT_DEFAULT] = act_default,
+    [ACT_UNDO] = act_undo, [ACT_REDO] = act_undo, [ACT_DEFAULT] = act_default,
+    [ACT_SEARCH] = act_search, [ACT_SEARCH_NEXT] = act_search, [ACT_SEARCH_PREV] = act_search,
+    [ACT_MESSAGES] = act_help, [ACT_BURN_EARLIER] = act_burn, [ACT_BURN_LATER] = act_burn,
     [ACT_COL_LEFT] = act_column, [ACT_COL_RIGHT] = act_column,
     [ACT_BURN_ADD] = act_burn, [ACT_BURN_DEL] = act_burn,
     [ACT_VIEW_NEXT] = act_view, [ACT_VIEW_PREV] = act_view, [ACT_PIN] = act_pin,
@@ -397,7 +447,7 @@ static const TuiHandler handlers[ACT_COUNT] = {
     [ACT_LE_LEFT] = act_line_edit, [ACT_LE_RIGHT] = act_line_edit, [ACT_LE_HOME] = act_line_edit,
     [ACT_LE_END] = act_line_edit, [ACT_LE_BS] = act_line_edit, [ACT_LE_DEL] = act_line_edit,
     [ACT_LE_WORD] = act_line_edit, [ACT_LE_KILL_START] = act_line_edit, [ACT_LE_KILL_END] = act_line_edit,
-    [ACT_LE_PREV] = act_line_history, [ACT_LE_NEXT] = act_line_history,
+    [ACT_LE_PREV] = act_line_history, [ACT_LE_NEXT] = act_line_history, [ACT_LE_COMPLETE] = act_line_complete,
     [ACT_LE_ACCEPT] = act_line_accept, [ACT_LE_CANCEL] = act_line_cancel,
     [ACT_OPT_STOP] = act_opt_result, [ACT_OPT_ACCEPT] = act_opt_result, [ACT_OPT_DISCARD] = act_opt_result,
     [ACT_HELP_DOWN] = act_help, [ACT_HELP_UP] = act_help, [ACT_HELP_PGDN] = act_help,

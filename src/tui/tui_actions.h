@@ -10,5 +10,7 @@
 
 /* One key from get_wch: fn is 1 for a key code (KEY_*), 0 for a character. */
 void tui_key(Tui *t, int fn, wint_t wc);
+/* Selects the next (dir 1) or previous (-1) row matching t->search. */
+void tui_search(Tui *t, int dir);
 
 #endif

@@ -42,15 +42,25 @@ typedef struct TuiConLine {
 } TuiConLine;
 
 #define TUI_CON_KEEP 2000
+#define TUI_CHUNK_MAX 16384 /* bytes of a chunk typed over several lines */
 
 typedef struct TuiConsole {
     TuiConLine line[TUI_CON_KEEP];
     int n, first;            /* ring buffer */
     char partial[TUI_LINE_MAX];
     int scroll, big, open;
+    int more;                /* chunk holds the lines of an unfinished chunk */
+    char chunk[TUI_CHUNK_MAX];
     TuiLine input;
     TuiHistory hist;
 } TuiConsole;
+
+/* the message log: every status message in full (vim's :messages) */
+#define TUI_LOG_KEEP 500
+typedef struct TuiLog {
+    char *line[TUI_LOG_KEEP];
+    int n, first; /* ring buffer */
+} TuiLog;
 
 /* {==== modes, prompts, layout ====} */
 
@@ -58,7 +68,7 @@ typedef enum { MODE_NORMAL, MODE_CONSOLE, MODE_PROMPT, MODE_HELP } TuiMode;
 
 /* What a prompt's answer is for. Yes/no questions end in _CONFIRM. */
 typedef enum {
-    PR_EDIT, PR_OPEN, PR_SAVE, PR_PNG, PR_CSV, PR_OPTIM,
+    PR_EDIT, PR_OPEN, PR_SAVE, PR_PNG, PR_CSV, PR_OPTIM, PR_SEARCH,
     PR_OVERWRITE_CONFIRM, PR_QUIT_CONFIRM, PR_OPEN_CONFIRM, PR_RECOVER_CONFIRM
 } TuiPrompt;
 
@@ -98,6 +108,7 @@ typedef struct Tui {
     int dirty;
     unsigned long changes;  /* accepted changes of the scenario so far */
     char file[1024];        /* the scenario file, "" for a preset */
+    int file_new;           /* the file is not there yet */
     char name[64];
     TuiRow *rows;
     int nrows, sel, col, top; /* col: 0 on, 1 off in burn rows */
@@ -109,6 +120,7 @@ typedef struct Tui {
     unsigned long gen;      /* newest simulation request */
     TuiRun *run;            /* the run on screen */
     TuiRun *pin;            /* pinned for overlay */
+    char pin_label[96];     /* its legend: what differs from the current scenario */
     double req_ms;          /* when the newest run was requested */
     double latency_ms;      /* request -> results and plot on screen, last edit */
 
@@ -125,12 +137,15 @@ typedef struct Tui {
     TuiPrompt confirm_for;  /* the prompt an overwrite confirmation finishes */
     char prompt_label[160];
     TuiLine pline;          /* prompt input */
-    char pending_path[1024];
+    char pending_path[TUI_LINE_MAX];
     int help_top;
+    int help_log;           /* the help screen shows the message log */
+    char search[TUI_LINE_MAX]; /* the last / search */
 
     /* status line */
     char msg[512];
     int msg_err;
+    TuiLog log;
 
     TuiRecover recover;
     TuiTerm term;
@@ -140,7 +155,9 @@ typedef struct Tui {
     volatile sig_atomic_t quit_signal; /* SIGTERM or SIGHUP ended it */
 } Tui;
 
-/* status line message (printf-like) */
+/* Status line message (printf-like): its first line shows, all of it goes
+ * to the message log. */
 void tui_msg(Tui *t, int err, const char *fmt, ...) __attribute__((format(printf, 3, 4)));
+void tui_log_free(Tui *t);
 
 #endif

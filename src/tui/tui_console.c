@@ -147,8 +147,8 @@ static void sync_scenario(Tui *t)
 
 /* {==== evaluation ====} */
 
-/* the values above base, printed tab-separated as lua.c does (their
- * __tostring may raise: this runs protected) */
+/* the values above base, tab-separated as lua.c prints them, tables
+ * readably (their __tostring may raise: this runs protected) */
 static void print_results(lua_State *L, Tui *t, int base)
 {
     int nr = lua_gettop(L) - base;
@@ -157,15 +157,26 @@ static void print_results(lua_State *L, Tui *t, int base)
     luaL_buffinit(L, &b);
     for (int i = 1; i <= nr; i++) {
         if (i > 1) luaL_addchar(&b, '\t');
-        luaL_tolstring(L, base + i, NULL);
+        lua_pushvalue(L, base + i);
+        tui_lua_helper(L, t, "repr", 1, 1);
         luaL_addvalue(&b);
     }
     luaL_pushresult(&b);
     tui_console_line(t, lua_tostring(L, -1), CL_OUT);
 }
 
-/* a line as an expression first (its values printed), else a statement */
-static int run_chunk(lua_State *L, Tui *t, const char *line)
+/* lua.c's test: a syntax error at the end of the input means the chunk
+ * goes on in the next line */
+static int incomplete(lua_State *L, int rc)
+{
+    size_t n;
+    const char *m = lua_tolstring(L, -1, &n);
+    return rc == LUA_ERRSYNTAX && m && n >= 5 && !strcmp(m + n - 5, "<eof>");
+}
+
+/* a chunk as an expression first (its values printed), else as statements;
+ * one that is not complete yet waits for the next line (*more) */
+static int run_chunk(lua_State *L, Tui *t, const char *line, int *more)
 {
     size_t n = strlen(line);
     lua_pushfstring(L, "return %s", line);
@@ -174,6 +185,10 @@ static int run_chunk(lua_State *L, Tui *t, const char *line)
     if (rc != LUA_OK) {
         lua_pop(L, 1);
         rc = luaL_loadbuffer(L, line, n, "=console");
+    }
+    if (rc != LUA_OK && incomplete(L, rc)) {
+        *more = 1;
+        return LUA_OK;
     }
     if (rc != LUA_OK) return rc;
     int base = lua_gettop(L) - 1;
@@ -196,7 +211,7 @@ static int run_file(lua_State *L, Tui *t, const char *p)
 typedef struct {
     Tui *t;
     const char *line;
-    int is_run;
+    int is_run, more;
 } Eval;
 
 static int p_eval(lua_State *L)
@@ -205,7 +220,7 @@ static int p_eval(lua_State *L)
     Tui *t = e->t;
     set_globals(L, t);
     t->lua_busy = 1;
-    int rc = e->is_run ? run_file(L, t, e->line + 4) : run_chunk(L, t, e->line);
+    int rc = e->is_run ? run_file(L, t, e->line + 4) : run_chunk(L, t, e->line, &e->more);
     t->lua_busy = 0;
     if (rc != LUA_OK) {
         const char *m = lua_tostring(L, -1);
@@ -214,9 +229,20 @@ static int p_eval(lua_State *L)
     return 0;
 }
 
-void tui_console_eval(Tui *t, const char *line)
+/* the line, after the lines of a chunk that is not complete yet */
+static const char *chunk_of(Tui *t, const char *line, char *buf, size_t n)
 {
+    if (!t->con.more) return line;
+    snprintf(buf, n, "%s\n%s", t->con.chunk, line);
+    return buf;
+}
+
+void tui_console_eval(Tui *t, const char *typed)
+{
+    static char joined[TUI_CHUNK_MAX + TUI_LINE_MAX + 2]; /* scratch, too big for the stack */
     tui_console_flush(t, CL_OUT);
+    const char *line = chunk_of(t, typed, joined, sizeof joined);
+    t->con.more = 0;
     while (*line == ' ') line++;
     if (!*line) return;
     if (!strcmp(line, ":clear")) {
@@ -227,7 +253,7 @@ void tui_console_eval(Tui *t, const char *line)
         for (int i = 0; tui_console_help[i]; i++) tui_console_line(t, tui_console_help[i], CL_INFO);
         return;
     }
-    Eval e = {t, line, !strncmp(line, ":run", 4) && (line[4] == ' ' || !line[4])};
+    Eval e = {t, line, !strncmp(line, ":run", 4) && (line[4] == ' ' || !line[4]), 0};
     if (line[0] == ':' && !e.is_run) {
         tui_console_line(t, "console commands: :run FILE, :clear, :help or ? (anything else is Lua)", CL_ERR);
         return;
@@ -238,6 +264,12 @@ void tui_console_eval(Tui *t, const char *line)
         tui_console_line(t, t->msg, CL_ERR);
         snprintf(t->msg, sizeof t->msg, "%s", keep);
     }
+    if (e.more && strlen(line) < TUI_CHUNK_MAX) {
+        snprintf(t->con.chunk, sizeof t->con.chunk, "%s", line);
+        t->con.more = 1;
+        return;
+    }
+    if (e.more) tui_console_line(t, "(the chunk is too long: it was dropped)", CL_ERR);
     t->lua_busy = 0;
     if (sj_script_interrupted()) sj_script_clear_interrupt();
     lua_sethook(t->L, NULL, 0, 0);
@@ -254,10 +286,18 @@ void tui_console_submit(Tui *t)
     tui_history_add(&t->con.hist, text);
     tui_line_set(&t->con.input, "");
     char echo[TUI_LINE_MAX + 4];
-    snprintf(echo, sizeof echo, "> %s", text);
+    snprintf(echo, sizeof echo, "%s %s", t->con.more ? ">>" : ">", text);
     tui_console_line(t, echo, CL_IN);
     tui_msg(t, 0, "running... (Ctrl-C stops)");
     tui_draw(t);
     tui_console_eval(t, text);
     if (!strcmp(t->msg, "running... (Ctrl-C stops)")) t->msg[0] = 0;
+}
+
+int tui_console_drop_chunk(Tui *t)
+{
+    if (!t->con.more) return 0;
+    t->con.more = 0;
+    tui_console_line(t, "-- chunk dropped", CL_INFO);
+    return 1;
 }

@@ -21,7 +21,11 @@ extern const char *const tui_console_help[];
 /* Evaluates a typed line (an expression, a statement, :run FILE, :clear);
  * a changed `scenario` goes to the editor after validation. */
 void tui_console_eval(Tui *t, const char *line);
-/* The line typed, echoed and run (Enter in the console). */
+/* The line typed, echoed and run (Enter in the console). A chunk that is
+ * not complete (an open `function`, `do`, string, ...) goes on in the next
+ * line, as in lua.c. */
 void tui_console_submit(Tui *t);
+/* Esc on an unfinished chunk drops it; returns 1 when there was one. */
+int tui_console_drop_chunk(Tui *t);
 
 #endif

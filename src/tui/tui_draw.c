@@ -69,7 +69,8 @@ static void draw_header(Tui *t)
     else if (t->run && t->latency_ms > 0)
         snprintf(run, sizeof run, "run %.0f ms, on screen %.0f ms", t->run->ms, t->latency_ms);
     else if (t->run) snprintf(run, sizeof run, "run %.0f ms", t->run->ms);
-    const char *file = t->file[0] ? t->file : "(preset)";
+    char file[1100];
+    snprintf(file, sizeof file, "%s%s", t->file[0] ? t->file : "(preset)", t->file_new ? " (new)" : "");
     snprintf(buf, sizeof buf, " skipjet | %s%s | %s | view %s%s%s | %s", t->name, t->dirty ? " [modified]" : "",
              file, tui_view_names[t->view], t->pin ? " + pinned" : "", t->bars ? " + bars" : "", run);
     mvaddnstr(b.y, 0, buf, b.w);
@@ -213,9 +214,11 @@ typedef struct {
     char label[16], value[64];
 } ResItem;
 
-static int result_items(const TuiRun *r, ResItem *it)
+/* the results of run r; with a pinned run, the range and Q against it */
+static int result_items(const Tui *t, const TuiRun *r, ResItem *it)
 {
     const SjSummary *s = &r->tr.sum;
+    const TuiRun *p = t->pin && t->pin != r && t->pin->rc >= 0 ? t->pin : NULL;
     int n = 0;
 #define ITEM(lbl, ...) (snprintf(it[n].label, 16, "%s", lbl), snprintf(it[n].value, 64, __VA_ARGS__), n++)
     ITEM("range", "%.1f km", s->range / 1e3);
@@ -230,6 +233,8 @@ static int result_items(const TuiRun *r, ResItem *it)
     ITEM("theta", "%+.1f/%+.1f deg", s->theta_min / SJ_DEG, s->theta_max / SJ_DEG);
     ITEM("V max", "%.0f m/s", s->V_max);
     if (r->sc.mode == SJ_MODE_CRUISE) ITEM("thrott.", "%.2f max", s->tau_max);
+    if (p) ITEM("Δrange", "%+.1f km vs pin", (s->range - p->tr.sum.range) / 1e3);
+    if (p && p->tr.sum.Q > 0) ITEM("ΔQ", "%+.1f %% vs pin", 100 * (s->Q / p->tr.sum.Q - 1));
     ITEM("end", "%s", s->end_reason < SJ_NENDS ? sj_end_names[s->end_reason] : "?");
 #undef ITEM
     return n;
@@ -286,7 +291,7 @@ static void draw_results(Tui *t)
         return;
     }
     ResItem it[16];
-    int n = result_items(r, it);
+    int n = result_items(t, r, it);
     char warn[TUI_WARN_MAX][TUI_WARN_W];
     int ncols = b.w / 24 < 1 ? 1 : b.w / 24;
     if (ncols > 3) ncols = 3;
@@ -302,7 +307,7 @@ static void draw_results(Tui *t)
         snprintf(lb, sizeof lb, "%-7.7s", it[i].label);
         tui_put_clip(y, x + 1, 7, A(C_DIM, A_BOLD), lb);
         attr_t va = i == 0 ? A_BOLD : 0;
-        if (i == n - 1 && r->tr.sum.end_reason != SJ_END_GROUND) va = A(C_WARN, A_BOLD) | A_BOLD;
+        if (!strcmp(it[i].label, "end") && r->tr.sum.end_reason != SJ_END_GROUND) va = A(C_WARN, A_BOLD) | A_BOLD;
         tui_put_clip(y, x + 8, cw - 8, va, it[i].value);
     }
     for (int i = 0; i < warn_rows; i++)
@@ -352,15 +357,17 @@ static void draw_console(Tui *t)
     if (b.h <= 0) return;
     for (int i = 0; i < b.h; i++) mvhline(b.y + i, 0, ' ', b.w);
     int focus = t->mode == MODE_CONSOLE;
-    hline_title(b.y, 0, b.w,
-                focus ? "Lua console  Enter runs, Tab editor, Esc closes, F2 bigger, Ctrl-C stops"
-                      : "Lua console  (: or Tab)",
-                focus ? A(C_IN, A_BOLD) | A_BOLD : A_BOLD);
+    char title[160];
+    if (t->con.scroll > 0) snprintf(title, sizeof title, "Lua console  [scrolled back %d lines: PgDn]", t->con.scroll);
+    else snprintf(title, sizeof title, "%s", focus ? "Lua console  Enter runs, Tab editor, Esc closes, F2 bigger, Ctrl-C stops"
+                                                   : "Lua console  (: or Tab)");
+    hline_title(b.y, 0, b.w, title, focus ? A(C_IN, A_BOLD) | A_BOLD : A_BOLD);
     draw_console_output(t, b);
     int iy = b.y + b.h - 1;
     if (focus) {
-        tui_put_clip(iy, 0, 2, A(C_IN, A_BOLD) | A_BOLD, "> ");
-        draw_input(iy, 2, b.w - 3, &t->con.input);
+        int pw = t->con.more ? 3 : 2;
+        tui_put_clip(iy, 0, pw, A(C_IN, A_BOLD) | A_BOLD, t->con.more ? ">> " : "> ");
+        draw_input(iy, pw, b.w - pw - 1, &t->con.input);
     } else {
         tui_put_clip(iy, 0, b.w, A(C_DIM, A_DIM), "> (press : or Tab to type Lua; `scenario` and `traj` are set)");
     }

@@ -33,6 +33,7 @@ int tui_file_open(Tui *t, const char *path)
     FileCall c = {t, path};
     if (tui_protect(t, p_open, &c, "open") != 0) return -1;
     snprintf(t->file, sizeof t->file, "%s", path);
+    t->file_new = 0;
     tui_msg(t, 0, "opened %s", path);
     tui_recover_start(t, 1);
     return 0;
@@ -102,6 +103,7 @@ int tui_file_save(Tui *t, const char *path)
     }
     int renamed = strcmp(t->file, path) != 0;
     snprintf(t->file, sizeof t->file, "%s", path);
+    t->file_new = 0;
     tui_protect(t, p_saved, t, "save");
     if (renamed) tui_recover_start(t, 0);
     tui_msg(t, 0, "saved %s", path);

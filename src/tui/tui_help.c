@@ -1,5 +1,5 @@
 /* The help screen: every key of the key table (tui_keys.c) by context,
- * then notes on the console and the files. */
+ * then notes on the console and the files; or the message log. */
 #include <curses.h>
 #include <stdio.h>
 #include <string.h>
@@ -59,22 +59,42 @@ static int help_lines(char lines[][HELP_W], int max, int width)
     return n;
 }
 
+/* the message log, each message wrapped to the width, newest last */
+static int log_lines(const Tui *t, char lines[][HELP_W], int max, int width)
+{
+    int w = width < HELP_W - 1 ? width : HELP_W - 1, n = 0;
+    if (w < 10) w = 10;
+    int first = t->log.n > max ? t->log.n - max : 0;
+    for (int i = first; i < t->log.n && n < max; i++) {
+        const char *m = t->log.line[(t->log.first + i) % TUI_LOG_KEEP];
+        do {
+            int len = (int)strcspn(m, "\n");
+            if (len > w) len = w;
+            snprintf(lines[n++], HELP_W, "%.*s", len, m);
+            m += len;
+            if (*m == '\n') m++;
+        } while (*m && n < max);
+    }
+    return n;
+}
+
 void tui_draw_help(Tui *t)
 {
-    static char lines[HELP_MAX][HELP_W]; /* 48 KB: not on the stack */
-    int n = help_lines(lines, HELP_MAX, COLS - 2);
+    static char lines[HELP_MAX * 4][HELP_W]; /* 190 KB: not on the stack */
+    int n = t->help_log ? log_lines(t, lines, HELP_MAX * 4, COLS - 2) : help_lines(lines, HELP_MAX, COLS - 2);
     erase();
     attr_t a = A(C_HEAD, A_REVERSE);
     attron(a);
     mvhline(0, 0, ' ', COLS);
-    mvaddnstr(0, 0, " skipjet help: every key (j/k scroll, Esc closes)", COLS);
+    mvaddnstr(0, 0, t->help_log ? " skipjet messages, newest last (j/k scroll, Esc closes)"
+                                : " skipjet help: every key (j/k scroll, Esc closes)", COLS);
     attroff(a);
     int h = LINES - 2;
     if (t->help_top > n - h) t->help_top = n - h;
     if (t->help_top < 0) t->help_top = 0;
     for (int i = 0; i < h && t->help_top + i < n; i++) {
         const char *s = lines[t->help_top + i];
-        int title = s[0] && s[0] != ' ';
+        int title = !t->help_log && s[0] && s[0] != ' ';
         tui_put_clip(1 + i, 1, COLS - 2, title ? A(C_GROUP, A_BOLD) | A_BOLD : 0, s);
     }
     char foot[64];

@@ -8,7 +8,7 @@
 
 const char *const tui_ctx_title[TUI_NCTX] = {
     "Editor and screen", "Schedule rows", "Lua console", "Typing a line (console, edits, prompts)",
-    "Optimiser running", "Optimiser finished", "Help screen",
+    "Optimiser running", "Optimiser finished", "Help screen and message log",
 };
 
 const TuiKey tui_keys[] = {
@@ -26,7 +26,11 @@ const TuiKey tui_keys[] = {
      "nudge up by the field's step (K 0.1, mass 10 kg, 10 m/s, 1 deg, 1 s, 500 m; tolerances x10); next enum value"},
     {TUI_CTX_MAIN, {'-', '_'}, ACT_DEC, "-, _", "nudge down; previous enum value"},
     {TUI_CTX_MAIN, {'u'}, ACT_UNDO, "u", "undo the last accepted change"},
+    {TUI_CTX_MAIN, {CTRL('r')}, ACT_REDO, "Ctrl-R", "redo what u undid"},
     {TUI_CTX_MAIN, {'r'}, ACT_DEFAULT, "r", "reset the field to its default"},
+    {TUI_CTX_MAIN, {'/'}, ACT_SEARCH, "/", "search the fields (name, path or group; case does not matter)"},
+    {TUI_CTX_MAIN, {'n'}, ACT_SEARCH_NEXT, "n", "next field matching the search"},
+    {TUI_CTX_MAIN, {'N'}, ACT_SEARCH_PREV, "N", "previous field matching the search"},
     {TUI_CTX_MAIN, {'v', ']'}, ACT_VIEW_NEXT, "v, ]", "next plot view: H-L, V-t, theta-t, m-t, Q-t, Fig. 8 (H, V, theta against t)"},
     {TUI_CTX_MAIN, {'V', '['}, ACT_VIEW_PREV, "V, [", "previous plot view"},
     {TUI_CTX_MAIN, {'p'}, ACT_PIN, "p", "pin the current trajectory: later runs are drawn against it (p again unpins)"},
@@ -39,6 +43,7 @@ const TuiKey tui_keys[] = {
     {TUI_CTX_MAIN, {'e'}, ACT_PNG, "e", "export the current plot to PNG"},
     {TUI_CTX_MAIN, {'c'}, ACT_CSV, "c", "export the trajectory to CSV"},
     {TUI_CTX_MAIN, {'?', KEY_F(1)}, ACT_HELP, "?, F1", "this help"},
+    {TUI_CTX_MAIN, {'M'}, ACT_MESSAGES, "M", "the message log: every status message in full"},
     {TUI_CTX_MAIN, {'q', KEY_F(10)}, ACT_QUIT, "q, F10", "quit (asks when there are unsaved changes)"},
     {TUI_CTX_MAIN, {CTRL('l')}, ACT_REDRAW, "Ctrl-L", "redraw the screen"},
     {TUI_CTX_MAIN, {27}, ACT_ESC, "Esc", "close the console, a prompt or the help; clear the message"},
@@ -47,6 +52,8 @@ const TuiKey tui_keys[] = {
     {TUI_CTX_SCHED, {'l', KEY_RIGHT}, ACT_COL_RIGHT, "l, Right", "select the off time of the burn"},
     {TUI_CTX_SCHED, {'a', KEY_IC}, ACT_BURN_ADD, "a, Insert", "add a burn after this one (Enter on \"+ add burn\" too)"},
     {TUI_CTX_SCHED, {'d', KEY_DC}, ACT_BURN_DEL, "d, Delete", "delete this burn"},
+    {TUI_CTX_SCHED, {'<'}, ACT_BURN_EARLIER, "<", "move the whole burn 1 s earlier (both ends)"},
+    {TUI_CTX_SCHED, {'>'}, ACT_BURN_LATER, ">", "move the whole burn 1 s later"},
 
     {TUI_CTX_CONSOLE, {'\t'}, ACT_CON_LEAVE, "Tab", "back to the editor (the console stays open)"},
     {TUI_CTX_CONSOLE, {KEY_F(2)}, ACT_CON_GROW, "F2", "enlarge the console, and back"},
@@ -65,6 +72,7 @@ const TuiKey tui_keys[] = {
     {TUI_CTX_LINE, {CTRL('k')}, ACT_LE_KILL_END, "Ctrl-K", "delete to the end of the line"},
     {TUI_CTX_LINE, {KEY_UP, CTRL('p')}, ACT_LE_PREV, "Up, Ctrl-P", "console: previous line of the history"},
     {TUI_CTX_LINE, {KEY_DOWN, CTRL('n')}, ACT_LE_NEXT, "Down, Ctrl-N", "console: next line of the history"},
+    {TUI_CTX_LINE, {'\t'}, ACT_LE_COMPLETE, "Tab", "file prompts: complete the path (~ is the home folder)"},
     {TUI_CTX_LINE, {ENTER_KEYS}, ACT_LE_ACCEPT, "Enter", "run the line / accept"},
     {TUI_CTX_LINE, {27, CTRL('g')}, ACT_LE_CANCEL, "Esc, Ctrl-G", "cancel (in the console: close it)"},
 
@@ -76,7 +84,7 @@ const TuiKey tui_keys[] = {
     {TUI_CTX_HELP, {'k', KEY_UP}, ACT_HELP_UP, "k, Up", "scroll up"},
     {TUI_CTX_HELP, {' ', KEY_NPAGE}, ACT_HELP_PGDN, "Space, PgDn", "page down"},
     {TUI_CTX_HELP, {KEY_PPAGE}, ACT_HELP_PGUP, "PgUp", "page up"},
-    {TUI_CTX_HELP, {27, 'q', '?', KEY_F(1)}, ACT_HELP_CLOSE, "Esc, q, ?", "close the help"},
+    {TUI_CTX_HELP, {27, 'q', '?', KEY_F(1)}, ACT_HELP_CLOSE, "Esc, q, ?", "close the help (or the message log)"},
 };
 
 const int tui_nkeys = (int)(sizeof tui_keys / sizeof tui_keys[0]);

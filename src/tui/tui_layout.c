@@ -40,7 +40,8 @@ void tui_layout(Tui *t)
     int rx = lw + 1, rw = W - rx;
     int ncols = rw / 24 < 1 ? 1 : rw / 24;
     if (ncols > 3) ncols = 3;
-    int items = t->run && t->run->sc.mode == SJ_MODE_CRUISE ? 13 : 12; /* a cruise shows its throttle */
+    /* 12 results, a cruise's throttle, two differences from a pinned run */
+    int items = 12 + (t->run && t->run->sc.mode == SJ_MODE_CRUISE) + (t->pin && t->pin != t->run ? 2 : 0);
     char warn[TUI_WARN_MAX][TUI_WARN_W];
     int nwarn = t->run ? tui_result_warnings(t->run, warn, TUI_WARN_MAX) : 1;
     int rh = 1 + (items + ncols - 1) / ncols + (nwarn > 0 ? nwarn : 1);
@@ -61,6 +62,7 @@ void tui_request_plot(Tui *t)
     if (t->lay.small || !t->run) return;
     if (t->view == TUI_VIEW_FIG8 && p->h < 21) return;
     if (p->w < 20 || p->h < 8) return;
-    TuiPlotReq rq = {t->run, t->pin, t->view, p->w, p->h, t->bars, NULL, SJ_PLOT_TEXT};
+    TuiPlotReq rq = {t->run, t->pin, t->view, p->w, p->h, t->bars, NULL, SJ_PLOT_TEXT, ""};
+    snprintf(rq.pin_label, sizeof rq.pin_label, "%s", t->pin_label);
     tui_plot_request(t->work, &rq);
 }

@@ -97,6 +97,20 @@ static int p_open(lua_State *L)
     lua_getfield(L, -2, "stdout");
     lua_pushcclosure(L, l_write, 2);
     lua_setfield(L, -2, "write");
+    /* the terminal is the TUI's: reading it would block the screen, so the
+     * console's standard input is /dev/null (io.read() gives nil) */
+    lua_getfield(L, -1, "open");
+    lua_pushliteral(L, "/dev/null");
+    lua_call(L, 1, 1);
+    if (!lua_isnil(L, -1)) {
+        lua_pushvalue(L, -1);
+        lua_setfield(L, -3, "stdin");
+        lua_getfield(L, -2, "input");
+        lua_insert(L, -2);
+        lua_call(L, 1, 0);
+    } else {
+        lua_pop(L, 1);
+    }
     lua_pop(L, 1);
     /* the model table: the helpers, the scenario and its history */
     lua_newtable(L);

@@ -6,10 +6,12 @@
 #define _POSIX_C_SOURCE 200809L
 #include "tui_model.h"
 
+#include <errno.h>
 #include <lauxlib.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <time.h>
 
 #include "lskipjet.h"
@@ -92,6 +94,33 @@ static void refresh_dirty(lua_State *L, Tui *t)
     lua_pop(L, 2);
 }
 
+/* the pinned curve's legend: what differs in the pinned scenario */
+static void refresh_pin_label(lua_State *L, Tui *t)
+{
+    tui_lua_get(L, t, "pinned");
+    if (lua_isnil(L, -1)) {
+        lua_pop(L, 1);
+        return;
+    }
+    tui_model_push(L, t);
+    tui_lua_helper(L, t, "diff", 2, 1);
+    const char *d = lua_tostring(L, -1);
+    snprintf(t->pin_label, sizeof t->pin_label, "pinned: %s", d && *d ? d : "the same scenario");
+    lua_pop(L, 1);
+}
+
+static int p_pin(lua_State *L)
+{
+    Tui *t = lua_touserdata(L, 1);
+    if (t->pin) tui_model_push(L, t);
+    else lua_pushnil(L);
+    tui_lua_set(L, t, "pinned");
+    refresh_pin_label(L, t);
+    return 0;
+}
+
+void tui_model_pin(Tui *t) { tui_protect(t, p_pin, t, "pin"); }
+
 /* {==== simulation ====} */
 
 static void simulate(lua_State *L, Tui *t)
@@ -130,7 +159,11 @@ int tui_model_accept_top(lua_State *L, Tui *t, TuiAccept how)
         lua_pop(L, 2);
         return 0;
     }
-    if (how != ACCEPT_UNDO) list_push(L, t, "undo");
+    list_push(L, t, how == ACCEPT_UNDO ? "redo" : "undo");
+    if (how == ACCEPT_EDIT || how == ACCEPT_FILE) {
+        lua_newtable(L);
+        tui_lua_set(L, t, "redo");
+    }
     t->changes++;
     tui_lua_set(L, t, "source");
     tui_lua_set(L, t, "scenario");
@@ -138,6 +171,7 @@ int tui_model_accept_top(lua_State *L, Tui *t, TuiAccept how)
     refresh_dirty(L, t);
     refresh_name(L, t);
     refresh_rows(L, t);
+    refresh_pin_label(L, t);
     simulate(L, t);
     return 1;
 }
@@ -154,7 +188,7 @@ void tui_model_mark_saved(lua_State *L, Tui *t)
 
 /* {==== operations ====} */
 
-static const char *const op_names[] = {"edit", "nudge", "cycle", "default", "burn_add", "burn_del"};
+static const char *const op_names[] = {"edit", "nudge", "cycle", "default", "burn_add", "burn_del", "burn_shift"};
 
 typedef struct {
     Tui *t;
@@ -191,31 +225,36 @@ int tui_model_op(Tui *t, const TuiOp *op)
 
 typedef struct {
     Tui *t;
+    int redo;
     lua_Integer left;
 } UndoCall;
 
+/* the newest scenario of the undo (or redo) list becomes the current one */
 static int p_undo(lua_State *L)
 {
     UndoCall *c = lua_touserdata(L, 1);
-    tui_lua_get(L, c->t, "undo");
+    tui_lua_get(L, c->t, c->redo ? "redo" : "undo");
     lua_Integer n = (lua_Integer)lua_rawlen(L, -1);
     c->left = n - 1;
     if (n == 0) return 0;
     lua_rawgeti(L, -1, n);
     lua_pushnil(L);
     lua_rawseti(L, -3, n);
-    tui_model_accept_top(L, c->t, ACCEPT_UNDO);
+    tui_model_accept_top(L, c->t, c->redo ? ACCEPT_REDO : ACCEPT_UNDO);
     return 0;
 }
 
-int tui_model_undo(Tui *t)
+static int undo_redo(Tui *t, int redo)
 {
-    UndoCall c = {t, 0};
-    if (tui_protect(t, p_undo, &c, "undo") != 0) return -1;
-    if (c.left < 0) tui_msg(t, 0, "nothing to undo");
-    else tui_msg(t, 0, "undone (%lld more)", (long long)c.left);
+    UndoCall c = {t, redo, 0};
+    if (tui_protect(t, p_undo, &c, redo ? "redo" : "undo") != 0) return -1;
+    if (c.left < 0) tui_msg(t, 0, "nothing to %s", redo ? "redo" : "undo");
+    else tui_msg(t, 0, "%s (%lld more)", redo ? "redone" : "undone", (long long)c.left);
     return c.left < 0 ? -1 : 0;
 }
+
+int tui_model_undo(Tui *t) { return undo_redo(t, 0); }
+int tui_model_redo(Tui *t) { return undo_redo(t, 1); }
 
 /* {==== what other modules read ====} */
 
@@ -431,7 +470,7 @@ static int p_init(lua_State *L)
 {
     Init *c = lua_touserdata(L, 1);
     lua_pushstring(L, c->file ? c->file : "fig7");
-    tui_lua_helper(L, c->t, c->file ? "load" : "preset", 1, 1);
+    tui_lua_helper(L, c->t, c->file ? (c->t->file_new ? "new" : "load") : "preset", 1, 1);
     tui_lua_helper(L, c->t, "accept", 1, 2);
     tui_lua_set(L, c->t, "source");
     tui_lua_set(L, c->t, "scenario");
@@ -448,12 +487,15 @@ int tui_model_init(Tui *t, const char *file, char *err, size_t n)
         return -1;
     }
     if (tui_lua_open(t, err, n) != 0) return -1;
+    struct stat st;
+    t->file_new = file && stat(file, &st) != 0 && errno == ENOENT; /* vim's habit: a new file */
     Init c = {t, file};
     if (tui_protect(t, p_init, &c, "") != 0) {
         snprintf(err, n, "%s", t->msg);
         return -1;
     }
     if (file) snprintf(t->file, sizeof t->file, "%s", file);
+    if (t->file_new) tui_msg(t, 0, "%s: a new file (Ctrl-S writes it)", file);
     return 0;
 }
 

@@ -16,7 +16,7 @@ int tui_model_init(Tui *t, const char *file, char *err, size_t n);
 void tui_model_free(Tui *t);
 
 /* The editor's operations on the selected row (see tui_model.lua). */
-typedef enum { OP_EDIT, OP_NUDGE, OP_CYCLE, OP_DEFAULT, OP_BURN_ADD, OP_BURN_DEL } TuiOpKind;
+typedef enum { OP_EDIT, OP_NUDGE, OP_CYCLE, OP_DEFAULT, OP_BURN_ADD, OP_BURN_DEL, OP_BURN_SHIFT } TuiOpKind;
 typedef struct TuiOp {
     TuiOpKind kind;
     const char *path;
@@ -26,8 +26,12 @@ typedef struct TuiOp {
 /* A note on what else changed goes to t->op_note. */
 int tui_model_op(Tui *t, const TuiOp *op);
 int tui_model_undo(Tui *t);
+int tui_model_redo(Tui *t);
 /* The text an edit prompt starts with ("" when there is none). */
 void tui_model_edit_text(Tui *t, const TuiRow *r, int col, char *buf, size_t n);
+/* The current scenario is the pinned one (t->pin set), or none is: the
+ * pinned curve's legend follows the changes (t->pin_label). */
+void tui_model_pin(Tui *t);
 /* Re-simulates the current scenario in the background. */
 void tui_model_simulate(Tui *t);
 /* The console's `traj`: the run on screen as a trajectory object. */
@@ -48,8 +52,9 @@ int tui_model_check_options(Tui *t, const char *text);
 /* {==== inside protected work (tui_protect): these may raise ====} */
 
 typedef enum {
-    ACCEPT_EDIT, /* a new change: the old scenario goes on the undo list */
-    ACCEPT_UNDO, /* the scenario back from the undo list */
+    ACCEPT_EDIT, /* a new change: the old scenario goes on the undo list, redo is emptied */
+    ACCEPT_UNDO, /* the scenario back from the undo list: the old one goes on redo */
+    ACCEPT_REDO, /* the scenario back from the redo list: the old one goes on undo */
     ACCEPT_FILE  /* opened from a file: undoable, and the new saved state */
 } TuiAccept;
 /* Validates the candidate at the top (popped) and makes it current: new

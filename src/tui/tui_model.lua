@@ -17,8 +17,8 @@ local function copy(t)
   return c
 end
 local string, math, table = copy(string), copy(math), copy(table)
-local type, pairs, ipairs, tostring, tonumber, error, pcall, load, setmetatable =
-  type, pairs, ipairs, tostring, tonumber, error, pcall, load, setmetatable
+local type, pairs, ipairs, tostring, tonumber, error, pcall, load, setmetatable, getmetatable, rawget =
+  type, pairs, ipairs, tostring, tonumber, error, pcall, load, setmetatable, getmetatable, rawget
 local fmt, smatch, slower, gmatch = string.format, string.match, string.lower, string.gmatch
 local sethook = debug.sethook
 local scenario, load_file, preset, optimize = sj.scenario, sj.load, sj.preset, sj.optimize
@@ -73,13 +73,22 @@ local function value_of(sc, path)
   return get(sc, path)
 end
 
+-- equal values, tables compared by content (to a depth)
+local function same(x, y, depth)
+  if type(x) ~= 'table' or type(y) ~= 'table' then return type(x) == type(y) and x == y end
+  if depth > 4 then return false end
+  for k, v in pairs(x) do if not same(v, y[k], depth + 1) then return false end end
+  for k in pairs(y) do if x[k] == nil then return false end end
+  return true
+end
+
 local function field_row(rows, sc, saved, f, top)
   local v = value_of(sc, f.path)
   local sv = saved and value_of(saved, f.path)
   local unit = (f.unit ~= '-' and f.unit) or ''
   if type(v) ~= 'number' then unit = '' end
   rows[#rows + 1] = { kind = 'field', path = f.path, label = f.key, value = show(v), unit = unit,
-    type = f.type, modified = saved ~= nil and not (type(v) == type(sv) and v == sv), top = top }
+    type = f.type, modified = saved ~= nil and not same(v, sv, 0), top = top }
 end
 
 local function schedule_rows(rows, sc, saved)
@@ -326,6 +335,16 @@ function T.burn_add(sc, a)
   return sc:with { schedule = s }
 end
 
+-- the whole burn a.dir steps later (both ends)
+function T.burn_shift(sc, a)
+  local s = copy_sched(sc)
+  local b = s[a.burn]
+  if not b then error('schedule: no burn ' .. a.burn, 0) end
+  local d = a.dir * steps.schedule
+  s[a.burn] = { tonumber(num(b[1] + d)), tonumber(num(b[2] + d)) }
+  return sc:with { schedule = s }
+end
+
 function T.burn_del(sc, a)
   local i = a.burn
   local s = copy_sched(sc)
@@ -356,11 +375,96 @@ function T.accept(v)
 end
 
 function T.source(sc) return tostring(sc) end
-function T.load(path) return load_file(path) end
+-- a scenario file; a file that is a script rather than a scenario is told
+-- where scripts run
+function T.load(path)
+  local ok, r = pcall(load_file, path)
+  if ok then return r end
+  r = tostring(r)
+  if smatch(r, "%(global '[%w_]+'%)") or smatch(r, "not available in scenario files") then
+    r = r .. ' (scenario files are sandboxed; to run a script: skipjet run ' .. path .. ')'
+  end
+  error(r, 0)
+end
+
+-- a new scenario for a file that is not there yet: the defaults, named
+-- after the file
+function T.new(path)
+  local stem = smatch(path, '([^/]*)$')
+  stem = smatch(stem, '^(.-)%.lua$') or stem
+  if stem == '' then stem = 'scenario' end
+  return scenario { name = string.sub(stem, 1, 63) }
+end
 function T.preset(name) return preset(name) end
 function T.copy(sc) return sc:copy() end
 T.can_optimize = optimize ~= nil
 
 function T.burns(sc) return #(sc.schedule or {}) end
+
+-- what differs in a from b, briefly: "K 3.5", "K 3.5, mass 650 kg",
+-- "K 3.5 and 2 more", "" when nothing does
+function T.diff(a, b)
+  local parts, more = {}, 0
+  for _, f in ipairs(fields) do
+    local va, vb = value_of(a, f.path), value_of(b, f.path)
+    if not same(va, vb, 0) then
+      if #parts < 2 then
+        local unit = (type(va) == 'number' and f.unit ~= '-' and f.unit ~= '') and ' ' .. f.unit or ''
+        parts[#parts + 1] = f.type == 'schedule' and fmt('schedule (%d burns)', #(va or {}))
+          or (f.key .. ' ' .. show(va) .. unit)
+      else more = more + 1 end
+    end
+  end
+  local s = table.concat(parts, ', ')
+  if more > 0 then s = s .. fmt(' and %d more', more) end
+  return s
+end
+
+-- {==== the console's values, readably ====}
+
+local REPR_DEPTH, REPR_ITEMS, REPR_LEN = 3, 40, 4000
+
+local function is_ident(k) return type(k) == 'string' and smatch(k, '^[%a_][%w_]*$') ~= nil end
+
+local repr
+local function repr_table(v, depth, seen)
+  if seen[v] then return '<cycle>' end
+  if depth == 0 then return '{...}' end
+  seen[v] = true
+  local parts, n = {}, #v
+  for i = 1, n do
+    if #parts >= REPR_ITEMS then break end
+    parts[#parts + 1] = repr(v[i], depth - 1, seen, true)
+  end
+  local keys = {}
+  for k in pairs(v) do
+    if not (math.type(k) == 'integer' and k >= 1 and k <= n) then keys[#keys + 1] = k end
+  end
+  table.sort(keys, function(a, b) return tostring(a) < tostring(b) end)
+  for _, k in ipairs(keys) do
+    if #parts >= REPR_ITEMS then parts[#parts + 1] = '...'; break end
+    local key = is_ident(k) and k or '[' .. repr(k, 1, seen, true) .. ']'
+    parts[#parts + 1] = key .. ' = ' .. repr(v[k], depth - 1, seen, true)
+  end
+  seen[v] = nil
+  return '{' .. table.concat(parts, ', ') .. '}'
+end
+
+-- a value as the console shows it: tables nested to a depth, strings
+-- quoted inside tables, anything with __tostring by it
+repr = function(v, depth, seen, nested)
+  local mt = type(v) == 'table' and getmetatable(v)
+  if type(v) == 'string' then return nested and fmt('%q', v) or v end
+  if type(v) ~= 'table' or (type(mt) == 'table' and rawget(mt, '__tostring')) or type(mt) == 'string' then
+    return tostring(v)
+  end
+  return repr_table(v, depth, seen)
+end
+
+function T.repr(v)
+  local s = repr(v, REPR_DEPTH, {}, false)
+  if #s > REPR_LEN then s = string.sub(s, 1, REPR_LEN) .. ' ...' end
+  return s
+end
 
 return T

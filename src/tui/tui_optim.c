@@ -242,7 +242,7 @@ int tui_optim_start(Tui *t, const char *opts)
     if (!t->pin && t->run) {
         o->auto_pin = 1;
         t->pin = tui_run_ref(t->run);
-        snprintf(t->pin->label, sizeof t->pin->label, "%s", t->name);
+        snprintf(t->pin_label, sizeof t->pin_label, "pinned: %.80s before optimising", t->name);
     }
     t->msg[0] = 0;
     return 0;

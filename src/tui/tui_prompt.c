@@ -2,11 +2,14 @@
 #define _POSIX_C_SOURCE 200809L
 #include "tui_prompt.h"
 
+#include <dirent.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 #include <strings.h>
 #include <sys/stat.h>
 
+#include "tui_actions.h"
 #include "tui_files.h"
 #include "tui_model.h"
 #include "tui_optim.h"
@@ -61,7 +64,8 @@ static void export_plot(Tui *t, const char *path)
         tui_msg(t, 1, "export: no trajectory yet");
         return;
     }
-    TuiPlotReq rq = {t->run, t->pin, t->view, 0, 0, 1, path, (SjPlotTerm)term};
+    TuiPlotReq rq = {t->run, t->pin, t->view, 0, 0, 1, path, (SjPlotTerm)term, ""};
+    snprintf(rq.pin_label, sizeof rq.pin_label, "%s", t->pin_label);
     tui_plot_request(t->work, &rq);
     tui_msg(t, 0, "exporting %s ...", path);
 }
@@ -96,6 +100,71 @@ static void write_or_confirm(Tui *t, TuiPrompt kind, const char *path)
     char label[sizeof t->prompt_label];
     snprintf(label, sizeof label, "%.120s exists. Overwrite? (y/n) ", path);
     tui_prompt(t, PR_OVERWRITE_CONFIRM, label, "");
+}
+
+/* {==== file names ====} */
+
+static int is_file_prompt(TuiPrompt kind)
+{
+    return kind == PR_OPEN || kind == PR_SAVE || kind == PR_PNG || kind == PR_CSV;
+}
+
+/* "~" and "~/..." with $HOME, as a shell would */
+static void expand_home(const char *in, char *out, size_t n)
+{
+    const char *home = getenv("HOME");
+    if (in[0] == '~' && (in[1] == '/' || !in[1]) && home && *home) snprintf(out, n, "%s%s", home, in + 1);
+    else snprintf(out, n, "%s", in);
+}
+
+/* the names in dir starting with base (dot files only when base starts
+ * with a dot), as many as fit; returns how many there are */
+static int matches(const char *dir, const char *base, char names[][256], int max)
+{
+    DIR *d = opendir(dir[0] ? dir : ".");
+    if (!d) return 0;
+    int n = 0;
+    size_t bl = strlen(base);
+    struct dirent *e;
+    while ((e = readdir(d))) {
+        if (strncmp(e->d_name, base, bl) || (e->d_name[0] == '.' && base[0] != '.')) continue;
+        if (!strcmp(e->d_name, ".") || !strcmp(e->d_name, "..")) continue;
+        if (n < max) snprintf(names[n], 256, "%s", e->d_name);
+        n++;
+    }
+    closedir(d);
+    return n;
+}
+
+void tui_prompt_complete(Tui *t)
+{
+    if (!is_file_prompt(t->prompt)) return;
+    char path[TUI_LINE_MAX], dir[TUI_LINE_MAX], names[16][256];
+    expand_home(t->pline.buf, path, sizeof path);
+    char *slash = strrchr(path, '/');
+    const char *base = slash ? slash + 1 : path;
+    snprintf(dir, sizeof dir, "%.*s", slash ? (int)(slash - path + 1) : 0, path);
+    int n = matches(dir, base, names, 16);
+    if (n == 0) {
+        tui_msg(t, 1, "no file starts with %s", path);
+        return;
+    }
+    /* the longest prefix the matches share */
+    size_t common = strlen(names[0]);
+    for (int i = 1; i < n && i < 16; i++)
+        for (size_t k = 0; k < common; k++)
+            if (names[i][k] != names[0][k]) common = k;
+    char done[TUI_LINE_MAX + 260];
+    snprintf(done, sizeof done, "%s%.*s", dir, (int)common, names[0]);
+    struct stat st;
+    if (n == 1 && stat(done, &st) == 0 && S_ISDIR(st.st_mode)) strcat(done, "/");
+    tui_line_set(&t->pline, done);
+    if (n > 1) {
+        char list[400] = "";
+        for (int i = 0; i < n && i < 16; i++)
+            snprintf(list + strlen(list), sizeof list - strlen(list), "%s%.250s", i ? "  " : "", names[i]);
+        tui_msg(t, 0, "%d files: %s%s", n, list, n > 16 ? " ..." : "");
+    }
 }
 
 /* {==== answers ====} */
@@ -137,15 +206,21 @@ void tui_prompt_answer(Tui *t, int yes, const char *text)
         answer_question(t, kind, yes);
         return;
     }
+    char path[TUI_LINE_MAX];
+    if (is_file_prompt(kind)) expand_home(text, path, sizeof path);
     switch (kind) {
     case PR_EDIT: answer_edit(t, text); break;
     case PR_OPEN:
-        if (*text) tui_file_open(t, text);
+        if (*path) tui_file_open(t, path);
         break;
     case PR_SAVE:
     case PR_PNG:
-    case PR_CSV: write_or_confirm(t, kind, text); break;
+    case PR_CSV: write_or_confirm(t, kind, path); break;
     case PR_OPTIM: tui_optim_start(t, text); break;
+    case PR_SEARCH:
+        if (*text) snprintf(t->search, sizeof t->search, "%s", text);
+        tui_search(t, 1);
+        break;
     default: break;
     }
 }

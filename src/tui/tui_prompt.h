@@ -14,5 +14,7 @@ int tui_prompt_is_question(TuiPrompt kind);
 /* Ends the prompt with an answer: the typed text, or yes for a question. */
 void tui_prompt_answer(Tui *t, int yes, const char *text);
 void tui_prompt_cancel(Tui *t);
+/* Tab in a file prompt: completes the path typed (~ is $HOME). */
+void tui_prompt_complete(Tui *t);
 
 #endif

@@ -185,7 +185,7 @@ static void fill_cols(SjPlotColumn *c, const TuiRun *r, int bars)
 
 /* The series of a request: the pinned run first, so the current one is
  * drawn over it. Returns how many. */
-static int fill_series(const TuiPlotReq *rq, SjPlotSeries *s, SjPlotColumn c[][SJ_NCOLS], char *pinlabel, size_t n)
+static int fill_series(const TuiPlotReq *rq, SjPlotSeries *s, SjPlotColumn c[][SJ_NCOLS])
 {
     int ns = 0;
     const TuiRun *runs[2] = {rq->pin, rq->run};
@@ -194,11 +194,7 @@ static int fill_series(const TuiPlotReq *rq, SjPlotSeries *s, SjPlotColumn c[][S
         if (!r || r->tr.n < 2) continue;
         int bars = rq->bars && i == 1;
         fill_cols(c[ns], r, bars);
-        s[ns].label = r->label;
-        if (i == 0) {
-            snprintf(pinlabel, n, "pinned %s", r->label);
-            s[ns].label = pinlabel;
-        }
+        s[ns].label = i == 0 ? rq->pin_label : r->label;
         s[ns].n = r->tr.n;
         s[ns].ncols = SJ_NCOLS - (bars ? 0 : 1);
         s[ns].cols = c[ns];
@@ -250,8 +246,8 @@ static TuiPlotOut *do_plot(SjPlotter *pl, const TuiPlotReq *rq)
     o->run_gen = rq->run ? rq->run->gen : 0;
     SjPlotColumn c[2][SJ_NCOLS];
     SjPlotSeries s[2];
-    char pinlabel[96], title[160];
-    int ns = fill_series(rq, s, c, pinlabel, sizeof pinlabel);
+    char title[160];
+    int ns = fill_series(rq, s, c);
     o->nseries = ns;
     if (!ns) {
         o->rc = SJ_EINVAL;

@@ -54,6 +54,7 @@ typedef struct TuiPlotReq {
     int bars;          /* engine-on shading */
     const char *file;  /* NULL: text */
     SjPlotTerm term;   /* the file's terminal */
+    char pin_label[96]; /* the pinned curve's legend ("pinned: K 3.5") */
 } TuiPlotReq;
 void tui_plot_request(TuiWork *w, const TuiPlotReq *rq);
 

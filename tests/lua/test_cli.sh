@@ -33,6 +33,6 @@ print(arg[0]:match("args.lua$") and "script" or "?", arg[1], arg[2], a, b, #arg)
 LUA
 "$exe" run "$dir/args.lua" one two >"$dir/out" 2>"$dir/err"; rc=$?
 check "arg and ... as the lua interpreter gives them" '[ $rc = 0 ] && grep -q "^script	one	two	one	two	2$" "$dir/out"'
-"$exe" run -e 'print(require("skipjet").version, ...)' x >"$dir/out" 2>"$dir/err"; rc=$?
-check "run -e runs a chunk" '[ $rc = 0 ] && grep -Eq "^[0-9.]+$" "$dir/out"'
+"$exe" run -e 'print(require("skipjet").version, arg[1], ...)' x y >"$dir/out" 2>"$dir/err"; rc=$?
+check "run -e runs a chunk; its ARGS are arg[1..] and ... too" '[ $rc = 0 ] && grep -Eq "^[0-9.]+	x	x	y$" "$dir/out"'
 tap_done
