@@ -78,7 +78,7 @@ static double ns_per_rhs(void)
     SjDynamics d = {0};
     double S = SJ_PI * 0.25 * 0.25;
     d.aero = (SjAero){S, 0.3, 3.5};
-    d.ramjet = (SjRamjet){&isp, S, 1.0, 14.7};
+    d.ramjet = sj_ramjet_make(&isp, S, 1.0, 14.7);
     d.engine = SJ_ENG_RAMJET;
     d.throttle = 1;
     d.lift_on = 1;

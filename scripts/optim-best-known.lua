@@ -11,13 +11,21 @@
 -- further. The file is rewritten whole after every case that improved (a
 -- temporary file renamed over it), so a stopped run keeps what it found.
 -- Run with nice -n 19 on a shared machine.
+--
+--   skipjet run scripts/optim-best-known.lua refly
+--
+-- After a change of the numerics that is the point: flies each stored
+-- schedule again and stores the range it flies now (the schedules stay;
+-- a case whose flight no longer lands is an error, nothing is written).
 local here = arg and arg[0] and arg[0]:match("^(.*)/") or "scripts"
 package.path = here .. "/../tests/optim/?.lua;" .. package.path
 local sj = require "skipjet"
 local cases = require "cases"
 
 local args = { ... }
-local evals = tonumber(args[1]) or error("usage: skipjet run scripts/optim-best-known.lua EVALS [case-pattern] [method ...]")
+local refly = args[1] == "refly"
+local evals = refly and 0 or tonumber(args[1]) or
+  error("usage: skipjet run scripts/optim-best-known.lua EVALS [case-pattern] [method ...] | refly")
 local pat = args[2]
 local methods = {}
 for i = 3, #args do methods[#methods + 1] = { name = args[i], opts = { method = args[i] } } end
@@ -56,6 +64,20 @@ local function write()
   f:write(table.concat(lines, "\n"), "\n")
   assert(f:close())
   assert(os.rename(tmp, path))
+end
+
+if refly then
+  for _, case in ipairs(cases.list(sj)) do
+    local e = known[case.name]
+    if e then
+      local s = sj.simulate(case.scenario:with { schedule = e.schedule }).summary
+      if s.end_reason ~= "ground" then error(case.name .. ": the stored schedule no longer lands (" .. s.end_reason .. ")") end
+      print(("%s: %.6f km stored, %.6f km flown now"):format(case.name, e.range_km, s.range / 1e3))
+      e.range_km = s.range / 1e3
+    end
+  end
+  write()
+  return
 end
 
 for _, case in ipairs(cases.list(sj)) do

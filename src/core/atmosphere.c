@@ -2,6 +2,7 @@
 
 #include <math.h>
 #include <pthread.h>
+#include <stdatomic.h>
 
 /* The 1976 standard's constants (NOAA-S/T 76-1562, Tables 2-4). */
 #define R0 6356766.0      /* m, effective Earth radius for geopotential */
@@ -13,26 +14,136 @@
 
 static const double Hb[8] = {0, 11000, 20000, 32000, 47000, 51000, 71000, 84852.0};
 static const double Lb[7] = {-0.0065, 0.0, 0.001, 0.0028, 0.0, -0.0028, -0.002};
-/* Base temperatures and pressures, computed once from the layer gradients
- * (hard-coding the rounded published pb would put layers off by ~1e-5);
- * pthread_once because the optimiser's threads fly concurrently. */
-static double Tb[8], Pb[8];
-static pthread_once_t layers_once = PTHREAD_ONCE_INIT;
 
-static double layer_p(int i, double H)
+/* Per layer, computed once from the layer gradients (hard-coding the
+ * rounded published pb would put layers off by ~1e-5): base temperature,
+ * pressure and density, and the constants of the density law, so that a
+ * call costs one exp (isothermal: rho = rho_b exp(-k dh), k = g0 M0 /
+ * (R* Tb)) or one exp and one log (gradient: p = pb (T/Tb)^-k with
+ * k = g0 M0 / (R* L), so rho = exp(Ab - (k + 1) ln T)) instead of a pow and
+ * a division. Built under pthread_once (the optimiser's threads fly
+ * concurrently); `ready` spares the call once built. */
+static double Tb[8], Pb[8], Rhob[8], Kb[7], Ab[7];
+/* above 86 km: ln of the ratio of consecutive nodes */
+#define NUP 12
+static double lnp_up[NUP - 1], lnr_up[NUP - 1];
+static pthread_once_t layers_once = PTHREAD_ONCE_INIT;
+static atomic_int ready;
+
+/* The flight model's air (sj_air): on pieces of AIR_DZ of geometric
+ * altitude from AIR_Z0, the density and 1/a as cubics in d = z - (the
+ * piece's start) with the formulae's values and slopes at its ends
+ * (Hermite). A layer base splits its piece in two, each with its own
+ * cubic (the upper one in air_upper). Geometric pieces spare the call the
+ * geopotential's division. The error, max |d4 f/dz4| dz^4 / 384, is at
+ * most 2e-11 relative for the density and 1e-13 for 1/a
+ * (tests/core/test_atmosphere.c). */
+#define AIR_Z0 (-5000.0)
+#define AIR_DZ 50.0
+#define AIR_N 1818 /* to 85 900 m, below the last layer's top */
+static double air_piece[AIR_N][8]; /* rho c0..c3, 1/a c0..c3 */
+static double air_split[AIR_N];    /* z of a layer base inside piece k, else +inf */
+static unsigned char air_upper_of[AIR_N];
+static double air_upper[7][8];     /* the pieces above the layer bases */
+
+/* Above 86 km the standard is no longer a closed form in p and rho; skipjet
+ * follows its published values (NOAA-S/T 76-1562, Table I) exponentially
+ * between the nodes below (local scale height ln(rho_i/rho_i+1)/dz, 5.4 km
+ * at 86 km growing to 36 km at 200 km), and beyond 200 km continues with the
+ * last scale height. Temperature above 86 km is the standard's defining
+ * profile (isothermal, elliptical, linear, exponential segments). */
+static const double zup[NUP] = {86e3, 90e3, 95e3, 100e3, 105e3, 110e3,
+                                115e3, 120e3, 130e3, 150e3, 175e3, 200e3};
+static const double pup[NUP] = {3.7338e-1, 1.8359e-1, 7.5966e-2, 3.2011e-2,
+                                1.4477e-2, 7.1042e-3, 4.0096e-3, 2.5382e-3,
+                                1.2505e-3, 4.5422e-4, 1.7936e-4, 8.4736e-5};
+static const double rup[NUP] = {6.958e-6, 3.416e-6, 1.393e-6, 5.604e-7,
+                                2.325e-7, 9.708e-8, 4.289e-8, 2.222e-8,
+                                8.152e-9, 2.076e-9, 6.339e-10, 2.541e-10};
+
+/* Density at geopotential H in layer i, where the temperature is TM. */
+static double layer_rho(int i, double H, double TM)
 {
-    double dh = H - Hb[i];
-    if (Lb[i] == 0.0) return Pb[i] * exp(-G0 * M0 * dh / (RSTAR * Tb[i]));
-    return Pb[i] * pow(Tb[i] / (Tb[i] + Lb[i] * dh), G0 * M0 / (RSTAR * Lb[i]));
+    if (Lb[i] == 0.0) return Rhob[i] * exp(-Kb[i] * (H - Hb[i]));
+    return exp(Ab[i] - (Kb[i] + 1) * log(TM));
 }
+
+static void init_air(void);
 
 static void init_layers(void)
 {
     Tb[0] = 288.15;
     Pb[0] = 101325.0;
     for (int i = 0; i < 7; i++) {
+        Rhob[i] = Pb[i] / (RAIR * Tb[i]);
+        Kb[i] = G0 * M0 / (RSTAR * (Lb[i] == 0.0 ? Tb[i] : Lb[i]));
+        Ab[i] = log(Rhob[i]) + (Kb[i] + 1) * log(Tb[i]);
         Tb[i + 1] = Tb[i] + Lb[i] * (Hb[i + 1] - Hb[i]);
-        Pb[i + 1] = layer_p(i, Hb[i + 1]);
+        Pb[i + 1] = layer_rho(i, Hb[i + 1], Tb[i + 1]) * RAIR * Tb[i + 1];
+    }
+    for (int k = 0; k + 1 < NUP; k++) {
+        lnp_up[k] = log(pup[k + 1] / pup[k]);
+        lnr_up[k] = log(rup[k + 1] / rup[k]);
+    }
+    init_air();
+    atomic_store_explicit(&ready, 1, memory_order_release);
+}
+
+/* c0..c3 of the cubic in d in [0, h] with values fa, fb and slopes ga, gb
+ * at its ends */
+static void hermite_cubic(double h, double fa, double fb, double ga, double gb, double *c)
+{
+    double q = (fb - fa) / h;
+    c[0] = fa;
+    c[1] = ga;
+    c[2] = (3 * q - 2 * ga - gb) / h;
+    c[3] = (ga + gb - 2 * q) / (h * h);
+}
+
+/* Density and 1/a on [za, zb] in layer i, with their slopes in z
+ * (dH/dz = (R0 / (R0 + z))^2). */
+static void fit_piece(int i, double za, double zb, double *c)
+{
+    double z[2] = {za, zb}, r[2], gr[2], ia[2], gi[2];
+    for (int e = 0; e < 2; e++) {
+        double H = R0 * z[e] / (R0 + z[e]), dHdz = (R0 / (R0 + z[e])) * (R0 / (R0 + z[e]));
+        double T = Tb[i] + Lb[i] * (H - Hb[i]);
+        r[e] = layer_rho(i, H, T);
+        /* d rho / dH = -rho (k + 1) L / T, or -rho k in an isothermal layer */
+        gr[e] = (Lb[i] == 0 ? -Kb[i] * r[e] : -r[e] * (Kb[i] + 1) * Lb[i] / T) * dHdz;
+        /* 1/a = (gamma R T)^-1/2: d(1/a)/dH = -(1/a) L / (2 T) */
+        ia[e] = 1 / sqrt(GAMMA * RAIR * T);
+        gi[e] = -ia[e] * Lb[i] / (2 * T) * dHdz;
+    }
+    hermite_cubic(zb - za, r[0], r[1], gr[0], gr[1], c);
+    hermite_cubic(zb - za, ia[0], ia[1], gi[0], gi[1], c + 4);
+}
+
+static int layer_at(double z)
+{
+    double H = R0 * z / (R0 + z);
+    int i = 0;
+    while (i < 6 && H >= Hb[i + 1]) i++;
+    return i;
+}
+
+static void init_air(void)
+{
+    int nu = 0;
+    for (int k = 0; k < AIR_N; k++) {
+        double za = AIR_Z0 + k * AIR_DZ, zb = za + AIR_DZ;
+        int i = layer_at(za), j = layer_at(zb);
+        air_split[k] = INFINITY;
+        if (j == i) {
+            fit_piece(i, za, zb, air_piece[k]);
+            continue;
+        }
+        /* a layer base inside: z of H = Hb[j] */
+        double zs = R0 * Hb[j] / (R0 - Hb[j]);
+        fit_piece(i, za, zs, air_piece[k]);
+        fit_piece(j, zs, zb, air_upper[nu]);
+        air_split[k] = zs;
+        air_upper_of[k] = (unsigned char)nu++;
     }
 }
 
@@ -47,22 +158,6 @@ double sj_geopotential(double z_m)
 static const double mratio[13] = {1.000000, 0.999996, 0.999989, 0.999971, 0.999941,
                                   0.999909, 0.999870, 0.999829, 0.999786, 0.999741,
                                   0.999694, 0.999641, 0.999579};
-
-/* Above 86 km the standard is no longer a closed form in p and rho; skipjet
- * follows its published values (NOAA-S/T 76-1562, Table I) exponentially
- * between the nodes below (local scale height ln(rho_i/rho_i+1)/dz, 5.4 km
- * at 86 km growing to 36 km at 200 km), and beyond 200 km continues with the
- * last scale height. Temperature above 86 km is the standard's defining
- * profile (isothermal, elliptical, linear, exponential segments). */
-#define NUP 12
-static const double zup[NUP] = {86e3, 90e3, 95e3, 100e3, 105e3, 110e3,
-                                115e3, 120e3, 130e3, 150e3, 175e3, 200e3};
-static const double pup[NUP] = {3.7338e-1, 1.8359e-1, 7.5966e-2, 3.2011e-2,
-                                1.4477e-2, 7.1042e-3, 4.0096e-3, 2.5382e-3,
-                                1.2505e-3, 4.5422e-4, 1.7936e-4, 8.4736e-5};
-static const double rup[NUP] = {6.958e-6, 3.416e-6, 1.393e-6, 5.604e-7,
-                                2.325e-7, 9.708e-8, 4.289e-8, 2.222e-8,
-                                8.152e-9, 2.076e-9, 6.339e-10, 2.541e-10};
 
 static double upper_T(double z)
 {
@@ -79,15 +174,15 @@ static double upper_T(double z)
 
 void sj_atmosphere(double z_m, SjAtmos *out)
 {
-    pthread_once(&layers_once, init_layers);
+    if (!atomic_load_explicit(&ready, memory_order_acquire)) pthread_once(&layers_once, init_layers);
     double T, p, rho, a;
     if (z_m <= 86000.0) {
         double H = sj_geopotential(z_m);
         int i = 0;
         while (i < 6 && H >= Hb[i + 1]) i++;
         double TM = Tb[i] + Lb[i] * (H - Hb[i]);
-        p = layer_p(i, H);
-        rho = p / (RAIR * TM);
+        rho = layer_rho(i, H, TM);
+        p = rho * RAIR * TM;
         a = sqrt(GAMMA * RAIR * TM);
         T = TM;
         if (z_m > 80000.0) {
@@ -101,8 +196,8 @@ void sj_atmosphere(double z_m, SjAtmos *out)
         int k = 0;
         while (k < NUP - 2 && z_m > zup[k + 1]) k++;
         double f = (z_m - zup[k]) / (zup[k + 1] - zup[k]);
-        p = pup[k] * pow(pup[k + 1] / pup[k], f);
-        rho = rup[k] * pow(rup[k + 1] / rup[k], f);
+        p = pup[k] * exp(f * lnp_up[k]);
+        rho = rup[k] * exp(f * lnr_up[k]);
         T = upper_T(z_m);
         a = sqrt(GAMMA * p / rho);
     }
@@ -110,4 +205,26 @@ void sj_atmosphere(double z_m, SjAtmos *out)
     out->p_Pa = p;
     out->rho_kgm3 = rho;
     out->a_mps = a;
+}
+
+void sj_air(double z_m, double *rho, double *inv_a)
+{
+    if (!atomic_load_explicit(&ready, memory_order_acquire)) pthread_once(&layers_once, init_layers);
+    double x = (z_m - AIR_Z0) * (1 / AIR_DZ);
+    if (!(x >= 0 && x < AIR_N)) {
+        SjAtmos at;
+        sj_atmosphere(z_m, &at);
+        *rho = at.rho_kgm3;
+        *inv_a = 1 / at.a_mps;
+        return;
+    }
+    int k = (int)x;
+    const double *c = air_piece[k];
+    double d = z_m - (AIR_Z0 + k * AIR_DZ);
+    if (z_m >= air_split[k]) {
+        c = air_upper[air_upper_of[k]];
+        d = z_m - air_split[k];
+    }
+    *rho = c[0] + d * (c[1] + d * (c[2] + d * c[3]));
+    *inv_a = c[4] + d * (c[5] + d * (c[6] + d * c[7]));
 }

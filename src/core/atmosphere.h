@@ -20,6 +20,13 @@ typedef struct SjAtmos {
 /* Fills *out for geometric altitude z_m. Never fails for finite z_m. */
 void sj_atmosphere(double z_m, SjAtmos *out);
 
+/* The air the flight model flies in: density (kg/m^3) and the reciprocal
+ * of the speed of sound (s/m) at geometric altitude z_m, from cubic pieces
+ * every 50 m' of the layers (-5 to 84.8 km geopotential; the formulae
+ * beyond): within 1e-10 relative of sj_atmosphere for the density and
+ * 1e-12 for 1/a (2e-11 and 1e-13 measured), at a fraction of the cost. */
+void sj_air(double z_m, double *rho_kgm3, double *inv_a_spm);
+
 /* Geopotential altitude (m') for geometric altitude z (m), radius 6356766 m. */
 double sj_geopotential(double z_m);
 

@@ -38,7 +38,7 @@ typedef struct SjDynamics {
 
 /* Everything the views show at one state: derived quantities. */
 struct SjForces {
-    double rho, a, M, q, g;
+    double rho, M, q, g;
     double P, X, Y, G;
     double heat_rate; /* rho V^3 / 2, W/m^2 */
     double tau;       /* throttle in use (cruise: the required one, may exceed 1) */

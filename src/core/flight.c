@@ -231,12 +231,18 @@ static void ev_eval(double t, const double *y, double *g, void *ud)
     }
 }
 
-/* Is the state inside the Isp table? An exit's state counts in the
- * envelope's extremes, so an exit always shows in them. */
-static int inside_at(Flight *F, const double *y, int running)
+/* Is the state inside the Isp table? At the root of an edge's event
+ * (edge >= 0: E_ENV_MLO + edge) the state is on that edge, so the
+ * crossing's direction dir says which side it is going to; the other
+ * edges are read from the state. An exit's state counts in the envelope's
+ * extremes, so an exit always shows in them. */
+static int inside_at(Flight *F, const double *y, int running, int edge, int dir)
 {
+    const SjIspTable *tb = &F->isp->tab;
     double H, M = mach_at(F, y, &H);
-    int in = sj_isp_inside(F->isp, M, H);
+    int beyond[4] = {M < tb->M[0], M > tb->M[tb->nM - 1], H < tb->H_m[0], H > tb->H_m[tb->nH - 1]};
+    if (edge >= 0) beyond[edge] = edge % 2 == 0 ? dir < 0 : dir > 0; /* out below a low edge, above a high one */
+    int in = !(beyond[0] || beyond[1] || beyond[2] || beyond[3]);
     if (running && !in) track_envelope(F, M, H);
     return in;
 }
@@ -247,9 +253,9 @@ static int inside_at(Flight *F, const double *y, int running)
  * excursion, so the report counts excursions, not chatter. */
 #define ENV_MERGE_S 1.0
 
-static void envelope_update(Flight *F, double t, const double *y, int running)
+static void envelope_update(Flight *F, double t, const double *y, int running, int edge, int dir)
 {
-    int out = running && !inside_at(F, y, running);
+    int out = running && !inside_at(F, y, running, edge, dir);
     SjTrajectory *tr = F->tr;
     if (out && !F->env_out) {
         if (F->env_entered && t - F->env_enter_t < ENV_MERGE_S) {
@@ -279,7 +285,7 @@ static void ev_report(int k, double t, const double *y, int dir, void *ud)
         if (kind == SJ_EV_PERIGEE && y[SJ_Y_H] < F->s->H_min) F->s->H_min = y[SJ_Y_H];
         if (kind == SJ_EV_APOGEE && y[SJ_Y_H] > F->s->H_max) F->s->H_max = y[SJ_Y_H];
     } else if (k >= E_ENV_MLO) {
-        envelope_update(F, t, y, 1);
+        envelope_update(F, t, y, 1, k - E_ENV_MLO, dir);
     }
 }
 
@@ -291,7 +297,7 @@ static void set_engine(Flight *F, SjEngineMode mode, double t, const double *y)
     F->ev.active[E_FUEL] = is;
     int env = is && F->isp->source != SJ_ISP_CONST;
     for (int k = E_ENV_MLO; k <= E_ENV_HHI; k++) F->ev.active[k] = env;
-    if (was != is && F->isp->source != SJ_ISP_CONST) envelope_update(F, t, y, is);
+    if (was != is && F->isp->source != SJ_ISP_CONST) envelope_update(F, t, y, is, -1, 0);
     model_changed(F);
 }
 
@@ -441,7 +447,7 @@ static void end_flight(Flight *F, SjEndReason why, double t, const double *y)
         s->H_min = y[SJ_Y_H];
         F->Q_basic = y[SJ_Y_Q];
     }
-    if (F->env_out) envelope_update(F, t, y, 0);
+    if (F->env_out) envelope_update(F, t, y, 0, -1, 0);
     s->end_reason = why;
     add_event(F, why == SJ_END_GROUND ? SJ_EV_IMPACT : SJ_EV_STOP, t, y);
     push_row(F, t, y);
@@ -512,7 +518,7 @@ static void time_event(Flight *F, double t, double *y)
     }
 }
 
-static void state_event(Flight *F, int k, double t, double *y)
+static void state_event(Flight *F, int k, int dir, double t, double *y)
 {
     switch (k) {
     case E_GROUND: end_flight(F, SJ_END_GROUND, t, y); return;
@@ -555,7 +561,7 @@ static void state_event(Flight *F, int k, double t, double *y)
     default:
         /* an envelope edge with the cutoff policy: thrust switches */
         F->tr->cost.steps_envelope++;
-        envelope_update(F, t, y, 1);
+        envelope_update(F, t, y, 1, k - E_ENV_MLO, dir);
         model_changed(F);
         push_row(F, t, y);
         return;
@@ -613,8 +619,8 @@ static int flight_open(Flight *F, const SjScenario *sc, atomic_int *cancel, SjTr
     F->isp = &w->isp;
     double S = sj_midsection_area(sc->vehicle.diameter);
     F->dyn.aero = (SjAero){S, sc->vehicle.cx, sc->vehicle.K};
-    F->dyn.ramjet = (SjRamjet){&w->isp, sc->engine.capture > 0 ? sc->engine.capture : S,
-                               sc->engine.alpha, sc->engine.L0};
+    F->dyn.ramjet = sj_ramjet_make(&w->isp, sc->engine.capture > 0 ? sc->engine.capture : S,
+                                   sc->engine.alpha, sc->engine.L0);
     F->dyn.throttle = 1;
     F->s->envelope_M_min = F->s->envelope_H_min = INFINITY;
     F->s->envelope_M_max = F->s->envelope_H_max = -INFINITY;
@@ -684,13 +690,13 @@ static int fly(Flight *F, double *t, double *y, SjErr *err)
     int result = SJ_OK;
     while (F->phase != PH_DONE) {
         double t_stop = next_time_event(F);
-        int k = -1;
-        int rc = sj_ode_evolve(F->ode, t, y, t_stop, &k);
+        int k = -1, dir = 0;
+        int rc = sj_ode_evolve(F->ode, t, y, t_stop, &k, &dir);
         if (F->error) {
             result = sj_err(err, F->error, "out of memory recording the trajectory");
             end_flight(F, SJ_END_ERROR, *t, y);
         } else if (rc == SJ_ODE_EVENT) {
-            state_event(F, k, *t, y);
+            state_event(F, k, dir, *t, y);
         } else if (rc == SJ_ODE_REACHED) {
             if (*t >= F->t_limit) end_flight(F, SJ_END_T_MAX, *t, y);
             else time_event(F, *t, y);

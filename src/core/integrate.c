@@ -377,7 +377,7 @@ static int attempt(SjOde *d, double t, const double *y, double t_stop, int *afte
     return STEP_ACCEPTED;
 }
 
-int sj_ode_evolve(SjOde *d, double *t, double *y, double t_stop, int *event)
+int sj_ode_evolve(SjOde *d, double *t, double *y, double t_stop, int *event, int *dir)
 {
     SjEvents *ev = d->events;
     int after_reject = 0;
@@ -403,6 +403,7 @@ int sj_ode_evolve(SjOde *d, double *t, double *y, double t_stop, int *event)
         d->sign[r.kt] = crossed; /* the crossing is done, whatever side |g| <= gtol left it on */
         if (rc) return rc;
         *event = r.kt;
+        if (dir) *dir = crossed;
         return SJ_ODE_EVENT;
     }
     return SJ_ODE_REACHED;

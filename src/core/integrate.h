@@ -117,11 +117,12 @@ void sj_ode_reset(SjOde *d);
 void sj_ode_set_rhs(SjOde *d, SjRhs f, void *ud);
 
 /* Advances (*t, y) towards t_stop. Returns SJ_ODE_REACHED with *t == t_stop
- * exactly, SJ_ODE_EVENT with *event set and (*t, y) at the root of a
- * terminal event, or a negative SJ_E* code (y and *t then hold the last
+ * exactly, SJ_ODE_EVENT with *event and *dir (its crossing's direction;
+ * dir may be NULL) set and (*t, y) at the root of a terminal event (within
+ * its gtol, on either side), or a negative SJ_E* code (y and *t then hold the last
  * good step): SJ_EMAXSTEPS, SJ_ENONFINITE, SJ_ESTEP, SJ_EUSER, SJ_EINTR,
  * or the step hook's. */
-int sj_ode_evolve(SjOde *d, double *t, double *y, double t_stop, int *event);
+int sj_ode_evolve(SjOde *d, double *t, double *y, double t_stop, int *event, int *dir);
 
 SjOdeStats sj_ode_stats(const SjOde *d);
 

@@ -102,9 +102,12 @@ static void build_patches(SjIspModel *m)
         }
 }
 
-static int cell(const double *x, int n, double v)
+/* The cell [x_i, x_i+1) that holds v (the first or the last one beyond
+ * the ends), searched from cell i. */
+static int cell(const double *x, int n, double v, int i)
 {
-    int i = 0;
+    if (i < 0 || i > n - 2) i = 0;
+    while (i > 0 && v < x[i]) i--;
     while (i < n - 2 && v >= x[i + 1]) i++;
     return i;
 }
@@ -208,6 +211,8 @@ int sj_isp_init(SjIspModel *m, const SjIspTable *tab, SjIspSource src, SjInterp 
     m->tab = tab ? *tab : table1;
     int rc = sj_isp_table_check(&m->tab, err);
     if (rc) return rc;
+    for (int i = 0; i + 1 < m->tab.nM; i++) m->inv_dM[i] = 1.0 / (m->tab.M[i + 1] - m->tab.M[i]);
+    for (int j = 0; j + 1 < m->tab.nH; j++) m->inv_dH[j] = 1.0 / (m->tab.H_m[j + 1] - m->tab.H_m[j]);
     if (src == SJ_ISP_TABLE) build_patches(m);
     m->fit_max_rel_err = NAN;
     if (src == SJ_ISP_FIT && build_fit(m))
@@ -222,13 +227,13 @@ int sj_isp_inside(const SjIspModel *m, double M, double H_m)
 }
 
 /* The source's value at a point inside the table's rectangle. */
-static double eval_in(const SjIspModel *m, double M, double H)
+static double eval_in(const SjIspModel *m, double M, double H, SjIspCell *at)
 {
     const SjIspTable *t = &m->tab;
     if (m->source == SJ_ISP_FIT) return fit_eval(m, M, H);
-    int i = cell(t->M, t->nM, M), j = cell(t->H_m, t->nH, H);
-    double u = (M - t->M[i]) / (t->M[i + 1] - t->M[i]);
-    double v = (H - t->H_m[j]) / (t->H_m[j + 1] - t->H_m[j]);
+    int i = at->i = cell(t->M, t->nM, M, at->i), j = at->j = cell(t->H_m, t->nH, H, at->j);
+    double u = (M - t->M[i]) * m->inv_dM[i];
+    double v = (H - t->H_m[j]) * m->inv_dH[j];
     if (m->interp == SJ_INTERP_LINEAR) {
         return (1 - u) * (1 - v) * t->isp[i][j] + u * (1 - v) * t->isp[i + 1][j]
                + (1 - u) * v * t->isp[i][j + 1] + u * v * t->isp[i + 1][j + 1];
@@ -241,6 +246,12 @@ static double eval_in(const SjIspModel *m, double M, double H)
 
 double sj_isp_eval(const SjIspModel *m, double M, double H_m, int *outside)
 {
+    SjIspCell c = {0, 0};
+    return sj_isp_eval_near(m, M, H_m, outside, &c);
+}
+
+double sj_isp_eval_near(const SjIspModel *m, double M, double H_m, int *outside, SjIspCell *cell)
+{
     if (m->source == SJ_ISP_CONST) {
         if (outside) *outside = 0;
         return m->isp_const;
@@ -251,9 +262,9 @@ double sj_isp_eval(const SjIspModel *m, double M, double H_m, int *outside)
     double Hc = H_m < H0 ? H0 : H_m > H1 ? H1 : H_m;
     int out = (Mc != M) || (Hc != H_m);
     if (outside) *outside = out;
-    if (!out) return eval_in(m, M, H_m);
+    if (!out) return eval_in(m, M, H_m, cell);
     if (m->envelope == SJ_ENV_CUTOFF) return 0.0;
-    double f = eval_in(m, Mc, Hc);
+    double f = eval_in(m, Mc, Hc, cell);
     if (m->envelope == SJ_ENV_CLAMP) return f;
     /* extrapolate: the edge cell's secants continue the surface linearly
      * (for the bilinear source this is exactly the edge cell's bilinear
@@ -261,11 +272,11 @@ double sj_isp_eval(const SjIspModel *m, double M, double H_m, int *outside)
     double dM = M - Mc, dH = H_m - Hc;
     double Ma = dM > 0 ? t->M[t->nM - 2] : t->M[1];
     double Ha = dH > 0 ? t->H_m[t->nH - 2] : t->H_m[1];
-    if (dM != 0) f += dM * (f - eval_in(m, Ma, Hc)) / (Mc - Ma);
-    if (dH != 0) f += dH * (eval_in(m, Mc, Hc) - eval_in(m, Mc, Ha)) / (Hc - Ha);
+    if (dM != 0) f += dM * (f - eval_in(m, Ma, Hc, cell)) / (Mc - Ma);
+    if (dH != 0) f += dH * (eval_in(m, Mc, Hc, cell) - eval_in(m, Mc, Ha, cell)) / (Hc - Ha);
     if (dM != 0 && dH != 0) {
-        double fcc = eval_in(m, Mc, Hc), fac = eval_in(m, Ma, Hc);
-        double fca = eval_in(m, Mc, Ha), faa = eval_in(m, Ma, Ha);
+        double fcc = eval_in(m, Mc, Hc, cell), fac = eval_in(m, Ma, Hc, cell);
+        double fca = eval_in(m, Mc, Ha, cell), faa = eval_in(m, Ma, Ha, cell);
         f += dM * dH * (fcc - fac - fca + faa) / ((Mc - Ma) * (Hc - Ha));
     }
     return f > 0 ? f : 0.0;

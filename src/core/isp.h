@@ -40,6 +40,7 @@ typedef struct SjIspModel {
     SjEnvelope envelope;
     double isp_const;
     SjIspTable tab;
+    double inv_dM[SJ_ISP_MAXN - 1], inv_dH[SJ_ISP_MAXN - 1]; /* 1 / cell widths */
     double patch[SJ_ISP_MAXN - 1][SJ_ISP_MAXN - 1][16]; /* bicubic coefficients */
     double fit[(SJ_FIT_DEG + 1) * (SJ_FIT_DEG + 1)];
     double fit_max_rel_err; /* of the fit against the table's nodes */
@@ -60,6 +61,16 @@ int sj_isp_init(SjIspModel *m, const SjIspTable *tab, SjIspSource src, SjInterp 
 /* Isp at (M, H). *outside (may be NULL) is set to 1 when (M, H) lies
  * outside the table's envelope, else 0. A constant source is never outside. */
 double sj_isp_eval(const SjIspModel *m, double M, double H_m, int *outside);
+
+/* The table cell of the last evaluation: the search for the next one
+ * starts there (a flight moves little between calls). Zero-initialised
+ * is a valid start. */
+typedef struct SjIspCell {
+    int i, j;
+} SjIspCell;
+
+/* sj_isp_eval starting from *cell, which it updates; the same value. */
+double sj_isp_eval_near(const SjIspModel *m, double M, double H_m, int *outside, SjIspCell *cell);
 
 /* Is (M, H) inside the table's rectangle? */
 int sj_isp_inside(const SjIspModel *m, double M, double H_m);

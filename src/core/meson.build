@@ -22,8 +22,13 @@ core_sources = files(
 ) + optim_sources
 
 core_inc = include_directories('.', 'optim')
+# The library is position-independent (the Lua module links it); without
+# semantic interposition its functions still inline into their callers in
+# the same file (the right-hand side's forces, the atmosphere's pieces).
+core_args = cc.get_supported_arguments('-fno-semantic-interposition')
 core_lib = static_library('skipjet_core', core_sources,
   include_directories : core_inc,
+  c_args : core_args,
   dependencies : [libm, threads, nlopt, pagmo_dep],
   pic : true)
 core_dep = declare_dependency(link_with : core_lib, include_directories : core_inc,

@@ -53,6 +53,32 @@ static void check(const Row *r, double z, const char *kind, double H)
     }
 }
 
+/* The standard's formulae as written (pow for the gradient layers, a
+ * division for the density), to bound what skipjet's per-layer constants
+ * change: p = pb (Tb / T)^(g0 M0 / (R* L)), or pb exp(-g0 M0 dh / (R* Tb)). */
+static void reference(double z, double *p, double *rho, double *a)
+{
+    static const double Hb[8] = {0, 11000, 20000, 32000, 47000, 51000, 71000, 84852.0};
+    static const double Lb[7] = {-0.0065, 0.0, 0.001, 0.0028, 0.0, -0.0028, -0.002};
+    const double g0 = 9.80665, rs = 8.31432, m0 = 0.0289644, rair = rs / m0, r0 = 6356766.0;
+    double Tb[8] = {288.15}, Pb[8] = {101325.0};
+    for (int i = 0; i < 7; i++) {
+        double dh = Hb[i + 1] - Hb[i];
+        Tb[i + 1] = Tb[i] + Lb[i] * dh;
+        Pb[i + 1] = Lb[i] == 0 ? Pb[i] * exp(-g0 * m0 * dh / (rs * Tb[i]))
+                               : Pb[i] * pow(Tb[i] / Tb[i + 1], g0 * m0 / (rs * Lb[i]));
+    }
+    double H = r0 * z / (r0 + z);
+    int i = 0;
+    while (i < 6 && H >= Hb[i + 1]) i++;
+    double dh = H - Hb[i], T = Tb[i] + Lb[i] * dh;
+    *p = Lb[i] == 0 ? Pb[i] * exp(-g0 * m0 * dh / (rs * Tb[i])) : Pb[i] * pow(Tb[i] / T, g0 * m0 / (rs * Lb[i]));
+    *rho = *p / (rair * T);
+    *a = sqrt(1.4 * rair * T);
+}
+
+static double rel(double x, double ref) { return fabs(x - ref) / fabs(ref); }
+
 int main(void)
 {
     for (size_t i = 0; i < sizeof geometric / sizeof geometric[0]; i++)
@@ -77,5 +103,31 @@ int main(void)
         prev = top.rho_kgm3;
     }
     tap_ok(falls, "density decreases strictly from 86 to 300 km");
+    double worst_p = 0, worst_rho = 0, worst_a = 0, at = 0;
+    for (double z = -5000; z <= 86000; z += 0.731) {
+        double p, rho, a;
+        reference(z, &p, &rho, &a);
+        SjAtmos s;
+        sj_atmosphere(z, &s);
+        if (rel(s.rho_kgm3, rho) > worst_rho) worst_rho = rel(s.rho_kgm3, rho), at = z;
+        worst_p = fmax(worst_p, rel(s.p_Pa, p));
+        worst_a = fmax(worst_a, rel(s.a_mps, a));
+    }
+    /* the flight model's air: cubic pieces, within their error bound */
+    double air_rho = 0, air_ia = 0, air_at = 0;
+    for (double z = -5000; z <= 120000; z += 0.377) {
+        SjAtmos s;
+        sj_atmosphere(z, &s);
+        double r, ia;
+        sj_air(z, &r, &ia);
+        if (rel(r, s.rho_kgm3) > air_rho) air_rho = rel(r, s.rho_kgm3), air_at = z;
+        air_ia = fmax(air_ia, rel(ia, 1 / s.a_mps));
+    }
+    tap_ok(air_rho <= 1e-10 && air_ia <= 1e-12,
+           "sj_air, -5 to 120 km: density within %.2g of the formulae (at %.0f m), 1/a within %.2g", air_rho,
+           air_at, air_ia);
+    tap_ok(worst_rho <= 1e-13 && worst_p <= 1e-13 && worst_a <= 1e-15,
+           "-5 to 86 km against the formulae with pow: rho %.2g (at %.0f m), p %.2g, a %.2g relative", worst_rho,
+           at, worst_p, worst_a);
     return tap_done();
 }

@@ -159,6 +159,20 @@ static void envelope(void)
     }
     tap_diag("Fig. 7 fixed schedule range: extrapolate %.1f km, clamp %.1f km, cutoff %.1f km", r[0] / 1e3,
              r[1] / 1e3, r[2] / 1e3);
+    /* every method sees each burn's climb out of the table, also when a
+     * step's root lands exactly on an edge (the crossing's direction, not
+     * the state on the edge, says which way it goes) */
+    int exits[3];
+    for (int m = 0; m < 3; m++) {
+        sj_scenario_fig7(&sc);
+        sc.integrator.method = (SjMethod)m;
+        sc.integrator.dt = m == 0 ? 0.1 : m == 1 ? 0.5 : 0;
+        run(&sc);
+        exits[m] = tr.sum.envelope_exits;
+    }
+    tap_ok(exits[0] == 13 && exits[1] == 13 && exits[2] == 13,
+           "envelope exits of the Fig. 7 flight: rk2 %d, rk4 %d, dopri5 %d (one per burn)",
+           exits[0], exits[1], exits[2]);
     /* a cruise outside the table is reported */
     sj_scenario_fig7(&sc);
     sc.mode = SJ_MODE_CRUISE;

@@ -94,7 +94,7 @@ static void reports_in_time_order(void)
     SjOde *d = sj_ode_new(&(SjOdeSpec){.type = &sj_step_rk4, .n = 1, .h = 1.0, .events = &ev}, unit, NULL);
     double y[1] = {0}, t = 0;
     int k = -1;
-    int rc = sj_ode_evolve(d, &t, y, 2.0, &k);
+    int rc = sj_ode_evolve(d, &t, y, 2.0, &k, NULL);
     tap_ok(rc == SJ_ODE_EVENT && k == 2 && fabs(t - 0.9) < 1e-12, "one step: terminal root at 0.9 (%.3g)", t);
     tap_ok(L.n == 2 && L.k[0] == 1 && L.k[1] == 0 && L.t[0] < L.t[1],
            "its two earlier roots reported in time order (%d: k %d, %d)", L.n, L.k[0], L.k[1]);
@@ -131,7 +131,7 @@ static void event_starting_at_zero(void)
                               down, NULL);
         double y[1] = {0}, t = 0;
         int k = -1;
-        int rc = sj_ode_evolve(d, &t, y, 10.0, &k);
+        int rc = sj_ode_evolve(d, &t, y, 10.0, &k, NULL);
         tap_ok(rc == SJ_ODE_EVENT && k == 0 && t < 1e-9 && fabs(y[0]) <= 1e-10,
                "%s: a falling event starting at 0 fires at once (t = %.2g, rc %d)", T[m]->name, t, rc);
         sj_ode_free(d);
@@ -161,11 +161,11 @@ static void stats_add_up(void)
                           osc_counted, &calls);
     double y[2] = {0, 1}, t = 0;
     int k;
-    sj_ode_evolve(d, &t, y, 10, &k); /* to the root at pi/3 */
+    sj_ode_evolve(d, &t, y, 10, &k, NULL); /* to the root at pi/3 */
     sj_ode_reset(d);
     ev.active[1] = 0;
-    sj_ode_evolve(d, &t, y, 5, &k);
-    sj_ode_evolve(d, &t, y, 10, &k);
+    sj_ode_evolve(d, &t, y, 5, &k, NULL);
+    sj_ode_evolve(d, &t, y, 10, &k, NULL);
     SjOdeStats st = sj_ode_stats(d);
     long causes = st.rhs_steps + st.rhs_rejected + st.rhs_restart + st.rhs_first + st.rhs_roots;
     long lengths = st.steps_control + st.steps_hmax + st.steps_landing + st.steps_root;
@@ -205,7 +205,7 @@ int main(void)
                               osc, NULL);
         double y[2] = {0, 1}, t = 0;
         int ev;
-        int rc = sj_ode_evolve(d, &t, y, tend, &ev);
+        int rc = sj_ode_evolve(d, &t, y, tend, &ev, NULL);
         double err = fmax(fabs(y[0] - ex[0]), fabs(y[1] - ex[1]));
         tap_ok(rc == SJ_ODE_REACHED && t == tend, "dopri5 rtol %.0e lands exactly on t_stop", rtol);
         tap_ok(err < 100 * rtol && err < prev, "dopri5 rtol %.0e: error %.2e (%ld steps)", rtol, err,
@@ -218,7 +218,7 @@ int main(void)
         SjOde *d = sj_ode_new(&(SjOdeSpec){.type = &sj_step_rk4, .n = 2, .h = 0.3}, osc, NULL);
         double y[2] = {0, 1}, t = 0;
         int ev;
-        sj_ode_evolve(d, &t, y, 1.0, &ev);
+        sj_ode_evolve(d, &t, y, 1.0, &ev, NULL);
         long steps = sj_ode_stats(d).steps;
         tap_ok(t == 1.0 && steps == 4, "rk4 h = 0.3 to t = 1: 4 steps, t exact (%ld)", steps);
         sj_ode_free(d);
@@ -238,7 +238,7 @@ int main(void)
                               osc, NULL);
         double y[2] = {0, 1}, t = 0;
         int k = -1;
-        int rc = sj_ode_evolve(d, &t, y, tend, &k);
+        int rc = sj_ode_evolve(d, &t, y, tend, &k, NULL);
         tap_ok(rc == SJ_ODE_EVENT && k == 1, "%s: terminal event fires", T->name);
         /* rk2 at h = 0.01: its own global error (~1e-5) dominates the root's */
         double tol = m == 0 ? 1e-4 : 1e-9;
@@ -246,7 +246,7 @@ int main(void)
         tap_ok(fabs(y[1] - 0.5) <= 1e-12 + (m < 2 ? 1e-9 : 0), "%s: state at the root satisfies g = 0 (%.2e)",
                T->name, fabs(y[1] - 0.5));
         ev.active[1] = 0;
-        rc = sj_ode_evolve(d, &t, y, tend, &k);
+        rc = sj_ode_evolve(d, &t, y, tend, &k, NULL);
         int ok = rc == SJ_ODE_REACHED && L.n == 3;
         double worst = 0;
         for (int i = 0; i < L.n && i < 3; i++) worst = fmax(worst, fabs(L.t[i] - M_PI * (i + 1)));

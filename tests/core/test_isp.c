@@ -91,6 +91,26 @@ int main(void)
     SjIspModel cst = mk(SJ_ISP_CONST, SJ_INTERP_CUBIC, SJ_ENV_CUTOFF);
     tap_ok(sj_isp_eval(&cst, 9, 90000, &out) == 9000 && out == 0, "a constant Isp has no envelope");
 
+    /* a search that starts from any remembered cell finds the same value */
+    {
+        const SjIspModel *models[] = {&lin, &cub, &clamp, &cut};
+        int same = 1;
+        long n = 0;
+        for (int k = 0; k < 4; k++)
+            for (double M = 2.0; M <= 7.0; M += 0.0731)
+                for (double H = -1000; H <= 45000; H += 733) {
+                    int o0, o1;
+                    double v0 = sj_isp_eval(models[k], M, H, &o0);
+                    for (int ci = -1; ci <= 7; ci += 2) {
+                        SjIspCell c = {ci, 6 - ci};
+                        double v1 = sj_isp_eval_near(models[k], M, H, &o1, &c);
+                        same &= v1 == v0 && o1 == o0;
+                        n++;
+                    }
+                }
+        tap_ok(same, "from any starting cell the same value (%ld evaluations)", n);
+    }
+
     /* the shipped CSV holds the same numbers */
     FILE *f = fopen("share/skipjet/isp_table1.csv", "r");
     tap_ok(f != NULL, "share/skipjet/isp_table1.csv opens");

@@ -9,6 +9,7 @@
 #include "isp.h"
 #include "run_flight.h"
 #include "tap.h"
+#include "trig.h"
 
 
 static void circular_orbit(void)
@@ -126,8 +127,32 @@ static void glide_methods(void)
     }
 }
 
+/* The right-hand side's sine and cosine against libm's, over the flight
+ * angles and beyond (the quadrant reduction). */
+static void sincos_kernel(void)
+{
+    double worst = 0, at = 0;
+    for (double x = -4; x <= 4; x += 1.37e-5) {
+        double s, c;
+        sj_sincos(x, &s, &c);
+        double e = fmax(fabs(s - sin(x)), fabs(c - cos(x)));
+        if (e > worst) worst = e, at = x;
+    }
+    double rel = 0;
+    for (double x = -0.78; x <= 0.78; x += 1.1e-5) {
+        double s, c;
+        sj_sincos(x, &s, &c);
+        if (x != 0) rel = fmax(rel, fabs(s - sin(x)) / fabs(sin(x)));
+        rel = fmax(rel, fabs(c - cos(x)) / cos(x));
+    }
+    tap_ok(worst <= 4.5e-16 && rel <= 4.5e-16,
+           "sin and cos of the flight-path angle within 2 ulp of libm (|err| %.2g at %.4f, %.2g relative within pi/4)",
+           worst, at, rel);
+}
+
 int main(void)
 {
+    sincos_kernel();
     sj_traj_init(&tr);
     circular_orbit();
     energy();
