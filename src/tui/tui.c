@@ -16,6 +16,7 @@
 #include <errno.h>
 #include <locale.h>
 #include <poll.h>
+#include <signal.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -132,8 +133,26 @@ static void drain(Tui *t, int fd, int console)
     }
 }
 
+/* The terminal went away (pane killed, ssh dropped) when poll says fd 0
+ * hung up, or says it is readable again and again while no key comes
+ * (reads give EOF or EIO): then the session ends as on SIGHUP, which may
+ * not come (a shell that ignores it, a process in another session), and
+ * never spins on the dead tty. */
+enum { TTY_DEAD_SPINS = 100 };
+static int tty_gone(Tui *t, short revents, int keys, int *spins)
+{
+    if (revents & (POLLHUP | POLLERR | POLLNVAL)) *spins = TTY_DEAD_SPINS;
+    else if ((revents & POLLIN) && !keys) ++*spins;
+    else *spins = 0;
+    if (*spins < TTY_DEAD_SPINS) return 0;
+    t->quit = 1;
+    if (!t->quit_signal) t->quit_signal = SIGHUP;
+    return 1;
+}
+
 static void loop(Tui *t)
 {
+    int spins = 0;
     while (!t->quit) {
         take_results(t);
         tui_optim_poll(t);
@@ -148,8 +167,9 @@ static void loop(Tui *t)
         if (fds[1].revents & POLLIN) drain(t, t->term.wake[0], 0);
         if (cap >= 0 && (fds[2].revents & POLLIN)) drain(t, cap, 1);
         wint_t wc;
-        int rc;
-        while (!t->quit && (rc = get_wch(&wc)) != ERR) tui_key(t, rc == KEY_CODE_YES, wc);
+        int rc, keys = 0;
+        while (!t->quit && (rc = get_wch(&wc)) != ERR) tui_key(t, rc == KEY_CODE_YES, wc), keys++;
+        if (tty_gone(t, fds[0].revents, keys, &spins)) break;
     }
 }
 

@@ -19,8 +19,26 @@ export HOME=$WORK/home XDG_STATE_HOME=$WORK/state
 mkdir -p "$HOME"
 cd "$WORK" || exit 1
 SOCKS=()
+# the pid of skipjet in server $1 (the wrapper shell's child), "" if none
+server_tui_pid() {
+    local sh
+    sh=$(tmux -L "$1" list-panes -a -F '#{pane_pid}' 2>/dev/null | head -1)
+    [ -n "$sh" ] && pgrep -P "$sh" -x skipjet | head -1
+}
+# kill_server SOCK: ends server SOCK, and with it its TUI, which must be
+# gone a moment later (it ends itself when its terminal goes); one that is
+# not is killed and reported, so that no test leaves a TUI running
+kill_server() {
+    local p i
+    p=$(server_tui_pid "$1")
+    tmux -L "$1" kill-server >/dev/null 2>&1
+    [ -n "$p" ] || return 0
+    for ((i = 0; i < 50 * SLOW; i++)); do kill -0 "$p" 2>/dev/null || return 0; sleep 0.1; done
+    echo "# skipjet $p outlived its terminal: killed"
+    kill -KILL "$p" 2>/dev/null
+}
 tui_cleanup() {
-    for s in "${SOCKS[@]}"; do tmux -L "$s" kill-server >/dev/null 2>&1; done
+    for s in "${SOCKS[@]}"; do kill_server "$s"; done
     rm -rf "$WORK"
 }
 trap tui_cleanup EXIT
@@ -36,7 +54,9 @@ skip() { N=$((N + 1)); echo "ok $N - $1 # SKIP $2"; }
 done_testing() { echo "1..$N"; [ "$FAILED" = 0 ]; }
 
 # start [ENV=VALUE ...] [-- ARGS]: a new private server running skipjet,
-# wrapped so that its exit status shows on the screen afterwards. Each
+# wrapped so that its exit status shows on the screen afterwards (and is
+# written to $WORK/exit-$S; with IGNORE_HUP=1 the wrapper shell ignores
+# SIGHUP, so it outlives the pane and writes it even then). Each
 # session gets a state folder of its own ($STATE: history, recovery files)
 # unless SHARED_STATE=1, so a session killed with unsaved changes leaves no
 # recovery question for the next test.
@@ -52,20 +72,17 @@ start() {
     done
     local cmd="env ${envs[*]:-} '$EXE'"
     for a in "${args[@]}"; do cmd+=" '$a'"; done
-    cmd+="; echo \"[exit=\$?]\"; sleep 600"
+    cmd+="; st=\$?; echo \$st >'$WORK/exit-$S'; echo \"[exit=\$st]\"; sleep 600"
+    [ "${IGNORE_HUP:-}" = 1 ] && cmd="trap '' HUP; ${cmd%; sleep 600}"
     tmux -L "$S" -f /dev/null new-session -d -s "$S" -x "$W" -y "$H" "$cmd"
     tmux -L "$S" set-option -t "$S" -g status off >/dev/null 2>&1
 }
-stop() { tmux -L "$S" kill-server >/dev/null 2>&1; }
+stop() { kill_server "$S"; }
 screen() { tmux -L "$S" capture-pane -p -t "$S"; }
 keys() { tmux -L "$S" send-keys -t "$S" "$@"; }
 lit() { tmux -L "$S" send-keys -t "$S" -l -- "$@"; }
 # the pid of skipjet in the session (the wrapper shell's child)
-tui_pid() {
-    local sh
-    sh=$(tmux -L "$S" list-panes -t "$S" -F '#{pane_pid}' 2>/dev/null | head -1)
-    [ -n "$sh" ] && pgrep -P "$sh" -x skipjet | head -1
-}
+tui_pid() { server_tui_pid "$S"; }
 # wait_for REGEX [SECONDS]: polls the screen
 wait_for() {
     local i n=$(( ${2:-10} * 10 * SLOW ))
