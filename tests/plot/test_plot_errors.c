@@ -286,6 +286,10 @@ static void test_silent(TestTraj *tr)
 
 int main(void)
 {
+    /* a run under nohup inherits SIGHUP ignored, which the helper rightly
+     * leaves alone: start from the default actions this test is about */
+    signal(SIGHUP, SIG_DFL);
+    signal(SIGTERM, SIG_DFL);
     test_outdir(dir, sizeof dir, "errors");
     TestTraj tr;
     test_traj_make(&tr, 2001, 0, "skip");

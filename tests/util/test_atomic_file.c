@@ -212,6 +212,10 @@ static void test_signal(int sig, const char *name)
 
 int main(void)
 {
+    /* a run under nohup inherits SIGHUP ignored, which the helper rightly
+     * leaves alone: start from the default actions this test is about */
+    signal(SIGHUP, SIG_DFL);
+    signal(SIGTERM, SIG_DFL);
     if (!mkdtemp(dir)) return 1;
     test_modes();
     test_symlinks();
