@@ -115,7 +115,8 @@ static double reference_range(Case c, SjTrajectory *tr)
     SjScenario ref;
     c(&ref);
     ref.output.dt = 0;
-    ref.integrator.rtol = ref.integrator.atol = 1e-12;
+    ref.integrator.method = SJ_METHOD_DOP853;
+    ref.integrator.rtol = ref.integrator.atol = 1e-13;
     sj_simulate(&ref, NULL, tr, NULL);
     return tr->sum.range;
 }
@@ -124,11 +125,11 @@ static void print_work(const SjTrajectory *tr)
 {
     const SjFlightWork *w = &tr->cost;
     const SjOdeStats *o = &w->ode;
-    printf(" rejected=%ld rhs_steps=%ld rhs_rejected=%ld rhs_restart=%ld rhs_first=%ld rhs_roots=%ld"
-           " steps_control=%ld steps_hmax=%ld steps_landing=%ld steps_root=%ld steps_envelope=%ld"
+    printf(" rejected=%ld rhs_steps=%ld rhs_rejected=%ld rhs_restart=%ld rhs_first=%ld rhs_roots=%ld rhs_cut=%ld rhs_dense=%ld"
+           " steps_control=%ld steps_hmax=%ld steps_landing=%ld steps_root=%ld steps_cut=%ld steps_envelope=%ld"
            " steps_output=0 forces_rows=%ld air_events=%ld",
-           o->rejected, o->rhs_steps, o->rhs_rejected, o->rhs_restart, o->rhs_first, o->rhs_roots,
-           o->steps_control, o->steps_hmax, o->steps_landing, o->steps_root, w->steps_envelope,
+           o->rejected, o->rhs_steps, o->rhs_rejected, o->rhs_restart, o->rhs_first, o->rhs_roots, o->rhs_cut, o->rhs_dense,
+           o->steps_control, o->steps_hmax, o->steps_landing, o->steps_root, o->steps_cut, w->steps_envelope,
            w->forces_rows, w->air_events);
 }
 
@@ -149,7 +150,8 @@ static void table(SjTrajectory *tr)
     printf("bench=core case=rhs ns_per_rhs=%.1f\n", nsr);
     static const Run runs[] = {
         {SJ_METHOD_RK2, 0.1, 0}, {SJ_METHOD_RK4, 0.5, 0}, {SJ_METHOD_DOPRI5, 0, 1e-5},
-        {SJ_METHOD_DOPRI5, 0, 1e-6}, {SJ_METHOD_DOPRI5, 0, 1e-8},
+        {SJ_METHOD_DOPRI5, 0, 1e-6}, {SJ_METHOD_DOPRI5, 0, 1e-8}, {SJ_METHOD_DOP853, 0, 1e-6},
+        {SJ_METHOD_DOP853, 0, 1e-8},
     };
     for (int c = 0; c < NCASES; c++) {
         double Lref = reference_range(cases[c], tr);
@@ -179,7 +181,7 @@ static void table(SjTrajectory *tr)
 static void sweep(SjTrajectory *tr)
 {
     static const double targets[] = {2e-5, 1e-6};
-    static const SjMethod methods[] = {SJ_METHOD_DOPRI5};
+    static const SjMethod methods[] = {SJ_METHOD_DOPRI5, SJ_METHOD_DOP853};
     for (int c = 0; c < NCASES; c++) {
         double Lref = reference_range(cases[c], tr);
         for (size_t m = 0; m < sizeof methods / sizeof methods[0]; m++)

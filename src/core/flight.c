@@ -21,6 +21,10 @@ enum {
     E_FUEL,     /* m = fuel-out mass, falling */
     E_GUIDE,    /* V = guide speed, rising: leaves the launch guide */
     E_ENV_MLO, E_ENV_MHI, E_ENV_HLO, E_ENV_HHI, /* Isp table edges */
+    /* kinks of the right-hand side where steps end (cut events): the
+     * atmosphere's layer bases (the density's slope jumps there), and the
+     * bilinear table's inner grid lines */
+    E_KINK_AIR, E_KINK_M, E_KINK_H,
     E_COUNT
 };
 
@@ -207,6 +211,26 @@ static double mach_at(const Flight *F, const double *y, double *H)
     return V / at.a_mps;
 }
 
+/* A continuous function with a simple root at each of the n increasing
+ * values x[i] and none elsewhere, alternating in sign between them:
+ * +-(v - x[i-1]) (x[i] - v) in each gap. */
+static double kinks(const double *x, int n, double v)
+{
+    int i = 0;
+    while (i < n && v >= x[i]) i++;
+    double g = i == 0 ? x[0] - v : i == n ? v - x[n - 1] : (v - x[i - 1]) * (x[i] - v);
+    return i % 2 ? -g : g;
+}
+
+/* The geometric altitudes of the atmosphere's layer bases (its
+ * geopotential 11, 20, 32, 47, 51 and 71 km, 86 km where the tables take
+ * over). */
+static const double air_kinks[7] = {
+    6356766.0 * 11000 / (6356766.0 - 11000), 6356766.0 * 20000 / (6356766.0 - 20000),
+    6356766.0 * 32000 / (6356766.0 - 32000), 6356766.0 * 47000 / (6356766.0 - 47000),
+    6356766.0 * 51000 / (6356766.0 - 51000), 6356766.0 * 71000 / (6356766.0 - 71000), 86000.0,
+};
+
 static void ev_eval(double t, const double *y, double *g, void *ud)
 {
     (void)t;
@@ -219,6 +243,8 @@ static void ev_eval(double t, const double *y, double *g, void *ud)
     g[E_THMIN] = y[SJ_Y_TH] + sc->stop.theta_max;
     g[E_FUEL] = y[SJ_Y_M] - F->m_fuel_out;
     g[E_GUIDE] = y[SJ_Y_V] - sc->boost.guide_speed;
+    g[E_KINK_AIR] = kinks(air_kinks, 7, F->cruise ? F->dyn.cruise_H : y[SJ_Y_H]);
+    g[E_KINK_M] = g[E_KINK_H] = 1;
     if (F->ev.active[E_ENV_MLO]) {
         const SjIspTable *tb = &F->isp->tab;
         double H, M = mach_at(F, y, &H);
@@ -226,6 +252,8 @@ static void ev_eval(double t, const double *y, double *g, void *ud)
         g[E_ENV_MHI] = M - tb->M[tb->nM - 1];
         g[E_ENV_HLO] = H - tb->H_m[0];
         g[E_ENV_HHI] = H - tb->H_m[tb->nH - 1];
+        if (F->ev.active[E_KINK_M] && tb->nM > 2) g[E_KINK_M] = kinks(tb->M + 1, tb->nM - 2, M);
+        if (F->ev.active[E_KINK_H] && tb->nH > 2) g[E_KINK_H] = kinks(tb->H_m + 1, tb->nH - 2, H);
     } else {
         g[E_ENV_MLO] = g[E_ENV_MHI] = g[E_ENV_HLO] = g[E_ENV_HHI] = 1;
     }
@@ -284,7 +312,7 @@ static void ev_report(int k, double t, const double *y, int dir, void *ud)
         add_event(F, kind, t, y);
         if (kind == SJ_EV_PERIGEE && y[SJ_Y_H] < F->s->H_min) F->s->H_min = y[SJ_Y_H];
         if (kind == SJ_EV_APOGEE && y[SJ_Y_H] > F->s->H_max) F->s->H_max = y[SJ_Y_H];
-    } else if (k >= E_ENV_MLO) {
+    } else if (k >= E_ENV_MLO && k <= E_ENV_HHI) {
         envelope_update(F, t, y, 1, k - E_ENV_MLO, dir);
     }
 }
@@ -297,6 +325,8 @@ static void set_engine(Flight *F, SjEngineMode mode, double t, const double *y)
     F->ev.active[E_FUEL] = is;
     int env = is && F->isp->source != SJ_ISP_CONST;
     for (int k = E_ENV_MLO; k <= E_ENV_HHI; k++) F->ev.active[k] = env;
+    F->ev.active[E_KINK_M] = F->ev.active[E_KINK_H] =
+        env && F->isp->source == SJ_ISP_TABLE && F->isp->interp == SJ_INTERP_LINEAR;
     if (was != is && F->isp->source != SJ_ISP_CONST) envelope_update(F, t, y, is, -1, 0);
     model_changed(F);
 }
@@ -574,7 +604,12 @@ size_t sj_flight_work_size(void) { return sizeof(Work); }
 
 static const SjStepType *step_type(SjMethod m)
 {
-    return m == SJ_METHOD_RK2 ? &sj_step_rk2 : m == SJ_METHOD_RK4 ? &sj_step_rk4 : &sj_step_dopri5;
+    switch (m) {
+    case SJ_METHOD_RK2: return &sj_step_rk2;
+    case SJ_METHOD_RK4: return &sj_step_rk4;
+    case SJ_METHOD_DOP853: return &sj_step_dop853;
+    default: return &sj_step_dopri5;
+    }
 }
 
 /* The event table: which events stop the flight, in which direction, to
@@ -593,12 +628,16 @@ static void setup_events(Flight *F)
     ev->direction[E_THMIN] = -1, ev->terminal[E_THMIN] = 1, ev->gtol[E_THMIN] = 1e-9;
     ev->direction[E_FUEL] = -1, ev->terminal[E_FUEL] = 1, ev->gtol[E_FUEL] = FUEL_RESOLUTION_KG;
     ev->direction[E_GUIDE] = 1, ev->terminal[E_GUIDE] = 1, ev->gtol[E_GUIDE] = 1e-6;
-    int cut = F->sc->engine.envelope == SJ_ENV_CUTOFF;
+    /* the table's edges: where the cutoff policy stops the thrust, terminal;
+     * elsewhere kinks of the thrust (its slope jumps), cut */
+    int cutoff = F->sc->engine.envelope == SJ_ENV_CUTOFF;
     for (int k = E_ENV_MLO; k <= E_ENV_HHI; k++) {
-        ev->terminal[k] = cut;
+        ev->terminal[k] = cutoff;
+        ev->cut[k] = !cutoff;
         ev->gtol[k] = k <= E_ENV_MHI ? 1e-9 : 1e-6;
     }
-    ev->active[E_GROUND] = 1;
+    ev->cut[E_KINK_AIR] = ev->cut[E_KINK_M] = ev->cut[E_KINK_H] = 1;
+    ev->active[E_GROUND] = ev->active[E_KINK_AIR] = 1;
 }
 
 /* Prepares F to fly sc into tr: the Isp model in tr's work space, the
@@ -627,9 +666,11 @@ static int flight_open(Flight *F, const SjScenario *sc, atomic_int *cancel, SjTr
     setup_events(F);
     /* tolerances: component i is controlled to atol*scale[i] + rtol*|y_i| */
     static const double scale[SJ_NY] = {1e4, 1e3, 1e2, 1.0, 1e2, 1e8};
+    /* PI step control with Hairer's weight for dopri5: on these flights it
+     * halves the range error for 3 % more right-hand side calls */
     SjOdeSpec spec = {
         .type = step_type(sc->integrator.method), .n = SJ_NY, .h = sc->integrator.dt,
-        .h_max = sc->integrator.dt_max, .rtol = sc->integrator.rtol, .atol = sc->integrator.atol,
+        .h_max = sc->integrator.dt_max, .rtol = sc->integrator.rtol, .atol = sc->integrator.atol, .pi_beta = 0.04,
         .scale = scale, .max_steps = sc->integrator.max_steps, .events = &F->ev,
         .hook = on_step, .hook_ud = F, .cancel = cancel,
     };

@@ -12,6 +12,7 @@ struct SjOde {
     SjRhs f;
     void *ud;
     double h; /* fixed step, or the adaptive method's next step */
+    double pi_beta, e_prev; /* PI step control: its weight and the last accepted error */
     double h_max, rtol, atol, scale[SJ_ODE_MAXDIM];
     long max_steps;
     SjEvents *events;
@@ -25,6 +26,9 @@ struct SjOde {
     double g0[SJ_ODE_MAXEV];
     int sign[SJ_ODE_MAXEV];
     int have_g;
+    int have_cuts; /* some active event is a cut event */
+    SjStepWork w;    /* the stages of the last step made by error control */
+    int dense_ready; /* w->coef holds its dense output */
 };
 
 SjOde *sj_ode_new(const SjOdeSpec *spec, SjRhs f, void *ud)
@@ -41,6 +45,8 @@ SjOde *sj_ode_new(const SjOdeSpec *spec, SjRhs f, void *ud)
     d->atol = spec->atol;
     for (int i = 0; i < d->n; i++) d->scale[i] = spec->scale ? spec->scale[i] : 1.0;
     d->max_steps = spec->max_steps > 0 ? spec->max_steps : 10000000;
+    d->pi_beta = spec->pi_beta;
+    d->e_prev = 1e-4;
     d->events = spec->events;
     d->hook = spec->hook;
     d->hook_ud = spec->hook_ud;
@@ -66,7 +72,8 @@ void sj_ode_set_rhs(SjOde *d, SjRhs f, void *ud)
 SjOdeStats sj_ode_stats(const SjOde *d)
 {
     SjOdeStats st = d->stats;
-    st.rhs = st.rhs_steps + st.rhs_rejected + st.rhs_restart + st.rhs_first + st.rhs_roots;
+    st.rhs = st.rhs_steps + st.rhs_rejected + st.rhs_restart + st.rhs_first + st.rhs_roots + st.rhs_cut +
+             st.rhs_dense;
     return st;
 }
 
@@ -87,8 +94,22 @@ static int sgn(double x) { return (x > 0) - (x < 0); }
 
 /* {==== step control ====} */
 
+/* The step's error in the tolerances: max_i |e_i| / (atol scale_i +
+ * rtol max(|y0_i|, |y1_i|)); for two estimates (DOP853) Hairer's
+ * combination e5^2 / sqrt(e5^2 + 0.01 e3^2) of their norms. */
 static double err_norm(const SjOde *d, const double *y0, const double *y1, const double *e)
 {
+    if (d->type->nerr == 2) {
+        double e5 = 0, e3 = 0;
+        for (int i = 0; i < d->n; i++) {
+            double a = fmax(fabs(y0[i]), fabs(y1[i]));
+            double sc = d->atol * d->scale[i] + d->rtol * a;
+            e5 = fmax(e5, fabs(e[i]) / sc);
+            e3 = fmax(e3, fabs(e[d->n + i]) / sc);
+        }
+        double den = e5 * e5 + 0.01 * e3 * e3;
+        return den > 0 ? e5 * e5 / sqrt(den) : 0;
+    }
     double m = 0;
     for (int i = 0; i < d->n; i++) {
         double a = fabs(y0[i]) > fabs(y1[i]) ? fabs(y0[i]) : fabs(y1[i]);
@@ -99,16 +120,20 @@ static double err_norm(const SjOde *d, const double *y0, const double *y1, const
 }
 
 /* The factor of the next step after a step whose scaled error is e (<= 1:
- * accepted): h (1/e)^(1/q) with a safety factor, q the power of h the
- * stepper's error estimate scales with (Hairer, Norsett & Wanner I,
- * II.4). Growth is limited to 5x, and to none right after a rejection;
- * a rejected step shrinks at most 5x, a non-finite one 10x. */
-static double control_factor(const SjStepType *T, double e, int after_reject)
+ * accepted), q the power of h the stepper's error estimate scales with.
+ * A rejected step: (1/e)^(1/q) with a safety factor (Hairer, Norsett &
+ * Wanner I, II.4), at most 5x smaller, 10x when not finite. An accepted
+ * one: the PI controller (Gustafsson; Hairer & Wanner's form)
+ * (1/e)^(1/q - 0.75 beta) e_prev^beta, which steers away from the
+ * accept-reject cycles where the error climbs along the flight (beta = 0:
+ * the plain controller); growth limited to 5x, and to none right after a
+ * rejection. */
+static double control_factor(const SjOde *d, double e, int after_reject)
 {
     const double safety = 0.9, fac_min = 0.2, fac_max = 5.0;
-    double expo = -1.0 / T->err_order;
-    if (!(e <= 1.0)) return isfinite(e) ? fmax(fac_min, safety * pow(e, expo)) : 0.1;
-    double fac = e > 1e-10 ? safety * pow(e, expo) : fac_max;
+    double q = d->type->err_order, beta = d->pi_beta;
+    if (!(e <= 1.0)) return isfinite(e) ? fmax(fac_min, safety * pow(e, -1.0 / q)) : 0.1;
+    double fac = e > 1e-10 ? safety * pow(e, -(1.0 / q - 0.75 * beta)) * pow(d->e_prev, beta) : fac_max;
     if (fac > fac_max) fac = fac_max;
     if (after_reject && fac > 1.0) fac = 1.0;
     return fac;
@@ -177,7 +202,7 @@ typedef struct Point {
 } Point;
 
 /* What set a step's length. */
-typedef enum { BY_CONTROL, BY_HMAX, BY_LANDING, BY_ROOT } StepCause;
+typedef enum { BY_CONTROL, BY_HMAX, BY_LANDING, BY_ROOT, BY_CUT } StepCause;
 
 /* A step from the current point (t0, y0, f0) to its end p1. */
 typedef struct Step {
@@ -185,6 +210,7 @@ typedef struct Step {
     const double *y0, *f0;
     Point p1;
     StepCause cause;
+    int cut, cut_dir; /* BY_CUT: the kink's event and the side it goes to */
 } Step;
 
 /* The roots of one step: the earliest terminal one (kt = -1: none) and
@@ -196,15 +222,37 @@ typedef struct Roots {
     double t[SJ_ODE_MAXEV];
 } Roots;
 
-/* Root of g_k on the step's dense output. */
-static double locate(const SjOde *d, int k, const Step *s)
+/* The step's dense output at t: the method's own when it has one (made
+ * on first use; the stages of the step are in d->w), else the cubic
+ * Hermite of its ends. */
+static void interp(SjOde *d, const Step *s, double t, double *y)
+{
+    const SjStepType *T = d->type;
+    const Point *p = &s->p1;
+    double h = p->t - s->t0;
+    if (T->dense && d->dense_ready >= 0 && h > 0) {
+        if (!d->dense_ready)
+            d->dense_ready = T->dense(d->f, d->ud, d->n, s->t0, s->y0, h, p->y, p->f, &d->w, &d->stats.rhs_dense)
+                                 ? -1 : 1;
+        if (d->dense_ready > 0) {
+            T->dense_at(d->n, &d->w, s->y0, (t - s->t0) / h, y);
+            return;
+        }
+    }
+    sj_hermite(d->n, s->t0, s->y0, s->f0, p->t, p->y, p->f, t, y);
+}
+
+/* Root of g_k on the step's dense output (hermite: on the cubic Hermite
+ * of its ends, which costs no stages). */
+static double locate(SjOde *d, int k, const Step *s, int hermite)
 {
     const Point *p = &s->p1;
     Bracket b = {s->t0, p->t, d->g0[k], p->g[k], 0};
     double y[SJ_ODE_MAXDIM], g[SJ_ODE_MAXEV];
     for (int it = 0; it < 60; it++) {
         double tm = bracket_next(&b);
-        sj_hermite(d->n, s->t0, s->y0, s->f0, p->t, p->y, p->f, tm, y);
+        if (hermite) sj_hermite(d->n, s->t0, s->y0, s->f0, p->t, p->y, p->f, tm, y);
+        else interp(d, s, tm, y);
         d->events->eval(tm, y, g, d->events->ud);
         if (g[k] == 0) return tm;
         bracket_update(&b, tm, g[k]);
@@ -216,7 +264,7 @@ static double locate(const SjOde *d, int k, const Step *s)
 /* The events crossed in the step: a sign change in the wanted direction
  * (an event at exactly 0 at the step's end has not crossed yet; one that
  * started at exactly 0 has the sign prepare() gave it). */
-static void find_roots(const SjOde *d, const Step *s, Roots *r)
+static void find_roots(SjOde *d, const Step *s, Roots *r)
 {
     const SjEvents *ev = d->events;
     r->kt = -1;
@@ -229,7 +277,7 @@ static void find_roots(const SjOde *d, const Step *s, Roots *r)
         if (d->sign[k] == 0) continue;
         if (s1 == d->sign[k]) continue;
         if (ev->direction[k] && s1 != ev->direction[k]) continue;
-        double tr = locate(d, k, s);
+        double tr = locate(d, k, s, 0);
         if (ev->terminal[k]) {
             if (tr < r->tt) r->tt = tr, r->kt = k;
         } else {
@@ -240,9 +288,23 @@ static void find_roots(const SjOde *d, const Step *s, Roots *r)
     }
 }
 
-/* The terminal root kt stepped to with real steps from the step's start,
- * the guess narrowed by the Illinois method until |g| <= gtol: the end
- * of the step that is committed. */
+/* dg_k/dt at t on the step's dense output. */
+static double dense_slope(SjOde *d, const Step *s, int k, double t)
+{
+    double e = 1e-6 * (s->p1.t - s->t0), y[SJ_ODE_MAXDIM], ga[SJ_ODE_MAXEV], gb[SJ_ODE_MAXEV];
+    interp(d, s, t - e, y);
+    d->events->eval(t - e, y, ga, d->events->ud);
+    interp(d, s, t + e, y);
+    d->events->eval(t + e, y, gb, d->events->ud);
+    return (gb[k] - ga[k]) / (2 * e);
+}
+
+/* The terminal root kt stepped to with real steps from the step's start
+ * until |g| <= gtol: the end of the step that is committed. The first
+ * guess is the root on the dense output; each real step's residual then
+ * moves the guess by Newton's method with the dense output's slope (the
+ * dense output's error is nearly constant near the root), inside the
+ * bracket the Illinois method keeps. */
 static int refine_root(SjOde *d, const Step *s, const Roots *r, Point *q)
 {
     long *nrhs = &d->stats.rhs_roots;
@@ -253,15 +315,42 @@ static int refine_root(SjOde *d, const Step *s, const Roots *r, Point *q)
     double tr = r->tt;
     for (int it = 0; it < 60; it++) {
         if (tr <= t0) tr = t0 + 1e-12 * fmax(1.0, fabs(t0));
-        if (d->type->step(d->f, d->ud, d->n, t0, s->y0, s->f0, tr - t0, q->y, q->f, NULL, nrhs))
+        if (d->type->step(d->f, d->ud, d->n, t0, s->y0, s->f0, tr - t0, q->y, q->f, NULL, NULL, nrhs))
             return SJ_EUSER;
         q->t = tr;
         ev->eval(tr, q->y, q->g, ev->ud);
         if (fabs(q->g[kt]) <= ev->gtol[kt] || br.tb - br.ta <= 1e-13 * fmax(1.0, fabs(br.tb))) break;
         bracket_update(&br, tr, q->g[kt]);
-        tr = bracket_next(&br);
+        double tn = tr - q->g[kt] / dense_slope(d, s, kt, tr);
+        tr = isfinite(tn) && tn > br.ta && tn < br.tb ? tn : bracket_next(&br);
     }
     return 0;
+}
+
+/* The earliest kink (root of a cut event) inside the candidate step s,
+ * on its dense output: 1 with *tc its time and s->cut, s->cut_dir set. A
+ * kink at the step's very start is not cut (the step goes on from it). */
+static int find_cut(SjOde *d, Step *s, double *tc)
+{
+    const SjEvents *ev = d->events;
+    ev->eval(s->p1.t, s->p1.y, s->p1.g, ev->ud);
+    int found = 0;
+    double h = s->p1.t - s->t0;
+    *tc = s->p1.t;
+    for (int k = 0; k < ev->n; k++) {
+        if (!ev->cut[k] || !ev->active[k]) continue;
+        int s1 = sgn(s->p1.g[k]);
+        if (s1 == 0 || d->sign[k] == 0 || s1 == d->sign[k]) continue;
+        /* where a step ends matters little: the candidate's Hermite will do */
+        double tr = locate(d, k, s, 1);
+        if (tr - s->t0 > 1e-9 * h && tr < *tc) {
+            *tc = tr;
+            s->cut = k;
+            s->cut_dir = s1;
+            found = 1;
+        }
+    }
+    return found;
 }
 
 /* {==== the evolve loop ====} */
@@ -279,12 +368,16 @@ static int commit(SjOde *d, double *t, double *y, const Step *s, Roots *r, const
             int kx = r->k[b]; r->k[b] = r->k[b - 1]; r->k[b - 1] = kx;
             int dx = r->dir[b]; r->dir[b] = r->dir[b - 1]; r->dir[b - 1] = dx;
         }
+    int cut_reported = 0;
     for (int j = 0; j < r->n; j++)
         if (r->t[j] < t_cut && ev->report) {
             double yr[SJ_ODE_MAXDIM];
-            sj_hermite(n, s->t0, s->y0, s->f0, s->p1.t, s->p1.y, s->p1.f, r->t[j], yr);
+            interp(d, s, r->t[j], yr);
             ev->report(r->k[j], r->t[j], yr, r->dir[j], ev->ud);
+            cut_reported |= s->cause == BY_CUT && r->k[j] == s->cut;
         }
+    /* a step cut at a kink ends at its root, on either side of it */
+    if (s->cause == BY_CUT && !cut_reported && ev->report) ev->report(s->cut, q->t, q->y, s->cut_dir, ev->ud);
     int rc = d->hook ? d->hook(d->hook_ud, *t, y, d->f0, q->t, q->y, q->f) : 0;
     *t = q->t;
     memcpy(y, q->y, (size_t)n * sizeof *y);
@@ -294,8 +387,10 @@ static int commit(SjOde *d, double *t, double *y, const Step *s, Roots *r, const
             d->g0[k] = q->g[k];
             if (q->g[k] != 0) d->sign[k] = sgn(q->g[k]);
         }
+    if (s->cause == BY_CUT) d->sign[s->cut] = s->cut_dir; /* the kink is passed */
     d->stats.steps++;
-    long *by[] = {&d->stats.steps_control, &d->stats.steps_hmax, &d->stats.steps_landing, &d->stats.steps_root};
+    long *by[] = {&d->stats.steps_control, &d->stats.steps_hmax, &d->stats.steps_landing, &d->stats.steps_root,
+                  &d->stats.steps_cut};
     (*by[q == &s->p1 ? s->cause : BY_ROOT])++;
     return rc;
 }
@@ -345,16 +440,33 @@ static int attempt(SjOde *d, double t, const double *y, double t_stop, int *afte
         last = 1;
         s->cause = BY_LANDING;
     }
-    double yerr[SJ_ODE_MAXDIM];
+    double yerr[2 * SJ_ODE_MAXDIM];
     Point *p = &s->p1;
+    s->t0 = t;
+    s->y0 = y;
+    s->f0 = d->f0;
     long nrhs = 0;
-    int rc = d->type->step(d->f, d->ud, n, t, y, d->f0, h, p->y, p->f, adaptive ? yerr : NULL, &nrhs);
-    if (rc) return SJ_EUSER;
     int finite = 1;
-    for (int i = 0; i < n; i++) finite &= isfinite(p->y[i]) && isfinite(p->f[i]);
+    for (int pass = 0; pass < 2; pass++) {
+        d->dense_ready = 0;
+        if (d->type->step(d->f, d->ud, n, t, y, d->f0, h, p->y, p->f, adaptive ? yerr : NULL, &d->w, &nrhs))
+            return SJ_EUSER;
+        finite = 1;
+        for (int i = 0; i < n; i++) finite &= isfinite(p->y[i]) && isfinite(p->f[i]);
+        p->t = last ? t_stop : t + h;
+        if (pass > 0 || !finite || !d->have_cuts) break;
+        double tc;
+        if (!find_cut(d, s, &tc)) break;
+        /* end the step at the kink instead (the candidate's stages are spent) */
+        d->stats.rhs_cut += nrhs;
+        nrhs = 0;
+        h = tc - t;
+        last = 0;
+        s->cause = BY_CUT;
+    }
     if (adaptive) {
         double e = finite ? err_norm(d, y, p->y, yerr) : INFINITY;
-        double fac = control_factor(d->type, e, *after_reject);
+        double fac = control_factor(d, e, *after_reject);
         if (!(e <= 1.0)) {
             d->h = h * fac;
             d->stats.rejected++;
@@ -364,16 +476,14 @@ static int attempt(SjOde *d, double t, const double *y, double t_stop, int *afte
             return STEP_REJECTED;
         }
         *after_reject = 0;
-        if (!last || fac < 1.0) d->h = h * fac;
+        d->e_prev = fmax(e, 1e-4);
+        /* a step shortened to land on t_stop or a kink leaves the step size */
+        if (!(last || s->cause == BY_CUT) || fac < 1.0) d->h = h * fac;
     } else if (!finite) {
         d->stats.rhs_rejected += nrhs;
         return SJ_ENONFINITE;
     }
     d->stats.rhs_steps += nrhs;
-    s->t0 = t;
-    s->y0 = y;
-    s->f0 = d->f0;
-    p->t = last ? t_stop : t + h;
     return STEP_ACCEPTED;
 }
 
@@ -381,6 +491,9 @@ int sj_ode_evolve(SjOde *d, double *t, double *y, double t_stop, int *event, int
 {
     SjEvents *ev = d->events;
     int after_reject = 0;
+    /* a constant-step method keeps its grid: it steps through kinks */
+    d->have_cuts = 0;
+    for (int k = 0; ev && d->type->adaptive && k < ev->n; k++) d->have_cuts |= ev->active[k] && ev->cut[k];
     while (*t < t_stop) {
         int rc = prepare(d, *t, y, t_stop);
         if (rc) return rc;

@@ -5,7 +5,8 @@
  *
  * Methods: rk2 (Heun's method, the explicit trapezoidal rule: the paper's
  * constant-step second-order Runge-Kutta), rk4 (classical, constant step),
- * dopri5 (Dormand-Prince 5(4), adaptive, FSAL). Every method keeps the
+ * dopri5 (Dormand-Prince 5(4), adaptive, FSAL), dop853 (Dormand-Prince
+ * 8(5,3) as Hairer wrote it, adaptive, FSAL). Every method keeps the
  * derivative at the end of each step, so each step has a cubic Hermite
  * dense output at no extra cost; events and output rows use it.
  *
@@ -21,25 +22,43 @@
 #include "sj_error.h"
 
 #define SJ_ODE_MAXDIM 8
-#define SJ_ODE_MAXEV 16
+#define SJ_ODE_MAXEV 24
 
 typedef int (*SjRhs)(double t, const double *y, double *dydt, void *ud);
+
+/* A stepper's stages of its last step and the coefficients of its dense
+ * output (SjStepType.dense). */
+#define SJ_STEP_MAXSTAGES 16
+typedef struct SjStepWork {
+    double k[SJ_STEP_MAXSTAGES][SJ_ODE_MAXDIM];
+    double coef[8][SJ_ODE_MAXDIM];
+} SjStepWork;
 
 typedef struct SjStepType {
     const char *name;
     int order;    /* order of the solution */
     int adaptive; /* has an embedded error estimate */
     int err_order; /* adaptive: the error estimate scales as h^err_order */
+    int nerr;      /* vectors in the estimate: 1, or 2 (DOP853's 5th- and 3rd-order ones) */
     /* One step from (t, y) with f0 = f(t, y); writes y1, f1 = f(t+h, y1)
-     * and, for adaptive types, the error estimate yerr. Returns 0 or the
-     * first non-zero return of f. */
+     * and, for adaptive types, the error estimate yerr (nerr * n values);
+     * the stages go to w (may be NULL) for the dense output. Returns 0 or
+     * the first non-zero return of f. */
     int (*step)(SjRhs f, void *ud, int n, double t, const double *y, const double *f0, double h,
-                double *y1, double *f1, double *yerr, long *nrhs);
+                double *y1, double *f1, double *yerr, SjStepWork *w, long *nrhs);
+    /* The method's own dense output of the step whose stages are in w
+     * (NULL: the cubic Hermite of the step's ends): dense() prepares
+     * w->coef (DOP853 makes 3 more stages, counted in *nrhs), dense_at()
+     * gives y at t0 + theta h, theta in [0, 1]. */
+    int (*dense)(SjRhs f, void *ud, int n, double t, const double *y, double h, const double *y1,
+                 const double *f1, SjStepWork *w, long *nrhs);
+    void (*dense_at)(int n, const SjStepWork *w, const double *y0, double theta, double *y);
 } SjStepType;
 
 extern const SjStepType sj_step_rk2;
 extern const SjStepType sj_step_rk4;
 extern const SjStepType sj_step_dopri5;
+extern const SjStepType sj_step_dop853;
 
 /* Event functions, evaluated together: g[k] = g_k(t, y). The caller owns
  * the table and may switch events on and off between calls of evolve(). */
@@ -54,6 +73,13 @@ typedef struct SjEvents {
     int terminal[SJ_ODE_MAXEV];  /* 1: evolve() stops at the root and returns it */
     int active[SJ_ODE_MAXEV];    /* 0: ignored */
     double gtol[SJ_ODE_MAXEV];   /* terminal roots are refined until |g| <= gtol */
+    /* 1: the right-hand side has a kink at the roots of this (non-terminal)
+     * event; an adaptive method's step that would cross one ends there
+     * instead (located on the candidate step's dense output) and the next
+     * starts from it, so no step straddles a kink: the error control does
+     * not reject steps for it and the method keeps its order. Constant-step
+     * methods keep their grid. */
+    int cut[SJ_ODE_MAXEV];
     /* Non-terminal roots, in time order: reported with the dense-output
      * state and the crossing's direction (+1 rising, -1 falling);
      * integration goes on. */
@@ -74,6 +100,7 @@ typedef struct SjOdeSpec {
     double h;             /* fixed step, or the adaptive method's first step (0: automatic) */
     double h_max;         /* 0: no limit */
     double rtol, atol;    /* adaptive error control */
+    double pi_beta;       /* PI step control's weight of the last error (0: plain control) */
     const double *scale;  /* component i tolerance: atol*scale[i] + rtol*|y_i|; NULL: all 1 */
     long max_steps;       /* 0: 10 000 000 */
     SjEvents *events;     /* may be NULL */
@@ -92,11 +119,14 @@ typedef struct SjOdeStats {
     long rhs_restart;  /* the derivative where the integration (re)starts */
     long rhs_first;    /* the estimate of an adaptive method's first step */
     long rhs_roots;    /* real steps to terminal roots */
+    long rhs_cut;      /* stages of candidate steps shortened to end at a kink */
+    long rhs_dense;    /* stages of dense outputs (DOP853's extension, for roots) */
     /* accepted steps by what set their length: */
     long steps_control; /* error control (a constant step for rk2, rk4) */
     long steps_hmax;    /* h_max */
     long steps_landing; /* landing on t_stop */
     long steps_root;    /* a terminal root */
+    long steps_cut;     /* a kink of the right-hand side (a cut event) */
 } SjOdeStats;
 
 /* An integration in progress: its state between calls of evolve() (the

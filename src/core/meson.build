@@ -13,6 +13,7 @@ core_sources = files(
   'dynamics.c',
   'integrate.c',
   'steppers.c',
+  'dop853.c',
   'schedule.c',
   'scenario_fields.c',
   'scenario.c',

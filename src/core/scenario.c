@@ -58,7 +58,8 @@ static int check_rules(const SjScenario *sc, SjErr *err)
     if (rc) return rc;
     if (sc->boost.kind == SJ_BOOST_NONE && !(sc->start.V > 0))
         return sj_err(err, SJ_EINVAL, "start.V: must be > 0 (got %g)", sc->start.V);
-    if (sc->integrator.method != SJ_METHOD_DOPRI5 && !(sc->integrator.dt > 0))
+    int adaptive = sc->integrator.method == SJ_METHOD_DOPRI5 || sc->integrator.method == SJ_METHOD_DOP853;
+    if (!adaptive && !(sc->integrator.dt > 0))
         return sj_err(err, SJ_EINVAL, "integrator.dt: must be > 0 (got %g)", sc->integrator.dt);
     return SJ_OK;
 }

@@ -12,7 +12,7 @@
 
 typedef enum { SJ_MODE_SKIP, SJ_MODE_CRUISE, SJ_MODE_GLIDE } SjMode;
 typedef enum { SJ_BOOST_NONE, SJ_BOOST_SOLID, SJ_BOOST_HYBRID } SjBoostKind;
-typedef enum { SJ_METHOD_RK2, SJ_METHOD_RK4, SJ_METHOD_DOPRI5 } SjMethod;
+typedef enum { SJ_METHOD_RK2, SJ_METHOD_RK4, SJ_METHOD_DOPRI5, SJ_METHOD_DOP853 } SjMethod;
 
 typedef struct SjScenario {
     char name[64];

@@ -31,7 +31,7 @@
 #include "scenario.h"
 
 static const char *const mode_names[] = {"skip", "cruise", "glide", NULL};
-static const char *const method_names[] = {"rk2", "rk4", "dopri5", NULL};
+static const char *const method_names[] = {"rk2", "rk4", "dopri5", "dop853", NULL};
 static const char *const boost_names[] = {"none", "solid", "hybrid", NULL};
 static const char *const source_names[] = {"table", "fit", "constant", NULL};
 static const char *const interp_names[] = {"cubic", "linear", NULL};
@@ -113,7 +113,8 @@ const SjField sj_fields[] = {
 
     ENUM("integrator.method", integrator.method, method_names, "dopri5", 0,
          "`\"rk2\"` (Heun, constant step: the paper's method), `\"rk4\"` (constant step), `\"dopri5\"` "
-         "(adaptive Dormand–Prince 5(4))"),
+         "(adaptive Dormand–Prince 5(4)), `\"dop853\"` (adaptive Dormand–Prince 8(5,3), fewer steps at tight "
+         "tolerances)"),
     NUM("integrator.dt", integrator.dt, 0.1, 0, 10, 0, "s", "0: automatic first step",
         "the constant step (rk2, rk4; > 0), or dopri5's first step (0: automatic)"),
     NUM("integrator.rtol", integrator.rtol, 1e-8, 1e-13, 1e-2, SJ_FF_INTERVAL, "-",

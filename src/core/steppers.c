@@ -2,10 +2,12 @@
  * derivative at the step's end (for the dense output and the next step). */
 #include "integrate.h"
 
+#include <stddef.h>
+
 static int rk2_step(SjRhs f, void *ud, int n, double t, const double *y, const double *f0, double h,
-                    double *y1, double *f1, double *yerr, long *nrhs)
+                    double *y1, double *f1, double *yerr, SjStepWork *w, long *nrhs)
 {
-    (void)yerr;
+    (void)yerr, (void)w;
     double yt[SJ_ODE_MAXDIM] = {0}, k2[SJ_ODE_MAXDIM];
     for (int i = 0; i < n; i++) yt[i] = y[i] + h * f0[i];
     int rc = f(t + h, yt, k2, ud);
@@ -16,9 +18,9 @@ static int rk2_step(SjRhs f, void *ud, int n, double t, const double *y, const d
 }
 
 static int rk4_step(SjRhs f, void *ud, int n, double t, const double *y, const double *f0, double h,
-                    double *y1, double *f1, double *yerr, long *nrhs)
+                    double *y1, double *f1, double *yerr, SjStepWork *w, long *nrhs)
 {
-    (void)yerr;
+    (void)yerr, (void)w;
     double yt[SJ_ODE_MAXDIM] = {0}, k2[SJ_ODE_MAXDIM], k3[SJ_ODE_MAXDIM], k4[SJ_ODE_MAXDIM];
     int rc;
     for (int i = 0; i < n; i++) yt[i] = y[i] + 0.5 * h * f0[i];
@@ -34,7 +36,7 @@ static int rk4_step(SjRhs f, void *ud, int n, double t, const double *y, const d
 
 /* Dormand & Prince (1980), the RK5(4)7M pair; FSAL: the 7th stage is f1. */
 static int dopri5_step(SjRhs f, void *ud, int n, double t, const double *y, const double *f0,
-                       double h, double *y1, double *f1, double *yerr, long *nrhs)
+                       double h, double *y1, double *f1, double *yerr, SjStepWork *w, long *nrhs)
 {
     static const double c2 = 1.0 / 5, c3 = 3.0 / 10, c4 = 4.0 / 5, c5 = 8.0 / 9;
     static const double a21 = 1.0 / 5;
@@ -48,8 +50,9 @@ static int dopri5_step(SjRhs f, void *ud, int n, double t, const double *y, cons
                         b5 = -2187.0 / 6784, b6 = 11.0 / 84;
     static const double e1 = 71.0 / 57600, e3 = -71.0 / 16695, e4 = 71.0 / 1920,
                         e5 = -17253.0 / 339200, e6 = 22.0 / 525, e7 = -1.0 / 40;
-    double k2[SJ_ODE_MAXDIM], k3[SJ_ODE_MAXDIM], k4[SJ_ODE_MAXDIM], k5[SJ_ODE_MAXDIM],
-        k6[SJ_ODE_MAXDIM], yt[SJ_ODE_MAXDIM] = {0};
+    double local[5][SJ_ODE_MAXDIM], yt[SJ_ODE_MAXDIM] = {0};
+    double *k2 = w ? w->k[1] : local[0], *k3 = w ? w->k[2] : local[1], *k4 = w ? w->k[3] : local[2],
+           *k5 = w ? w->k[4] : local[3], *k6 = w ? w->k[5] : local[4];
     const double *k1 = f0;
     int rc;
     for (int i = 0; i < n; i++) yt[i] = y[i] + h * a21 * k1[i];
@@ -71,11 +74,40 @@ static int dopri5_step(SjRhs f, void *ud, int n, double t, const double *y, cons
     if (yerr)
         for (int i = 0; i < n; i++)
             yerr[i] = h * (e1 * k1[i] + e3 * k3[i] + e4 * k4[i] + e5 * k5[i] + e6 * k6[i] + e7 * f1[i]);
+    if (w)
+        for (int i = 0; i < n; i++) w->k[0][i] = f0[i], w->k[6][i] = f1[i];
     return 0;
 }
 
-const SjStepType sj_step_rk2 = {"rk2", 2, 0, 0, rk2_step};
-const SjStepType sj_step_rk4 = {"rk4", 4, 0, 0, rk4_step};
+/* Dopri5's continuous extension of order 4 (Hairer, Norsett & Wanner I,
+ * II.6; dopri5.f's contd5) from the step's own stages: no extra calls. */
+static int dopri5_dense(SjRhs f, void *ud, int n, double t, const double *y, double h, const double *y1,
+                        const double *f1, SjStepWork *w, long *nrhs)
+{
+    (void)f, (void)ud, (void)t, (void)f1, (void)nrhs;
+    static const double d1 = -12715105075.0 / 11282082432.0, d3 = 87487479700.0 / 32700410799.0,
+                        d4 = -10690763975.0 / 1880347072.0, d5 = 701980252875.0 / 199316789632.0,
+                        d6 = -1453857185.0 / 822651844.0, d7 = 69997945.0 / 29380423.0;
+    for (int i = 0; i < n; i++) {
+        double (*k)[SJ_ODE_MAXDIM] = w->k;
+        double dy = y1[i] - y[i], bspl = h * k[0][i] - dy;
+        w->coef[0][i] = dy;
+        w->coef[1][i] = bspl;
+        w->coef[2][i] = dy - h * k[6][i] - bspl;
+        w->coef[3][i] = h * (d1 * k[0][i] + d3 * k[2][i] + d4 * k[3][i] + d5 * k[4][i] + d6 * k[5][i] + d7 * k[6][i]);
+    }
+    return 0;
+}
+
+static void dopri5_dense_at(int n, const SjStepWork *w, const double *y0, double th, double *y)
+{
+    double th1 = 1 - th;
+    for (int i = 0; i < n; i++)
+        y[i] = y0[i] + th * (w->coef[0][i] + th1 * (w->coef[1][i] + th * (w->coef[2][i] + th1 * w->coef[3][i])));
+}
+
+const SjStepType sj_step_rk2 = {"rk2", 2, 0, 0, 0, rk2_step, NULL, NULL};
+const SjStepType sj_step_rk4 = {"rk4", 4, 0, 0, 0, rk4_step, NULL, NULL};
 /* the error estimate is the difference of the 5th- and 4th-order
  * solutions: O(h^5) */
-const SjStepType sj_step_dopri5 = {"dopri5", 5, 1, 5, dopri5_step};
+const SjStepType sj_step_dopri5 = {"dopri5", 5, 1, 5, 1, dopri5_step, dopri5_dense, dopri5_dense_at};

@@ -9,7 +9,7 @@ exe=$1
 check "the program links no curses library" '! readelf -d "$exe" | grep -qi curses'
 "$exe" </dev/null >"$dir/out" 2>"$dir/err"; rc=$?
 check "skipjet without a terminal UI prints the Fig. 7 summary (rc $rc)" \
-    '[ $rc = 0 ] && grep -q "^scenario fig7 (skip): range 5757.4 km" "$dir/out" && grep -q "^burns 13," "$dir/out"'
+    '[ $rc = 0 ] && grep -q "^scenario fig7 (skip): range 5757.3 km" "$dir/out" && grep -q "^burns 13," "$dir/out"'
 printf 'return { name = "g", mode = "glide", vehicle = { K = 2.5, fuel = 0 } }\n' > "$dir/g.lua"
 "$exe" "$dir/g.lua" </dev/null >"$dir/out" 2>"$dir/err"; rc=$?
 check "skipjet FILE prints that scenario's summary (rc $rc)" \

@@ -32,7 +32,7 @@ static double fixed_error(const SjStepType *T, SjRhs f, int n, const double *y0,
     double h = tend / steps, t = 0;
     f(t, y, f0, NULL);
     for (int i = 0; i < steps; i++) {
-        T->step(f, NULL, n, t, y, f0, h, y1, f1, T->adaptive ? e : NULL, &nrhs);
+        T->step(f, NULL, n, t, y, f0, h, y1, f1, T->adaptive ? e : NULL, NULL, &nrhs);
         t = (i + 1) * h;
         memcpy(y, y1, sizeof(double) * (size_t)n);
         memcpy(f0, f1, sizeof(double) * (size_t)n);
@@ -63,6 +63,19 @@ static void ev_report(int k, double t, const double *y, int dir, void *ud)
     (void)y, (void)dir;
     Log *L = ud;
     if (L->n < 16) L->t[L->n] = t, L->k[L->n] = k, L->dir[L->n++] = dir;
+}
+
+/* The error of a method's dense output in the middle of one step of size
+ * h from t = 0 on the oscillator. */
+static double dense_mid_error(const SjStepType *T, double h)
+{
+    SjStepWork w;
+    double y[2] = {0, 1}, f0[2] = {1, 0}, y1[2], f1[2], e[4], ym[2];
+    long nrhs = 0;
+    T->step(osc, NULL, 2, 0, y, f0, h, y1, f1, e, &w, &nrhs);
+    T->dense(osc, NULL, 2, 0, y, h, y1, f1, &w, &nrhs);
+    T->dense_at(2, &w, y, 0.5, ym);
+    return fmax(fabs(ym[0] - sin(h / 2)), fabs(ym[1] - cos(h / 2)));
 }
 
 /* y' = 1: y = t */
@@ -187,8 +200,9 @@ int main(void)
         {&sj_step_rk2, 1.9, 2.1, 200},
         {&sj_step_rk4, 3.8, 4.2, 100},
         {&sj_step_dopri5, 4.5, 6.5, 50},
+        {&sj_step_dop853, 7.5, 9.5, 10},
     };
-    for (int i = 0; i < 3; i++) {
+    for (int i = 0; i < 4; i++) {
         double p = order(cases[i].T, osc, 2, y0, tend, ex, cases[i].steps);
         tap_ok(p >= cases[i].lo && p <= cases[i].hi, "%s order on the oscillator: %.3f in [%.1f, %.1f]",
                cases[i].T->name, p, cases[i].lo, cases[i].hi);
@@ -197,21 +211,31 @@ int main(void)
                cases[i].T->name, q, cases[i].lo, cases[i].hi);
     }
 
+    /* the dense outputs' local orders: 4 + 1 for dopri5's, 7 + 1 for DOP853's */
+    {
+        double p5 = log2(dense_mid_error(&sj_step_dopri5, 0.4) / dense_mid_error(&sj_step_dopri5, 0.2));
+        double p8 = log2(dense_mid_error(&sj_step_dop853, 1.6) / dense_mid_error(&sj_step_dop853, 0.8));
+        tap_ok(p5 > 4.6 && p5 < 5.6, "dopri5's dense output: local order %.2f (5 expected)", p5);
+        tap_ok(p8 > 7.5 && p8 < 8.6, "dop853's dense output: local order %.2f (8 expected)", p8);
+    }
+
     /* adaptive: the global error follows the tolerance and t_stop is exact */
-    double prev = INFINITY;
-    for (int k = 0; k < 3; k++) {
-        double rtol = pow(10, -6 - 2 * k);
-        SjOde *d = sj_ode_new(&(SjOdeSpec){.type = &sj_step_dopri5, .n = 2, .rtol = rtol, .atol = rtol},
-                              osc, NULL);
-        double y[2] = {0, 1}, t = 0;
-        int ev;
-        int rc = sj_ode_evolve(d, &t, y, tend, &ev, NULL);
-        double err = fmax(fabs(y[0] - ex[0]), fabs(y[1] - ex[1]));
-        tap_ok(rc == SJ_ODE_REACHED && t == tend, "dopri5 rtol %.0e lands exactly on t_stop", rtol);
-        tap_ok(err < 100 * rtol && err < prev, "dopri5 rtol %.0e: error %.2e (%ld steps)", rtol, err,
-               sj_ode_stats(d).steps);
-        prev = err;
-        sj_ode_free(d);
+    for (int m = 0; m < 2; m++) {
+        const SjStepType *T = m ? &sj_step_dop853 : &sj_step_dopri5;
+        double prev = INFINITY;
+        for (int k = 0; k < 3; k++) {
+            double rtol = pow(10, -6 - 2 * k);
+            SjOde *d = sj_ode_new(&(SjOdeSpec){.type = T, .n = 2, .rtol = rtol, .atol = rtol}, osc, NULL);
+            double y[2] = {0, 1}, t = 0;
+            int ev;
+            int rc = sj_ode_evolve(d, &t, y, tend, &ev, NULL);
+            double err = fmax(fabs(y[0] - ex[0]), fabs(y[1] - ex[1]));
+            tap_ok(rc == SJ_ODE_REACHED && t == tend, "%s rtol %.0e lands exactly on t_stop", T->name, rtol);
+            tap_ok(err < 100 * rtol && err < prev, "%s rtol %.0e: error %.2e (%ld steps)", T->name, rtol, err,
+                   sj_ode_stats(d).steps);
+            prev = err;
+            sj_ode_free(d);
+        }
     }
     /* fixed step shortened to land on t_stop */
     {
@@ -224,8 +248,9 @@ int main(void)
         sj_ode_free(d);
     }
     /* events: located roots against the analytic times */
-    for (int m = 0; m < 3; m++) {
-        const SjStepType *T = m == 0 ? &sj_step_rk2 : m == 1 ? &sj_step_rk4 : &sj_step_dopri5;
+    for (int m = 0; m < 4; m++) {
+        const SjStepType *Ts[4] = {&sj_step_rk2, &sj_step_rk4, &sj_step_dopri5, &sj_step_dop853};
+        const SjStepType *T = Ts[m];
         Log L = {0};
         SjEvents ev = {.n = 2, .eval = ev_sin, .report = ev_report, .ud = &L};
         ev.active[0] = ev.active[1] = 1;
@@ -233,7 +258,7 @@ int main(void)
         ev.direction[1] = -1;
         ev.terminal[1] = 1;
         ev.gtol[1] = 1e-12;
-        SjOde *d = sj_ode_new(&(SjOdeSpec){.type = T, .n = 2, .h = m == 2 ? 0 : 0.01, .rtol = 1e-10,
+        SjOde *d = sj_ode_new(&(SjOdeSpec){.type = T, .n = 2, .h = m >= 2 ? 0 : 0.01, .rtol = 1e-10,
                                            .atol = 1e-10, .events = &ev},
                               osc, NULL);
         double y[2] = {0, 1}, t = 0;

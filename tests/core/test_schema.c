@@ -138,7 +138,7 @@ static void names(void)
     sc.integrator.method = (SjMethod)7;
     SjErr err = {0};
     sj_scenario_check(&sc, &err);
-    tap_ok(strstr(err.msg, "integrator.method: unknown value 7 (expected rk2, rk4 or dopri5)") != NULL,
+    tap_ok(strstr(err.msg, "integrator.method: unknown value 7 (expected rk2, rk4, dopri5 or dop853)") != NULL,
            "an unknown enum value names the choices: \"%s\"", err.msg);
 }
 

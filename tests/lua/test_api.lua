@@ -83,7 +83,7 @@ local bad = {
   { { vehicl = {} }, "vehicl: unknown field (did you mean vehicle?)" },
   { { vehicle = { K = "x" } }, 'vehicle.K: expected a number (got string "x")' },
   { { mode = "skp" }, 'mode: unknown value "skp" (expected skip, cruise or glide)' },
-  { { integrator = { method = "rk45" } }, 'integrator.method: unknown value "rk45" (expected rk2, rk4 or dopri5)' },
+  { { integrator = { method = "rk45" } }, 'integrator.method: unknown value "rk45" (expected rk2, rk4, dopri5 or dop853)' },
   { { schedule = { { 10, 5 } } }, "schedule[1]: off time must be > on time" },
   { { schedule = { { 0, 10 }, { 5, 20 } } }, "schedule[2]: intervals must be sorted and must not overlap" },
   { { schedule = { 5 } }, "schedule[1]: expected {on, off} (got 5)" },

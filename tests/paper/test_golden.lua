@@ -1,7 +1,7 @@
 -- The presets' summaries against golden values, to a tight tolerance, so
 -- that an unintended change of the model or the numerics fails here: every
 -- summary field, the number of rows and events, and the sum of the H
--- column of fig7 (5757.4 km, 13 burns), fig5, fig6, burya and variants of
+-- column of fig7 (5757.3 km, 13 burns), fig5, fig6, burya and variants of
 -- fig7 that take the other steppers and model options.
 -- The values are in tests/paper/golden_presets.lua. After a change of
 -- numerics that is the point (say so, with figures), regenerate them:
@@ -110,6 +110,6 @@ end
 
 -- the headline numbers, stated in the paper's units (README, paper.md)
 local s = sj.simulate(fig7).summary
-T.ok(("%.1f"):format(s.range / 1e3) == "5757.4" and s.burns == 13,
-  ("fig7: 5757.4 km and 13 burns (got %.1f km, %d burns)"):format(s.range / 1e3, s.burns))
+T.ok(("%.1f"):format(s.range / 1e3) == "5757.3" and s.burns == 13,
+  ("fig7: 5757.3 km and 13 burns (got %.1f km, %d burns)"):format(s.range / 1e3, s.burns))
 T.done()

@@ -329,7 +329,8 @@ static int make_workers(const SjScenario *sc, const SjSchedOptions *o, int threa
         Work *w = &k->work[t];
         w->sc = *sc;
         w->sc.output.dt = 0;
-        if (w->sc.integrator.method == SJ_METHOD_DOPRI5 && w->sc.integrator.rtol < o->search_rtol)
+        int adaptive = w->sc.integrator.method == SJ_METHOD_DOPRI5 || w->sc.integrator.method == SJ_METHOD_DOP853;
+        if (adaptive && w->sc.integrator.rtol < o->search_rtol)
             w->sc.integrator.rtol = o->search_rtol;
         sj_traj_init(&w->tr);
     }
