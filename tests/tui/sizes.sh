@@ -18,6 +18,16 @@ whole() {
     [ "$n" -le "$H" ] && printf '%s\n' "$s" | head -1 | grep -q '^ skipjet | ' &&
         printf '%s\n' "$s" | grep -q '│'
 }
+# whole within 10 s: a resize's redraw is not atomic, and a capture
+# between its lines sees the old width
+wait_whole() {
+    local i n=$(( 10 * 10 * SLOW ))
+    for ((i = 0; i < n; i++)); do
+        whole && return 0
+        sleep 0.1
+    done
+    return 1
+}
 plot_on() { wait_for '(L|t) \[(km|s)\]' 20; }
 
 start; ready
@@ -54,7 +64,7 @@ fi
 keys v
 tmux -L "$S" resize-window -t "$S" -x 100 -y 30
 DESC="${W}x${H}: resized to 100x30 and back, the screen is redrawn whole"
-check eval 'wait_for "L \[km\]" && tmux -L "$S" resize-window -t "$S" -x "$W" -y "$H" && wait_for "range +[0-9.]+ km" && whole'
+check eval 'wait_for "L \[km\]" && tmux -L "$S" resize-window -t "$S" -x "$W" -y "$H" && wait_for "range +[0-9.]+ km" && wait_whole'
 keys q
 DESC="${W}x${H}: q asks (unsaved changes), y quits with status 0"
 check eval 'wait_for "Quit without saving" && keys y && wait_for "^\[exit=0\]"'
