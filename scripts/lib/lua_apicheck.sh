@@ -45,7 +45,7 @@ sj_lua_apicheck() {
     local flags="-std=gnu99 -O2 -g -fno-omit-frame-pointer -fsanitize=address -fPIC"
     flags+=" -DLUA_USE_APICHECK -DLUA_USE_LINUX -DLUA_COMPAT_5_3"
     if [ -f "$c/pkgconfig/lua5.4.pc" ] && [ -f "$c/lib/liblua5.4.a" ] &&
-        [ "$(cat "$c/flags" 2>/dev/null)" = "$flags" ]; then
+        [ "$(cat "$c/flags" 2>/dev/null)" = "$flags; from its folder" ]; then
         echo "$c/pkgconfig"
         return 0
     fi
@@ -73,8 +73,10 @@ sj_lua_apicheck() {
     echo "skipjet: building Lua $version with LUA_USE_APICHECK and AddressSanitizer" >&2
     for s in "$dir"/src/*.c; do
         case $(basename "$s") in lua.c | luac.c) continue ;; esac
+        # compiled from its folder, so that assert messages and the
+        # sanitizer's records name Lua's files, not this machine's folders
         # shellcheck disable=SC2086
-        gcc $flags -c "$s" -o "$c/lib/$(basename "$s" .c).o" || return 1
+        (cd "$dir/src" && gcc $flags -c "$(basename "$s")" -o "$c/lib/$(basename "$s" .c).o") || return 1
         obj+=("$c/lib/$(basename "$s" .c).o")
     done
     ar rcs "$c/lib/liblua5.4.a" "${obj[@]}" && rm -f "${obj[@]}" || return 1
@@ -87,6 +89,6 @@ Version: $version
 Cflags: -I\${prefix}/include
 Libs: -L\${prefix}/lib -llua5.4 -lm -ldl
 EOF
-    echo "$flags" > "$c/flags"
+    echo "$flags; from its folder" > "$c/flags"
     echo "$c/pkgconfig"
 }

@@ -9,7 +9,7 @@ src=$(cd "$1" && pwd -P) build=$(cd "$2" && pwd -P)
 shift 2
 for bin in "$@"; do
     objcopy --strip-debug "$bin" "$dir/stripped"
-    hits=$(strings -a "$dir/stripped" | grep -F -e "$src" -e "$build" | head -3)
+    hits=$(strings -a "$dir/stripped" | grep -F -e "$src" -e "$build" | head -3 | paste -sd ' ')
     ok "$([ -z "$hits" ]; echo $?)" "$(basename "$bin") holds no source or build folder${hits:+: $hits}"
 done
 check "the build root's skipjet-uninstalled names the source tree" \

@@ -51,8 +51,10 @@ LUA
 for sig in TERM HUP; do
     rm -f "$dir/hang.pid"
     rm -rf "${TMPDIR:?}"/*
+    # (a run under nohup would pass SIGHUP on ignored, and the program
+    # rightly keeps it so: start it from the default actions)
     HANG_PIDFILE="$dir/hang.pid" SKIPJET_GNUPLOT="$dir/hang-gnuplot" \
-        "$exe" run "$dir/export.lua" "$dir/out-$sig.png" > "$dir/$sig.out" 2>&1 &
+        env --default-signal=HUP,TERM "$exe" run "$dir/export.lua" "$dir/out-$sig.png" > "$dir/$sig.out" 2>&1 &
     pid=$!
     for _ in $(seq 200); do [ -s "$dir/hang.pid" ] && break; sleep 0.05; done
     tmpout=$(ls -A "$dir" | grep -c "^\.out-$sig\.png\.sjtmp")
