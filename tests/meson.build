@@ -22,6 +22,7 @@ test('atomic_file', executable('test_atomic_file', 'util/test_atomic_file.c',
 
 subdir('optim')
 subdir('plot')
+subdir('batch')
 
 # Lua API through the real program, the C module in a stock lua5.4,
 # SIGINT handling, and every example script.

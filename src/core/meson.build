@@ -1,6 +1,7 @@
 # The flight-dynamics core: pure C11 + libm (+ threads and NLopt for the
 # optimiser). No I/O, no Lua, no curses.
 subdir('optim')
+subdir('batch')
 
 core_sources = files(
   'sj_error.c',
@@ -20,9 +21,9 @@ core_sources = files(
   'trajectory.c',
   'summary_fields.c',
   'flight.c',
-) + optim_sources
+) + optim_sources + batch_sources
 
-core_inc = include_directories('.', 'optim')
+core_inc = include_directories('.', 'optim', 'batch')
 # The library is position-independent (the Lua module links it); without
 # semantic interposition its functions still inline into their callers in
 # the same file (the right-hand side's forces, the atmosphere's pieces).

@@ -3,7 +3,7 @@
  * the threads (the calling thread takes part as thread 0), and returns
  * when all are done. Items are handed out one at a time from an atomic
  * counter, so slow evaluations balance; where an item runs never affects
- * its result. Internal to the optimiser. */
+ * its result. Shared by the optimiser and the batch engine (batch.h). */
 #ifndef SJ_POOL_H
 #define SJ_POOL_H
 
