@@ -11,6 +11,7 @@
 #include "flight.h"
 #include "lskipjet.h"
 #include "script.h"
+#include "sweep.h"
 #if SJ_HAVE_TUI
 #include "tui.h"
 #endif
@@ -19,6 +20,9 @@ static const char usage[] =
     "usage: skipjet [FILE.lua]              open the TUI (on a scenario file)\n"
     "       skipjet run SCRIPT.lua [ARGS]   run a mission script without a terminal UI\n"
     "       skipjet run -e CODE [ARGS]      run a Lua chunk given on the command line\n"
+    "       skipjet sweep PLAN.lua --out DIR [--threads N] [--shard K/N | --shards N] [--resume]\n"
+    "                                       run a batch plan (grid, samples, Monte Carlo) into DIR\n"
+    "       skipjet merge [--out DIR] DIR...  join the shard folders of one plan\n"
     "       skipjet --help | --version\n";
 
 static void help(void)
@@ -33,8 +37,15 @@ static void help(void)
     puts("  SKIPJET_DATA      folder with presets and tables (default: the shipped share/skipjet)");
     puts("  SKIPJET_LUA       folder with the skipjet.* Lua modules");
     puts("  SKIPJET_GNUPLOT   the gnuplot program to use for plots (default: gnuplot on PATH)");
-    puts("  NO_COLOR          the TUI draws without colours\n");
-    puts("Documentation: man skipjet; share/doc/lua-api.md (the Lua API with examples).");
+    puts("  NO_COLOR          the TUI draws without colours");
+    puts("  SKIPJET_PROGRESS  0: no progress lines of long work; 1: plain lines even on a terminal");
+    puts("  SKIPJET_PROGRESS_EVERY  seconds between plain progress lines (default 10)");
+    puts("  SKIPJET_SHARDS    the shard count of a Kubernetes indexed job (with JOB_COMPLETION_INDEX)\n");
+    puts("Batch plans (skipjet sweep) are read in the scenario files' sandbox; they write");
+    puts("points.csv, stats.csv, events.csv and a manifest into DIR, byte-identical whatever");
+    puts("the threads, shards (--shard, or Slurm/Kubernetes/MPI variables) and resumes.\n");
+    puts("Documentation: man skipjet; share/doc/lua-api.md (the Lua API with examples);");
+    puts("share/doc/batch.md (plans, sweeps, shards, resume, statistics).");
 }
 
 static int report(lua_State *L, int rc)
@@ -120,6 +131,8 @@ int main(int argc, char **argv)
         return 0;
     }
     if (argc > 1 && !strcmp(argv[1], "run")) return cmd_run(argc, argv);
+    if (argc > 1 && !strcmp(argv[1], "sweep")) return sj_cmd_sweep(argc, argv);
+    if (argc > 1 && !strcmp(argv[1], "merge")) return sj_cmd_merge(argc, argv);
     if (argc > 2 || (argc == 2 && argv[1][0] == '-')) {
         fprintf(stderr, "skipjet: unknown arguments\n%s", usage);
         return 2;

@@ -1,7 +1,8 @@
---- skipjet.sweep: run a scenario over a grid of parameter values.
+--- skipjet.sweep (sj.sweep): a scenario over a full grid of parameter
+-- values, on the batch engine (sj.batch): every thread of the machine,
+-- the same rows whatever the thread count.
 --
---   local sweep = require "skipjet.sweep"
---   local rows = sweep(sj.preset("fig6"), {
+--   local rows = sj.sweep(sj.preset("fig6"), {
 --       {"vehicle.K", {1.5, 2.5, 3.5}},
 --       {"start.V", {500, 1000, 1500, 2000, 2500}},
 --   }, { csv = "out/fig6.csv" })
@@ -10,61 +11,49 @@
 -- axes: a list of {path, values} (the first axis varies slowest), or a
 -- table path -> values (axes then in alphabetical order of their paths).
 -- opts:
---   run      function(scenario) -> trajectory or summary table; default sj.simulate
---   fields   summary fields to keep (default: all numeric and string fields)
---   csv      write the rows to this file (whole or not at all): the axes, then
---            `fields` or the summary's main quantities (sj.summary_fields()
---            with main = true), each header with its unit ("range [m]")
---   progress true/false; default: a progress line on stderr when the sweep
---            has more than 20 points and stderr is a terminal or SKIPJET_PROGRESS=1
---   keep_going  true: a failing point gives a row with ok = false and its
---            error message instead of stopping the sweep (default false)
--- Each row holds the axis values under their paths, the summary fields,
--- and ok = true.
+--   outputs (or fields)  summary fields to keep (default: the numeric ones
+--            with main = true in sj.summary_fields())
+--   run      "flight" (default), "optimize" (with opts.optimize, the options
+--            of sj.optimize), or function(scenario, point) returning a
+--            trajectory, a summary or a table of outputs (runs on one thread)
+--   csv      write points.csv's rows to this file
+--   threads, keep, progress, events: as sj.batch
+--   keep_going  true: failing points give rows with ok = false and their
+--            error; false (default): an error naming the first failing point
+-- The result is a list of rows (each: index, the axis values under their
+-- paths, the outputs, ok) with sj.batch's fields besides (stats, ...).
 local sj = require "skipjet"
+local opts_of = require "skipjet.batch_opts"
 local units = require "skipjet.units"
 
 local M = {}
 
-local function normalise_axes(axes)
-  local list = {}
-  if axes[1] ~= nil then
-    for i, a in ipairs(axes) do
-      if type(a) ~= "table" or type(a[1]) ~= "string" or type(a[2]) ~= "table" then
-        error(("sweep: axis %d: expected {path, {values...}}"):format(i), 3)
-      end
-      list[#list + 1] = { path = a[1], values = a[2] }
-    end
-  else
-    local paths = {}
-    for p in pairs(axes) do paths[#paths + 1] = p end
-    table.sort(paths)
-    for _, p in ipairs(paths) do
-      if type(axes[p]) ~= "table" then error(("sweep: axis %s: expected a list of values"):format(p), 3) end
-      list[#list + 1] = { path = p, values = axes[p] }
-    end
-  end
-  if #list == 0 then error("sweep: no axes given", 3) end
-  for _, a in ipairs(list) do
-    if #a.values == 0 then error(("sweep: axis %s has no values"):format(a.path), 3) end
-  end
-  return list
+local numeric, main = {}, {}
+for _, name in ipairs(sj._batch_outputs()) do numeric[name] = true end
+for _, q in ipairs(sj.summary_fields()) do
+  if q.main and numeric[q.name] then main[#main + 1] = q.name end
 end
 
-local function summary_of(result)
-  if type(result) == "userdata" then return result.summary end
-  if type(result) == "table" then return result.summary or result end
-  error("sweep: run must return a trajectory or a summary table", 0)
-end
-
-local function is_tty_stderr()
-  if os.getenv("SKIPJET_PROGRESS") == "1" then return true end
-  if os.getenv("SKIPJET_PROGRESS") == "0" then return false end
-  local ok, p = pcall(io.popen, "test -t 2 && echo y")
-  if not ok or not p then return false end
-  local r = p:read("*l")
-  p:close()
-  return r == "y"
+function M.run(scenario, axes, opts)
+  opts = opts or {}
+  if type(axes) ~= "table" then error("sweep: axes: expected a list of {path, values}", 2) end
+  local plan = { base = scenario, grid = axes }
+  local run = opts_of.split("sweep", opts, plan, { fields = true, keep_going = true })
+  if not plan.outputs then
+    local outs = {}
+    for _, f in ipairs(opts.fields or main) do
+      if numeric[f] then outs[#outs + 1] = f end
+    end
+    plan.outputs = outs
+  end
+  if run.progress == nil then run.progress = false end
+  local res = sj.batch(plan, run)
+  if not opts.keep_going and res.failed > 0 then
+    for i, r in ipairs(res) do
+      if not r.ok then error(("sweep: point %d of %d: %s"):format(i, res.n, r.error), 2) end
+    end
+  end
+  return res
 end
 
 --- Writes rows to path as CSV with a header (the given column order), each
@@ -114,69 +103,6 @@ function M.csv(rows, path, columns)
     error(("sweep.csv: cannot write '%s': %s"):format(path, rerr), 2)
   end
   return #rows
-end
-
-function M.run(scenario, axes, opts)
-  opts = opts or {}
-  local list = normalise_axes(axes)
-  local run = opts.run or sj.simulate
-  local total = 1
-  for _, a in ipairs(list) do total = total * #a.values end
-  local progress = opts.progress
-  if progress == nil then progress = total > 20 and is_tty_stderr() end
-  local rows, idx, t0 = {}, {}, os.clock()
-  for i = 1, #list do idx[i] = 1 end
-  for n = 1, total do
-    local patch, row = {}, {}
-    for i, a in ipairs(list) do
-      local v = a.values[idx[i]]
-      patch[a.path] = v
-      row[a.path] = v
-    end
-    local ok, res = pcall(function()
-      return summary_of(run(scenario:with(patch)))
-    end)
-    if ok then
-      row.ok = true
-      for k, v in pairs(res) do
-        if (not opts.fields) and (type(v) == "number" or type(v) == "string") then row[k] = v end
-      end
-      if opts.fields then for _, k in ipairs(opts.fields) do row[k] = res[k] end end
-    elseif opts.keep_going then
-      row.ok, row.error = false, tostring(res)
-    else
-      if progress then io.stderr:write("\n") end
-      error(("sweep: point %d of %d (%s): %s"):format(n, total, tostring(scenario:with(patch).name), tostring(res)), 2)
-    end
-    rows[n] = row
-    if progress then
-      local el = os.clock() - t0
-      io.stderr:write(("\rsweep %d/%d  %.0f%%  %.1f s elapsed, %.1f s left   "):format(
-        n, total, 100 * n / total, el, el / n * (total - n)))
-      if n == total then io.stderr:write("\n") end
-    end
-    -- next grid point: the last axis varies fastest
-    for i = #list, 1, -1 do
-      idx[i] = idx[i] + 1
-      if idx[i] <= #list[i].values then break end
-      idx[i] = 1
-    end
-  end
-  if opts.csv then
-    local cols = {}
-    for _, a in ipairs(list) do cols[#cols + 1] = a.path end
-    local extra = opts.fields
-    if not extra then
-      extra = {}
-      for _, q in ipairs(sj.summary_fields()) do
-        if q.main then extra[#extra + 1] = q.name end
-      end
-    end
-    for _, k in ipairs(extra) do cols[#cols + 1] = k end
-    if opts.keep_going then cols[#cols + 1] = "ok"; cols[#cols + 1] = "error" end
-    M.csv(rows, opts.csv, cols)
-  end
-  return rows
 end
 
 return setmetatable(M, { __call = function(_, ...) return M.run(...) end })

@@ -252,11 +252,21 @@ static void leave(lua_State *L, Sandbox *s, const Saved *sv)
     }
 }
 
-int sjl_run_sandboxed(lua_State *L, const SjlBudgets *b)
+/* sjl_run_sandboxed with the fields of the table at extra (an absolute
+ * index; 0: none) added to the sandbox */
+static int run_sandboxed_with(lua_State *L, const SjlBudgets *b, int extra)
 {
     if (!lua_checkstack(L, 8)) return LUA_ERRMEM;
     int fn = lua_gettop(L);
     push_sandbox(L);
+    if (extra) {
+        lua_pushnil(L);
+        while (lua_next(L, extra)) {
+            lua_pushvalue(L, -2);
+            lua_insert(L, -2);
+            lua_rawset(L, -4);
+        }
+    }
     lua_pushvalue(L, -1);
     if (!lua_setupvalue(L, fn, 1)) lua_pop(L, 1);
     int env = lua_gettop(L);
@@ -276,6 +286,11 @@ int sjl_run_sandboxed(lua_State *L, const SjlBudgets *b)
     lua_replace(L, fn);
     lua_settop(L, fn);
     return rc;
+}
+
+int sjl_run_sandboxed(lua_State *L, const SjlBudgets *b)
+{
+    return run_sandboxed_with(L, b, 0);
 }
 
 /* {==== scenario files ====} */
@@ -343,6 +358,30 @@ static const char *read_source(lua_State *L, const char *path, size_t *len)
     close(fd);
     luaL_pushresultsize(&buf, n);
     return lua_tolstring(L, -1, len);
+}
+
+int sjl_dofile_sandboxed(lua_State *L, const char *path, int extra)
+{
+    if (extra) extra = lua_absindex(L, extra);
+    luaL_checkstack(L, 4, "sandbox");
+    size_t len;
+    const char *src = read_source(L, path, &len);
+    if (!src) return LUA_ERRFILE;
+    const char *chunkname = lua_pushfstring(L, "@%s", path);
+    int rc = luaL_loadbufferx(L, src, len, chunkname, "t");
+    lua_remove(L, -2);
+    lua_remove(L, -2);
+    if (rc == LUA_OK) rc = run_sandboxed_with(L, NULL, extra);
+    if (rc != LUA_OK) {
+        /* runtime errors carry "path:line:" already; the budgets' do not */
+        const char *m = lua_tostring(L, -1);
+        if (!m) m = "(error object is not a string)";
+        if (strncmp(m, path, strlen(path)) != 0) {
+            lua_pushfstring(L, "%s: %s", path, m);
+            lua_remove(L, -2);
+        }
+    }
+    return rc;
 }
 
 /* Loads the chunk text at the top (chunk name chunkname), runs it in the

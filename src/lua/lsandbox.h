@@ -51,4 +51,11 @@ int sjl_load_isolated(const char *path, const SjlBudgets *b, volatile int *cance
 int sjl_load_source(lua_State *L, const char *src, size_t len, const char *label,
                     const SjlBudgets *b);
 
+/* Runs the Lua file at path in the scenario files' sandbox (the same
+ * functions and budgets), the fields of the table
+ * at extra (0: none) added to its environment. Returns LUA_OK with the
+ * file's first result pushed, or an error code with the message (naming
+ * the file) pushed. For `skipjet sweep` plans. */
+int sjl_dofile_sandboxed(lua_State *L, const char *path, int extra);
+
 #endif

@@ -310,6 +310,7 @@ int luaopen_skipjet(lua_State *L)
     sjl_open_files(L);
     sjl_open_plot(L);
     sjl_open_optimize(L);
+    sjl_open_batch(L);
     lua_newtable(L);
     lua_pushcfunction(L, mod_index);
     lua_setfield(L, -2, "__index");

@@ -86,6 +86,7 @@ void sjl_open_trajectory(lua_State *L);
 void sjl_open_files(lua_State *L);
 void sjl_open_plot(lua_State *L);
 void sjl_open_optimize(lua_State *L);
+void sjl_open_batch(lua_State *L);
 
 /* Shortest "%.Ng" that reads back to the same double. */
 void sjl_fmt_number(char *buf, size_t n, double v);

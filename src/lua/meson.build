@@ -3,7 +3,8 @@
 sjlua_sources = files('lskipjet.c', 'lpaths.c', 'lsandbox.c', 'lfiles.c',
   'lscenario.c', 'lscenario_read.c', 'lscenario_push.c', 'lscenario_source.c', 'ltrajectory.c',
   'lplot.c', 'lplot_spec.c',
-  'loptimize.c', 'loptimize_opts.c', 'loptimize_run.c', 'loptimize_result.c', 'loptimize_front.c')
+  'loptimize.c', 'loptimize_opts.c', 'loptimize_run.c', 'loptimize_result.c', 'loptimize_front.c',
+  'lbatch_plan.c', 'lbatch_run.c', 'lprogress.c')
 sjlua_deps = [core_dep, util_dep, plot_dep, lua]
 sjlua_inc = include_directories('.')
 sjlua_lib = static_library('sjlua', sjlua_sources,

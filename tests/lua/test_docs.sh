@@ -20,4 +20,23 @@ for doc in README.md share/doc/lua-api.md; do
         diag "$(cat "$dir/err")"
     fi
 done
+# share/doc/batch.md: its blocks in order as one shell script in a scratch
+# folder, with skipjet on PATH: ```lua file=NAME blocks written to NAME,
+# ```sh blocks run, plain ```lua blocks run as mission scripts
+bdir="$dir/batch"
+mkdir -p "$bdir/bin"
+ln -s "$exe" "$bdir/bin/skipjet"
+awk '
+/^```lua file=/ { sub(/^```lua file=/, ""); print "cat > " $0 " <<'"'"'__SJ_DOC__'"'"'"; mode = "file"; next }
+/^```lua$/ { k++; print "cat > doc" k ".lua <<'"'"'__SJ_DOC__'"'"'"; mode = "lua"; next }
+/^```sh$/ { mode = "sh"; next }
+/^```/ { if (mode == "file") print "__SJ_DOC__"; if (mode == "lua") print "__SJ_DOC__\nskipjet run doc" k ".lua"; mode = ""; next }
+mode != "" { print }
+' "$root/share/doc/batch.md" > "$bdir/doc.sh"
+if (cd "$bdir" && PATH="$bdir/bin:$PATH" SKIPJET_PROGRESS=0 bash -e doc.sh >"$dir/out" 2>"$dir/err"); then
+    ok 0 "the examples of share/doc/batch.md run ($(grep -c '' "$bdir/doc.sh") lines)"
+else
+    ok 1 "the examples of share/doc/batch.md run"
+    diag "$(tail -20 "$dir/err")"
+fi
 tap_done

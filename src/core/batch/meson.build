@@ -9,4 +9,6 @@ batch_sources = files(
   'batch.c',
   'plan_field.c',
   'plan.c',
+  'plan_stats.c',
+  'plan_csv.c',
 )

@@ -79,9 +79,13 @@ int sj_plan_add_output(SjPlan *p, const char *name, SjErr *err)
     for (int j = 0; j < p->noutput; j++)
         if (!strcmp(p->output[j].name, name)) return sj_err(err, SJ_EINVAL, "outputs: \"%s\" given twice", name);
     SjErr e = {0};
-    if (p->run != SJ_RUN_USER && sj_output_find(name, &o->out, &e))
-        return sj_err(err, e.code, "outputs: %s", e.msg);
-    if (p->run == SJ_RUN_USER) o->out.q = -1, o->out.unit = "";
+    o->in_summary = sj_output_find(name, &o->out, &e) == SJ_OK;
+    if (!o->in_summary) {
+        /* a user function may return outputs of its own (no unit) */
+        if (p->run != SJ_RUN_USER) return sj_err(err, e.code, "outputs: %s", e.msg);
+        o->out.q = -1;
+        o->out.unit = "";
+    }
     snprintf(o->name, sizeof o->name, "%s", name);
     p->noutput++;
     return SJ_OK;
@@ -104,6 +108,8 @@ int sj_plan_add_event(SjPlan *p, const char *text, SjErr *err)
     if (len == 0 || cmp < 0)
         return sj_err(err, SJ_EINVAL, "events: \"%s\": expected \"OUTPUT OP NUMBER\" with OP one of < <= > >=", text);
     s += (cmp == SJ_CMP_LE || cmp == SJ_CMP_GE) ? 2 : 1;
+    if (strchr("<>=!", *s))
+        return sj_err(err, SJ_EINVAL, "events: \"%s\": expected \"OUTPUT OP NUMBER\" with OP one of < <= > >=", text);
     char *end;
     double bound = strtod(s, &end);
     while (isspace((unsigned char)*end)) end++;

@@ -55,6 +55,7 @@ typedef struct SjPlanInput {
 typedef struct SjPlanOutput {
     char name[32];
     SjOutput out;
+    int in_summary; /* a summary field (a user function's outputs may be others) */
 } SjPlanOutput;
 
 typedef enum SjCmp { SJ_CMP_LT, SJ_CMP_LE, SJ_CMP_GT, SJ_CMP_GE } SjCmp;

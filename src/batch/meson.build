@@ -1,0 +1,9 @@
+# The batch command lines (skipjet sweep, skipjet merge): output folders,
+# shards, resume; part of the program.
+batch_cli_sources = files(
+  'sweep_cmd.c',
+  'sweep_files.c',
+  'sweep_lua.c',
+  'sweep_shard.c',
+  'merge_cmd.c',
+)
