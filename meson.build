@@ -45,6 +45,10 @@ endif
 have_pagmo = pagmo_dep.found()
 conf.set10('SJ_HAVE_PAGMO', have_pagmo)
 
+# MPI (Open MPI) for the work queue of `skipjet sweep` under mpirun.
+mpi_dep = dependency('mpi', language : 'c', required : get_option('mpi'))
+conf.set10('SJ_HAVE_MPI', mpi_dep.found())
+
 # Install folders. The program looks for its data and Lua modules there;
 # run from a build tree it uses the source tree instead (see the generated
 # skipjet-uninstalled file below), so no build path is compiled in.

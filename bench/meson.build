@@ -1,7 +1,7 @@
 # Benchmarks: figures, never pass or fail, one key=value line per result.
 # `meson test -C build-release --benchmark [--suite NAME] -v` runs them;
 # scripts/bench builds build-release and prints them by part (core, lua,
-# optim, plot, tui). Each suite is the part's name.
+# optim, plot, tui, sweep). Each suite is the part's name.
 bench_core = executable('bench_core', 'bench_core.c', dependencies : [core_dep])
 benchmark('core', bench_core, suite : 'core', timeout : 0)
 
@@ -20,3 +20,10 @@ if curses.found()
     args : [src_root / 'tests' / 'tui' / 'latency.sh', skipjet_exe.full_path()],
     depends : skipjet_exe, suite : 'tui', timeout : 0)
 endif
+
+# the batch engine: a 10 000-sample Monte Carlo of Fig. 7 on 1 and 2 threads
+# (and mpirun -n 1/-n 2 when built with MPI), the engine's overhead, the
+# RSS of a 10^6-point run (several minutes)
+benchmark('sweep', find_program('bash'), args : [src_root / 'scripts' / 'bench-sweep'],
+  env : ['SKIPJET=' + skipjet_exe.full_path(), 'SKIPJET_MPI=' + (mpi_dep.found() ? '1' : '0')],
+  depends : skipjet_exe, suite : 'sweep', timeout : 0)

@@ -40,7 +40,8 @@ static void help(void)
     puts("  NO_COLOR          the TUI draws without colours");
     puts("  SKIPJET_PROGRESS  0: no progress lines of long work; 1: plain lines even on a terminal");
     puts("  SKIPJET_PROGRESS_EVERY  seconds between plain progress lines (default 10)");
-    puts("  SKIPJET_SHARDS    the shard count of a Kubernetes indexed job (with JOB_COMPLETION_INDEX)\n");
+    puts("  SKIPJET_SHARDS    the shard count of a Kubernetes indexed job (with JOB_COMPLETION_INDEX)");
+    puts("  SKIPJET_CHECKPOINT_S  seconds between the checkpoints of a sweep's manifest (default 1)\n");
     puts("Batch plans (skipjet sweep) are read in the scenario files' sandbox; they write");
     puts("points.csv, stats.csv, events.csv and a manifest into DIR, byte-identical whatever");
     puts("the threads, shards (--shard, or Slurm/Kubernetes/MPI variables) and resumes.\n");

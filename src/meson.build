@@ -1,7 +1,7 @@
 # The skipjet program.
 subdir('batch')
 skipjet_sources = ['main.c', 'script.c'] + batch_cli_sources
-skipjet_deps = [core_dep, sjlua_dep, plot_dep, lua, libm]
+skipjet_deps = [core_dep, sjlua_dep, plot_dep, lua, libm] + batch_cli_deps
 if curses.found()
   skipjet_sources += tui_sources
   skipjet_deps += curses

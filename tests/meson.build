@@ -63,7 +63,8 @@ test('lua_batch', skipjet_exe, args : ['run', src_root / 'tests/lua/test_batch.l
   suite : ['skipjet', 'batch'], protocol : 'tap', timeout : 300, workdir : src_root)
 test('sweep_cli', find_program('bash'),
   args : [src_root / 'tests/batch/test_sweep_cli.sh', skipjet_exe.full_path(), src_root],
-  depends : skipjet_exe, suite : ['skipjet', 'batch'], protocol : 'tap', timeout : 600, workdir : src_root)
+  depends : skipjet_exe, suite : ['skipjet', 'batch'], protocol : 'tap', timeout : 600, workdir : src_root,
+  env : ['SKIPJET_MPI=' + (mpi_dep.found() ? '1' : '0')])
 test('cli', find_program('bash'), args : [src_root / 'tests/lua/test_cli.sh', skipjet_exe.full_path()],
   depends : skipjet_exe, suite : ['skipjet', 'lua'], protocol : 'tap', timeout : 120, workdir : src_root)
 test('docs', find_program('bash'), args : [src_root / 'tests/lua/test_docs.sh', skipjet_exe.full_path(), src_root],

@@ -7,3 +7,10 @@ batch_cli_sources = files(
   'sweep_shard.c',
   'merge_cmd.c',
 )
+
+# the MPI work queue (-Dmpi=auto: built when an MPI is found)
+batch_cli_deps = []
+if mpi_dep.found()
+  batch_cli_sources += files('sweep_mpi.c')
+  batch_cli_deps += mpi_dep
+endif

@@ -14,6 +14,7 @@
 #include <lauxlib.h>
 
 #include "batch.h"
+#include "config.h"
 #include "lbatch.h"
 #include "lprogress.h"
 #include "plan_csv.h"
@@ -21,6 +22,7 @@
 #include "sweep.h"
 #include "sweep_files.h"
 #include "sweep_lua.h"
+#include "sweep_run.h"
 #include "sweep_shard.h"
 
 const char sj_sweep_usage[] =
@@ -28,28 +30,9 @@ const char sj_sweep_usage[] =
     "                     [--chunk N] [--quiet]\n"
     "       skipjet merge [--out DIR] DIR...\n";
 
-typedef struct Sweep {
-    const char *plan_path, *out, *shard_spec;
-    int threads, resume, quiet, shards_opt;
-    long chunk;
-    char dir[4096], points[4200];
-    lua_State *L;
-    LPlan *lp;
-    SjShard shard;
-    SjManifest m;
-    int fd;
-    long base;             /* index of the engine's item 0 */
-    SjPlanWork *work;
-    int nwork;
-    SjSweepWorkers *workers;
-    char *buf;             /* one chunk's rows */
-    size_t bufcap;
-    SjlProgress prog;
-    volatile int *cancel;
-    double last_commit;    /* when the manifest was last rewritten */
-} Sweep;
 
-static double sj_now(void)
+
+double sj_now(void)
 {
     struct timespec ts;
     clock_gettime(CLOCK_MONOTONIC, &ts);
@@ -139,7 +122,7 @@ static int read_plan_body(lua_State *L)
     return 1;
 }
 
-static int read_plan(Sweep *s)
+int sj_sweep_read_plan(Sweep *s)
 {
     size_t len = 0;
     char *text = slurp(s->plan_path, &len);
@@ -202,7 +185,7 @@ static int start_resume(Sweep *s, const SjManifest *old)
     return open_points(s, s->m.bytes);
 }
 
-static int prepare_folder(Sweep *s)
+int sj_sweep_prepare(Sweep *s)
 {
     if (s->shard.count > 1) {
         int w = snprintf(NULL, 0, "%d", s->shard.count);
@@ -211,6 +194,8 @@ static int prepare_folder(Sweep *s)
         snprintf(s->dir, sizeof s->dir, "%s", s->out);
     }
     snprintf(s->points, sizeof s->points, "%s/points.csv", s->dir);
+    const char *cp = getenv("SKIPJET_CHECKPOINT_S");
+    s->checkpoint_s = cp && atof(cp) >= 0 ? atof(cp) : 1.0;
     SjErr e = {0};
     if (sj_mkdir_p(s->dir, &e)) return fail("%s%s", e.msg, "");
     sj_manifest_from_plan(&s->m, &s->lp->p, s->lp->hash_hex, s->plan_path);
@@ -229,7 +214,7 @@ static int prepare_folder(Sweep *s)
 
 /* {==== the run ====} */
 
-static int eval(void *ud, int thread, long i, void *rec, SjErr *err)
+int sj_sweep_eval(void *ud, int thread, long i, void *rec, SjErr *err)
 {
     Sweep *s = ud;
     int rc = sj_plan_eval(&s->lp->p, &s->work[thread], thread, s->base + i, rec, s->cancel);
@@ -237,7 +222,7 @@ static int eval(void *ud, int thread, long i, void *rec, SjErr *err)
     return rc;
 }
 
-static int sink(void *ud, long first, long count, const void *recs, SjErr *err)
+int sj_sweep_sink(void *ud, long first, long count, const void *recs, SjErr *err)
 {
     Sweep *s = ud;
     const SjPlan *p = &s->lp->p;
@@ -263,28 +248,28 @@ static int sink(void *ud, long first, long count, const void *recs, SjErr *err)
     s->m.next = s->base + first + count;
     /* a checkpoint at most once a second: a resume finds the rows after it */
     double t = sj_now();
-    if (t - s->last_commit < 1.0) return SJ_OK;
+    if (t - s->last_commit < s->checkpoint_s) return SJ_OK;
     s->last_commit = t;
     return sj_manifest_write(s->dir, &s->m, 0, err);
 }
 
-static void progress(void *ud, long done, long n)
+void sj_sweep_progress(void *ud, long done, long n)
 {
     (void)n;
     Sweep *s = ud;
     sjl_progress_update(&s->prog, s->base - s->m.first + done);
 }
 
-static int setup_run(Sweep *s, SjBatch *b)
+int sj_sweep_setup(Sweep *s, SjBatch *b)
 {
     const SjPlan *p = &s->lp->p;
     b->n = s->m.end - s->m.next;
     b->rec_size = sj_plan_record_size(p);
     b->threads = s->threads;
     b->chunk = s->chunk;
-    b->eval = eval;
-    b->sink = sink;
-    b->progress = progress;
+    b->eval = sj_sweep_eval;
+    b->sink = sj_sweep_sink;
+    b->progress = sj_sweep_progress;
     b->ud = s;
     b->cancel = s->cancel;
     s->base = s->m.next;
@@ -303,7 +288,7 @@ static int setup_run(Sweep *s, SjBatch *b)
 }
 
 /* points.csv read back: stats.csv, events.csv, the manifest completed */
-static int finish(Sweep *s)
+int sj_sweep_finish(Sweep *s)
 {
     const SjPlan *p = &s->lp->p;
     SjPlanStats st;
@@ -328,7 +313,7 @@ static int finish(Sweep *s)
 static int run(Sweep *s)
 {
     SjBatch b = {0};
-    if (setup_run(s, &b)) return 1;
+    if (sj_sweep_setup(s, &b)) return 1;
     long total = s->m.end - s->m.first;
     sjl_progress_start(&s->prog, "sweep", total, s->m.next - s->m.first, s->quiet ? 0 : -1);
     long done = 0;
@@ -346,7 +331,7 @@ static int run(Sweep *s)
         return 130;
     }
     if (rc) return fail("%s%s", e.msg, "");
-    return finish(s);
+    return sj_sweep_finish(s);
 }
 
 static void on_term(int sig)
@@ -362,24 +347,39 @@ int sj_cmd_sweep(int argc, char **argv)
     s.fd = -1;
     int status = parse_args(&s, argc, argv);
     if (status) return status;
+    int mpi = 0, rank = 0, size = 1;
+#if SJ_HAVE_MPI
+    mpi = sj_sweep_mpi_init(&argc, &argv, &rank, &size);
+    if (mpi && !s.threads) s.threads = 1; /* the ranks are the parallelism */
+#endif
     SjErr e = {0};
-    if (sj_shard_resolve(s.shard_spec, s.shards_opt, 1, &s.shard, &e)) {
-        fprintf(stderr, "skipjet: sweep: %s\n", e.msg);
-        return 2;
+    if (sj_shard_resolve(s.shard_spec, s.shards_opt, !mpi, &s.shard, &e)) {
+        if (rank == 0) fprintf(stderr, "skipjet: sweep: %s\n", e.msg);
+        status = 2;
     }
-    s.L = sj_script_new();
-    if (!s.L) return fail("cannot create a Lua state (out of memory)%s%s", "", "");
-    sj_script_catch_sigint(s.L);
-    signal(SIGTERM, on_term); /* job engines stop jobs with SIGTERM: end as on Ctrl-C */
-    s.cancel = sjl_get_cancel(s.L);
-    status = read_plan(&s);
-    if (!status) status = prepare_folder(&s);
-    if (!status) status = run(&s);
+    s.L = status ? NULL : sj_script_new();
+    if (!status && !s.L) status = fail("cannot create a Lua state (out of memory)%s%s", "", "");
+    if (!status) {
+        sj_script_catch_sigint(s.L);
+        signal(SIGTERM, on_term); /* job engines stop jobs with SIGTERM: end as on Ctrl-C */
+        s.cancel = sjl_get_cancel(s.L);
+        s.quiet |= rank != 0;
+        status = sj_sweep_read_plan(&s);
+    }
+#if SJ_HAVE_MPI
+    if (mpi) status = sj_sweep_mpi_run(&s, rank, size, status);
+#endif
+    if (!mpi && !status) status = sj_sweep_prepare(&s);
+    if (!mpi && !status) status = run(&s);
     if (s.fd >= 0) close(s.fd);
     for (int t = 0; t < s.nwork; t++) sj_plan_work_free(&s.work[t]);
     free(s.work);
     sj_workers_free(s.workers);
     free(s.buf);
-    lua_close(s.L);
+    if (s.L) lua_close(s.L);
+#if SJ_HAVE_MPI
+    sj_sweep_mpi_end();
+#endif
+    (void)size;
     return status;
 }

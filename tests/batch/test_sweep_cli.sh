@@ -75,8 +75,17 @@ else
 fi
 
 # interruptions: each run is stopped once its manifest vouches for 100
-# points (polled), so the stop falls in the middle on any machine
-sed 's/samples = 90/samples = 3000/' mc.lua > big.lua
+# points (polled; a checkpoint after every chunk), so the stop falls in
+# the middle on any machine; a glide, so that 3000 points stay quick
+cat > big.lua <<'PLAN'
+return {
+  base = { mode = "glide", vehicle = { fuel = 0 }, start = { H = 20000, V = 1500 }, output = { dt = 0 } },
+  montecarlo = { samples = 3000, seed = 5, dispersions = {
+    ["vehicle.K"] = { "normal", 0.05 }, ["vehicle.mass"] = { "normal", 0.01, relative = true } } },
+  outputs = { "range", "duration" },
+}
+PLAN
+export SKIPJET_CHECKPOINT_S=0
 "$sj" sweep big.lua --out big -q --chunk 8
 started() { # DIR: wait until DIR's manifest shows 100 points or more (30 s at most)
     local i
@@ -102,6 +111,16 @@ started int; kill -INT $pid; wait $pid; rc=$?
 check "SIGINT: exit 130 and a message saying how to go on" '[ $rc = 130 ] && grep -q "interrupted: .* --resume goes on" int.err'
 "$sj" sweep big.lua --out int -q --resume
 check "interrupted and resumed: byte-identical" "same big int"
+# a checkpoint behind the rows (kill -9 between two checkpoints): the whole
+# rows past it are kept, a torn one cut
+cp -r big behind
+off=$(head -n 101 behind/points.csv | wc -c)
+sed -i -e "s/^next=.*/next=100/" -e "s/^bytes=.*/bytes=$off/" -e "s/^complete=.*/complete=0/" behind/manifest
+head -n 2001 big/points.csv > behind/points.csv
+sed -n 2002p big/points.csv | head -c 25 >> behind/points.csv
+rm behind/stats.csv behind/events.csv
+"$sj" sweep big.lua --out behind -q --resume
+check "resume from a checkpoint 1900 rows behind the file, with a torn row: byte-identical" "same big behind"
 "$sj" sweep big.lua --out int -q --resume
 check "resuming a complete run changes nothing" "same big int"
 
@@ -167,4 +186,19 @@ PLAN
 "$sj" sweep fn.lua --out fn1 --threads 1 -q && "$sj" sweep fn.lua --out fn2 --threads 2 -q
 check "a point function: 1 and 2 threads (one Lua state each) byte-identical" "same fn1 fn2"
 check "a failing point function is a row with its message" 'grep -q "^5,.*point five fails" fn1/points.csv && grep -q "^calls,.*,7,1$" fn1/stats.csv'
+# the MPI work queue (when built with MPI and mpirun is there)
+if [ "${SKIPJET_MPI:-0}" = 1 ] && command -v mpirun >/dev/null; then
+    mpi=(mpirun --oversubscribe --allow-run-as-root)
+    "${mpi[@]}" -n 3 "$sj" sweep mc.lua --out mpi3 -q 2> mpi.err; ok $? "mpirun -n 3 skipjet sweep"
+    check "MPI, 3 ranks: byte-identical to one thread" "same t1 mpi3"
+    "${mpi[@]}" -n 2 "$sj" sweep big.lua --out mpik --chunk 8 2> mpi.err & pid=$!
+    started mpik; kill -INT $pid; wait $pid
+    check "MPI, interrupted: a checkpoint short of the end" 'grep -q "^complete=0$" mpik/manifest'
+    "${mpi[@]}" -n 3 "$sj" sweep big.lua --out mpik -q --resume 2> mpi.err
+    check "MPI: interrupted with 2 ranks, resumed with 3: byte-identical" "same big mpik"
+    "${mpi[@]}" -n 2 "$sj" sweep mc.lua --out t1 > /dev/null 2> mpi.err
+    check "MPI: an existing run without --resume is refused by rank 0" 'grep -q "holds a run already" mpi.err && same t1 t2'
+else
+    echo "ok $((n += 1)) - MPI work queue # SKIP not built with MPI (or no mpirun)"
+fi
 tap_done
