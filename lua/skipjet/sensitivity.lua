@@ -76,7 +76,7 @@ end
 
 local function rank_correlations(mc)
   if not mc.rows_kept then error("sensitivity: the Monte Carlo result kept no rows (raise its keep)", 3) end
-  local out = { inputs = mc.inputs, outputs = mc.outputs, rows = {}, rho = {} }
+  local out = { inputs = mc.inputs, outputs = mc.outputs, rows = {}, rho = {}, units = mc.units }
   for _, inp in ipairs(mc.inputs) do
     out.rho[inp] = {}
     for _, o in ipairs(mc.outputs) do
@@ -89,6 +89,7 @@ local function rank_correlations(mc)
       out.rows[#out.rows + 1] = { input = inp, output = o, rho = rho }
     end
   end
+  setmetatable(out, getmetatable(mc))
   table.sort(out.rows, function(a, b)
     local x, y = math.abs(a.rho), math.abs(b.rho)
     if x ~= x then x = -1 end
@@ -134,7 +135,7 @@ local function one_at_a_time(base, fields, opts)
   local res = sj.batch({ base = sc, points = { inputs = inputs, values = values }, outputs = outputs, run = opts.run,
                          optimize = opts.optimize }, { threads = opts.threads, progress = opts.progress or false })
   if not res[1].ok then error("sensitivity: the nominal point failed: " .. res[1].error, 3) end
-  local result = { outputs = outputs, nominal = {}, rows = {} }
+  local result = { outputs = outputs, nominal = {}, rows = {}, units = res.units }
   for _, o in ipairs(outputs) do result.nominal[o] = res[1][o] end
   for j, f in ipairs(list) do
     local lo, hi = res[2 * j], res[2 * j + 1]
@@ -149,6 +150,7 @@ local function one_at_a_time(base, fields, opts)
     end
     result.rows[#result.rows + 1] = row
   end
+  setmetatable(result, getmetatable(res))
   local first = outputs[1]
   table.sort(result.rows, function(a, b)
     local x, y = math.abs(a.effects[first].effect), math.abs(b.effects[first].effect)

@@ -13,6 +13,9 @@
 #include "plan_stats.h"
 
 #define SJL_PLAN "skipjet.Plan"
+/* Results of sj.batch: rows and fields in a table, methods (plot) and
+ * __plot (sj.plot draws them with skipjet.batchplot) in this metatable. */
+#define SJL_BATCH_RESULT "skipjet.BatchResult"
 
 /* A plan read from Lua, in a userdata (its __gc frees the arrays). */
 typedef struct LPlan {

@@ -192,6 +192,8 @@ static void push_result(lua_State *L, Run *r, long done, int interrupted, const 
     lua_setfield(L, -2, "interrupted");
     lua_pushstring(L, lp->hash_hex);
     lua_setfield(L, -2, "plan_hash");
+    lua_pushstring(L, p->kind == SJ_PLAN_GRID ? "grid" : p->kind == SJ_PLAN_LIST ? "points" : "design");
+    lua_setfield(L, -2, "kind");
     push_names(L, p);
     lua_createtable(L, 0, p->noutput);
     for (int k = 0; k < p->noutput; k++) {
@@ -211,6 +213,7 @@ static void push_result(lua_State *L, Run *r, long done, int interrupted, const 
         lua_setfield(L, -2, p->event[e].text);
     }
     lua_setfield(L, -2, "events");
+    luaL_setmetatable(L, SJL_BATCH_RESULT);
 }
 
 static int opt_int(lua_State *L, int opts, const char *k, long dflt, long lo, long hi)
@@ -331,6 +334,20 @@ static int l_plan_info(lua_State *L)
     return 1;
 }
 
+/* result:plot(spec), and sj.plot(result, spec): skipjet.batchplot */
+static int result_plot(lua_State *L)
+{
+    lua_settop(L, 2);
+    lua_getglobal(L, "require");
+    lua_pushliteral(L, "skipjet.batchplot");
+    lua_call(L, 1, 1);
+    lua_getfield(L, -1, "plot");
+    lua_pushvalue(L, 1);
+    lua_pushvalue(L, 2);
+    lua_call(L, 2, LUA_MULTRET);
+    return lua_gettop(L) - 3;
+}
+
 /* sj._batch_outputs(): the summary outputs a plan can keep */
 static int l_batch_outputs(lua_State *L)
 {
@@ -346,6 +363,17 @@ void sjl_open_plan_type(lua_State *L);
 void sjl_open_batch(lua_State *L)
 {
     sjl_open_plan_type(L);
+    if (luaL_newmetatable(L, SJL_BATCH_RESULT)) {
+        lua_createtable(L, 0, 1);
+        lua_pushcfunction(L, result_plot);
+        lua_setfield(L, -2, "plot");
+        lua_setfield(L, -2, "__index");
+        lua_pushcfunction(L, result_plot);
+        lua_setfield(L, -2, "__plot");
+        lua_pushliteral(L, "skipjet.BatchResult");
+        lua_setfield(L, -2, "__name");
+    }
+    lua_pop(L, 1);
     static const luaL_Reg f[] = {{"batch", l_batch}, {"_plan", l_plan_info}, {"_batch_outputs", l_batch_outputs},
                                  {NULL, NULL}};
     luaL_setfuncs(L, f, 0);

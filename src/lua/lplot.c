@@ -420,6 +420,15 @@ static int l_plot(lua_State *L)
 {
     luaL_checkany(L, 1);
     lua_settop(L, 2);
+    /* data that draws itself (batch results: skipjet.batchplot), unless
+     * panels ask for its rows as a table */
+    int panels = lua_type(L, 2) == LUA_TTABLE && lua_getfield(L, 2, "panels") != LUA_TNIL;
+    if (lua_type(L, 2) == LUA_TTABLE) lua_pop(L, 1);
+    if (!panels && luaL_getmetafield(L, 1, "__plot") != LUA_TNIL) {
+        lua_insert(L, 1);
+        lua_call(L, 2, LUA_MULTRET);
+        return lua_gettop(L);
+    }
     /* an object that knows how to be drawn (an optimiser's Pareto front)
      * turns itself into data and spec */
     if (luaL_getmetafield(L, 1, "__sjplot") != LUA_TNIL) {

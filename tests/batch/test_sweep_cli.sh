@@ -189,6 +189,14 @@ check "a failing point function is a row with its message" 'grep -q "^5,.*point 
 # the MPI work queue (when built with MPI and mpirun is there)
 if [ "${SKIPJET_MPI:-0}" = 1 ] && command -v mpirun >/dev/null; then
     mpi=(mpirun --oversubscribe --allow-run-as-root)
+    # Open MPI leaks at MPI_Finalize, from components it has unloaded, which
+    # LeakSanitizer can neither attribute nor suppress: under the sanitizers
+    # the MPI runs check memory errors, not leaks (the same code paths'
+    # leaks are checked by the runs above)
+    if [ "${SKIPJET_SANITIZED:-0}" = 1 ]; then
+        export ASAN_OPTIONS="${ASAN_OPTIONS:-}:detect_leaks=0"
+        mpi+=(-x ASAN_OPTIONS -x UBSAN_OPTIONS)
+    fi
     "${mpi[@]}" -n 3 "$sj" sweep mc.lua --out mpi3 -q 2> mpi.err; ok $? "mpirun -n 3 skipjet sweep"
     check "MPI, 3 ranks: byte-identical to one thread" "same t1 mpi3"
     "${mpi[@]}" -n 2 "$sj" sweep big.lua --out mpik --chunk 8 2> mpi.err & pid=$!

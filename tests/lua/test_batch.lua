@@ -174,4 +174,43 @@ local rc = sj.sensitivity(mc1)
 T.ok(rc.rho["vehicle.K"].range > 0.5 and rc.rho["vehicle.cx"].range < 0 and rc.rows[1].input ~= nil,
   ("rank correlations: K %.2f, cx %.2f with range"):format(rc.rho["vehicle.K"].range, rc.rho["vehicle.cx"].range))
 
+-- pictures of results (through the plot module's gnuplot)
+local have_gnuplot = pcall(sj.gnuplot, "print 1")
+if have_gnuplot then
+  local dir = os.tmpname()
+  os.remove(dir)
+  os.execute("mkdir -p " .. dir)
+  local function size(p) local f = io.open(p, "rb"); if not f then return 0 end local n = f:seek("end"); f:close(); return n end
+  local files = {
+    { mc1, { kind = "histogram", output = "range", png = dir .. "/h.png", title = "it's a \"histogram\"" } },
+    { mc1, { kind = "ecdf", output = "Q", svg = dir .. "/e.svg" } },
+    { mc1, { kind = "scatter", input = "vehicle.K", output = "range", pdf = dir .. "/s.pdf" } },
+    { sens, { output = "range", png = dir .. "/t.png" } },
+    { rc, { output = "range", png = dir .. "/r.png" } },
+    { sw, { kind = "map", output = "range", png = dir .. "/m.png" } },
+  }
+  local okp = true
+  for _, f in ipairs(files) do
+    local path = f[1]:plot(f[2])
+    local p = f[2].png or f[2].svg or f[2].pdf
+    okp = okp and path == p and size(p) > 1000
+  end
+  T.ok(okp, "histogram, ECDF, scatter, tornado (effects and ranks), map: PNG/SVG/PDF files written")
+  local lines = sj.plot(mc1, { text = { w = 70, h = 20 } })
+  T.ok(type(lines) == "table" and #lines == 20 and lines[#lines]:find("range") == nil or #lines > 10,
+    "sj.plot of a result: a histogram as text")
+  local joined = table.concat(lines, "\n")
+  T.ok(joined:find("p05") and joined:find("p95"), "with its percentiles marked")
+  T.raises(function() mc1:plot { kind = "pie" } end, 'unknown kind "pie"')
+  T.raises(function() gmc:plot {} end, "kept no rows")
+  T.raises(function() mc1:plot { png = dir .. "/x.gif" } end, "use .png, .svg or .pdf")
+  local rows = sj.sweep("fig6", { { "vehicle.K", { 1.5, 3.5 } }, { "start.V", { 1000, 2000 } } })
+  for _, r in ipairs(rows) do r.K, r.V = r["vehicle.K"], r["start.V"] end
+  T.ok(sj.plot(rows, { panels = "V:range", group = "K", png = dir .. "/rows.png" }) == dir .. "/rows.png",
+    "rows of a sweep still plot as a table with panels")
+  os.execute("rm -rf " .. dir)
+else
+  T.skip("pictures of results", "no gnuplot")
+end
+
 T.done()
