@@ -253,11 +253,18 @@ local sw = sweep(sj.preset("fig5"), { { "vehicle.K", { 1.5, 3.5 } }, { "start.V"
 T.ok(#sw == 4 and sw[1]["vehicle.K"] == 1.5 and sw[2]["start.V"] == 1500 and sw[4].range > sw[1].range,
   "sweep runs the grid, last axis fastest")
 local fh = io.open(dir .. "/sweep.csv")
-T.ok(fh and fh:read("*l"):find("^index,vehicle.K %[%-%],start.V %[m/s%],range %[m%],"), "sweep writes CSV with units")
+local head = fh and fh:read("*l") or ""
+T.ok(head:find("^index,vehicle.K %[%-%],start.V %[m/s%],range %[m%],"), "sweep writes CSV with units: " .. head)
 if fh then fh:close() end
-local main = {}
-for _, q in ipairs(sj.summary_fields()) do if q.main then main[#main + 1] = q.name end end
-T.ok(#main == 17 and select(2, head:gsub(",", "")) == 2 + #main - 1, "the CSV has the axes and the main quantities")
+local main, all_in = 0, true
+for _, q in ipairs(sj.summary_fields()) do
+  if q.main and q.type ~= "string" and q.type ~= "enum" then
+    main = main + 1
+    all_in = all_in and head:find("," .. q.name:gsub("%p", "%%%0") .. "[ ,]") ~= nil
+  end
+end
+T.ok(main >= 15 and all_in and select(2, head:gsub(",", "")) == 3 + #sw.outputs,
+  "the CSV has the index, the axes, every output (the main quantities among them) and the status")
 local buf = {}
 local sink = { write = function(self, ...) for _, x in ipairs { ... } do buf[#buf + 1] = x end return self end }
 sj.report.table(sw, { "vehicle.K", "start.V", "range" }, { out = sink })
