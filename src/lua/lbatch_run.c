@@ -1,13 +1,15 @@
 /* sj.batch(plan [, opts]): a plan run in this process on the batch
  * engine's threads, the result as a Lua table: the rows (when they fit
  * opts.keep), the statistics per output and the events; opts.csv streams
- * points.csv's rows to a file. Also the Lua point function's call. */
-#include <errno.h>
+ * points.csv's rows to a file, written whole or not at all (atomic_file.h:
+ * an error or an interrupt leaves the old file). Also the Lua point
+ * function's call. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
+#include "atomic_file.h"
 #include "batch.h"
 #include "lbatch.h"
 #include "lprogress.h"
@@ -71,6 +73,37 @@ int sjl_plan_call(lua_State *L, int fn_idx, const SjPlan *p, long i, const SjSce
 
 /* {==== the run ====} */
 
+/* opts.csv: rows through a 64 KiB buffer into an atomic file */
+typedef struct BatchCsv {
+    SjAtomicFile f;
+    int open;  /* f is open: commit or abort it */
+    int rc;
+    SjErr err;
+    size_t len;
+    char buf[65536];
+} BatchCsv;
+
+static void csv_put(BatchCsv *c, const char *s, size_t n)
+{
+    if (c->rc != SJ_OK) return;
+    if (c->len + n > sizeof c->buf) {
+        c->rc = sj_afile_write(&c->f, c->buf, c->len, &c->err);
+        c->len = 0;
+    }
+    if (c->rc == SJ_OK) memcpy(c->buf + c->len, s, n), c->len += n;
+}
+
+/* Commits (keep) or drops the file; SJ_OK or the first error (in c->err). */
+static int csv_close(BatchCsv *c, int keep)
+{
+    if (!c->open) return c->rc;
+    c->open = 0;
+    if (keep && c->rc == SJ_OK && c->len) c->rc = sj_afile_write(&c->f, c->buf, c->len, &c->err);
+    if (keep && c->rc == SJ_OK) return c->rc = sj_afile_commit(&c->f, &c->err);
+    sj_afile_abort(&c->f);
+    return c->rc;
+}
+
 typedef struct Run {
     const SjPlan *p;
     lua_State *L; /* for a point function: the calling state, one thread */
@@ -81,8 +114,7 @@ typedef struct Run {
     size_t rec_size;
     unsigned char *kept; /* all records, when n <= keep */
     SjPlanStats stats;
-    FILE *csv;
-    int csv_failed;
+    BatchCsv *csv;
     SjlProgress progress;
 } Run;
 
@@ -109,10 +141,10 @@ static int sink(void *ud, long first, long count, const void *recs, SjErr *err)
     for (long k = 0; k < count; k++) {
         if (sj_plan_stats_add(&r->stats, r->p, b + (size_t)k * r->rec_size))
             return sj_err(err, SJ_ENOMEM, "batch: out of memory for the statistics");
-        if (r->csv && !r->csv_failed) {
+        if (r->csv && r->csv->rc == SJ_OK) {
             char line[SJ_PLAN_CSV_LINE];
             size_t len = sj_plan_csv_row(r->p, first + k, b + (size_t)k * r->rec_size, line, sizeof line);
-            if (fwrite(line, 1, len, r->csv) != len) r->csv_failed = errno ? errno : EIO;
+            csv_put(r->csv, line, len);
         }
     }
     return SJ_OK;
@@ -249,11 +281,14 @@ static int batch_body(lua_State *L)
         lua_pop(L, 1);
         lua_getfield(L, opts, "csv");
         if (lua_isstring(L, -1)) {
-            r->csv = fopen(lua_tostring(L, -1), "w");
-            if (!r->csv) luaL_error(L, "batch: cannot write '%s': %s", lua_tostring(L, -1), strerror(errno));
+            r->csv = calloc(1, sizeof *r->csv);
+            if (!r->csv) luaL_error(L, "batch: out of memory");
+            if (sj_afile_open(&r->csv->f, lua_tostring(L, -1), 0, &r->csv->err))
+                luaL_error(L, "batch: %s", r->csv->err.msg);
+            r->csv->open = 1;
             char line[SJ_PLAN_CSV_LINE];
             size_t len = sj_plan_csv_header(p, line, sizeof line);
-            if (fwrite(line, 1, len, r->csv) != len) r->csv_failed = errno ? errno : EIO;
+            csv_put(r->csv, line, len);
         }
         lua_pop(L, 1);
     }
@@ -284,13 +319,8 @@ static int batch_body(lua_State *L)
     int rc = sj_batch_run(&b, &done, &e);
     sjl_progress_end(&r->progress, done);
     if (rc && rc != SJ_EINTR) luaL_error(L, "batch: %s", e.msg);
-    if (r->csv) {
-        int bad = r->csv_failed || fflush(r->csv) != 0;
-        int ce = fclose(r->csv);
-        r->csv = NULL;
-        if (bad || ce) luaL_error(L, "batch: writing opts.csv failed: %s", strerror(r->csv_failed ? r->csv_failed : errno));
-    }
     if (rc == SJ_EINTR) return luaL_error(L, "interrupted!");
+    if (r->csv && csv_close(r->csv, 1)) luaL_error(L, "batch: opts.csv: %s", r->csv->err.msg);
     push_result(L, r, done, 0, lp);
     return 1;
 }
@@ -311,7 +341,8 @@ static int l_batch(lua_State *L)
     lua_pushvalue(L, 2);
     lua_pushlightuserdata(L, &r);
     int rc = lua_pcall(L, 3, 1, 0);
-    if (r.csv) fclose(r.csv);
+    if (r.csv) csv_close(r.csv, 0); /* an error or interrupt: the old file stays */
+    free(r.csv);
     for (int t = 0; t < r.nwork; t++) sj_plan_work_free(&r.work[t]);
     free(r.work);
     free(r.kept);

@@ -174,6 +174,32 @@ local rc = sj.sensitivity(mc1)
 T.ok(rc.rho["vehicle.K"].range > 0.5 and rc.rho["vehicle.cx"].range < 0 and rc.rows[1].input ~= nil,
   ("rank correlations: K %.2f, cx %.2f with range"):format(rc.rho["vehicle.K"].range, rc.rho["vehicle.cx"].range))
 
+-- opts.csv: points.csv's header and rows, written whole or not at all
+do
+  local path = os.tmpname()
+  local cv = sj.sweep("fig5", { ["vehicle.K"] = { 2, 3 } }, { outputs = { "range", "burns" }, csv = path })
+  local lines = {}
+  for l in io.lines(path) do lines[#lines + 1] = l end
+  local good = #lines == 3 and lines[1] == "index,vehicle.K [-],range [m],burns,status"
+  for i = 1, 2 do
+    local c = {}
+    for x in (lines[i + 1] or ""):gmatch("[^,]+") do c[#c + 1] = x end
+    good = good and tonumber(c[1]) == i - 1 and tonumber(c[2]) == cv[i]["vehicle.K"] and tonumber(c[3]) == cv[i].range
+      and tonumber(c[4]) == cv[i].burns and c[5] == "ok"
+  end
+  T.ok(good, "opts.csv: the header (units from the schemas), one row per point, the status: " .. (lines[1] or ""))
+  sj.write_file(path, "old\n")
+  T.raises(function()
+    sj.sweep("fig5", { ["vehicle.K"] = { 2, 3, 3.5 } }, { outputs = { "range" }, csv = path,
+      run = function(sc, p) if p.index == 2 then error("interrupted!") end return sj.simulate(sc) end })
+  end, "interrupted!", "a batch stopped by an interrupt")
+  local f = io.open(path)
+  local after = f:read("a")
+  f:close()
+  T.ok(after == "old\n", "an interrupted batch leaves the old opts.csv file as it was")
+  os.remove(path)
+end
+
 -- pictures of results (through the plot module's gnuplot)
 local have_gnuplot = pcall(sj.gnuplot, "print 1")
 if have_gnuplot then
