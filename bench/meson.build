@@ -23,7 +23,8 @@ endif
 
 # the batch engine: a 10 000-sample Monte Carlo of Fig. 7 on 1 and 2 threads
 # (and mpirun -n 1/-n 2 when built with MPI), the engine's overhead, the
-# RSS of a 10^6-point run (several minutes)
+# RSS of a 10^6-point run (several minutes; SJ_BENCH_SWEEP_QUICK=1: 1/20 of
+# the points, to check that it runs)
 benchmark('sweep', find_program('bash'), args : [src_root / 'scripts' / 'bench-sweep'],
   env : ['SKIPJET=' + skipjet_exe.full_path(), 'SKIPJET_MPI=' + (mpi_dep.found() ? '1' : '0')],
   depends : skipjet_exe, suite : 'sweep', timeout : 0)
