@@ -199,10 +199,24 @@ if [ "${SKIPJET_MPI:-0}" = 1 ] && command -v mpirun >/dev/null; then
     fi
     "${mpi[@]}" -n 3 "$sj" sweep mc.lua --out mpi3 -q 2> mpi.err; ok $? "mpirun -n 3 skipjet sweep"
     check "MPI, 3 ranks: byte-identical to one thread" "same t1 mpi3"
-    "${mpi[@]}" -n 2 "$sj" sweep big.lua --out mpik --chunk 8 2> mpi.err & pid=$!
+    # big.lua's points, each flown 10 times (the same rows, slower): a run
+    # that a SIGINT through mpirun reaches before its end
+    cat > slow.lua <<'PLAN'
+return {
+  base = { mode = "glide", vehicle = { fuel = 0 }, start = { H = 20000, V = 1500 }, output = { dt = 0 } },
+  montecarlo = { samples = 3000, seed = 5, dispersions = {
+    ["vehicle.K"] = { "normal", 0.05 }, ["vehicle.mass"] = { "normal", 0.01, relative = true } } },
+  outputs = { "range", "duration" },
+  run = function(sc)
+    for _ = 1, 9 do sj.simulate(sc) end
+    return sj.simulate(sc)
+  end,
+}
+PLAN
+    "${mpi[@]}" -n 2 "$sj" sweep slow.lua --out mpik --chunk 8 2> mpi.err & pid=$!
     started mpik; kill -INT $pid; wait $pid
     check "MPI, interrupted: a checkpoint short of the end" 'grep -q "^complete=0$" mpik/manifest'
-    "${mpi[@]}" -n 3 "$sj" sweep big.lua --out mpik -q --resume 2> mpi.err
+    "${mpi[@]}" -n 3 "$sj" sweep slow.lua --out mpik -q --resume 2> mpi.err
     check "MPI: interrupted with 2 ranks, resumed with 3: byte-identical" "same big mpik"
     "${mpi[@]}" -n 2 "$sj" sweep mc.lua --out t1 > /dev/null 2> mpi.err
     check "MPI: an existing run without --resume is refused by rank 0" 'grep -q "holds a run already" mpi.err && same t1 t2'
