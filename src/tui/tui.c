@@ -218,6 +218,7 @@ static int session_start(Tui *t, const char *file)
         fprintf(stderr, "skipjet: cannot start the worker threads\n");
         return 1;
     }
+    t->braille = sj_plot_braille_ok(); /* after setlocale; NO_COLOR or a non-UTF-8 locale: text */
     tui_console_line(t, "-- skipjet Lua console: `scenario`, `traj`, sj = require \"skipjet\"; ? for help",
                      CL_INFO);
     tui_model_simulate(t);

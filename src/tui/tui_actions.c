@@ -226,8 +226,19 @@ static TuiRedo act_pin(Tui *t, TuiAction a)
 
 static TuiRedo act_toggle(Tui *t, TuiAction a)
 {
-    if (a == ACT_BARS) t->bars = !t->bars;
-    else t->zoom = !t->zoom;
+    if (a == ACT_BARS) {
+        t->bars = !t->bars;
+    } else if (a == ACT_BRAILLE) {
+        t->braille = !t->braille;
+        if (t->braille && !sj_plot_braille_ok()) {
+            t->braille = 0;
+            tui_msg(t, 1, "braille plots need a UTF-8 locale and no NO_COLOR");
+        } else {
+            tui_msg(t, 0, t->braille ? "plot in braille dots" : "plot in gnuplot's text");
+        }
+    } else {
+        t->zoom = !t->zoom;
+    }
     return REDO_PLOT;
 }
 
@@ -438,7 +449,7 @@ static const TuiHandler handlers[ACT_COUNT] = {
     [ACT_COL_LEFT] = act_column, [ACT_COL_RIGHT] = act_column,
     [ACT_BURN_ADD] = act_burn, [ACT_BURN_DEL] = act_burn,
     [ACT_VIEW_NEXT] = act_view, [ACT_VIEW_PREV] = act_view, [ACT_PIN] = act_pin,
-    [ACT_BARS] = act_toggle, [ACT_ZOOM] = act_toggle,
+    [ACT_BARS] = act_toggle, [ACT_BRAILLE] = act_toggle, [ACT_ZOOM] = act_toggle,
     [ACT_OPTIMIZE] = act_optimize, [ACT_CONSOLE] = act_console,
     [ACT_OPEN] = act_file, [ACT_SAVE] = act_file, [ACT_PNG] = act_file, [ACT_CSV] = act_file,
     [ACT_HELP] = act_help, [ACT_QUIT] = act_quit, [ACT_REDRAW] = act_redraw, [ACT_ESC] = act_esc,

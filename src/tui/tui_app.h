@@ -126,6 +126,7 @@ typedef struct Tui {
 
     /* plot */
     int view, bars, zoom;
+    int braille;            /* the plot pane in braille dots (t toggles; off: gnuplot's text) */
     TuiPlotOut *plot;       /* last text plot */
 
     TuiConsole con;

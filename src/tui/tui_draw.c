@@ -180,6 +180,23 @@ static const char *plot_note(Tui *t, const TuiBox *b)
     return NULL;
 }
 
+/* a braille plot: each cell in the colour of what it shows */
+static void draw_cells(Tui *t, const TuiPlotOut *o, const TuiBox *b)
+{
+    for (int i = 0; i < o->nlines && i < b->h; i++) {
+        move(b->y + i, b->x);
+        for (int k = 0; k < o->ncols && k < b->w; k++) {
+            const SjPlotCell *c = &o->cells[(size_t)i * (size_t)o->ncols + (size_t)k];
+            wchar_t wc[2] = {(wchar_t)(c->ch ? c->ch : ' '), 0};
+            attr_t a = c->color < C_NCELL ? A(C_CELL0 + c->color, 0) : 0;
+            if (c->color >= SJ_PLOT_CELL_SERIES && !t->term.color) a = A_BOLD;
+            if (a) attron(a);
+            addnwstr(wc, 1);
+            if (a) attroff(a);
+        }
+    }
+}
+
 static void draw_plot(Tui *t)
 {
     TuiBox b = t->lay.plot;
@@ -193,6 +210,10 @@ static void draw_plot(Tui *t)
     }
     if (o->rc < 0) {
         draw_wrapped(b.y + 1, b.x + 1, b.w - 2, b.y + b.h, A(C_ERR, A_BOLD), o->msg);
+        return;
+    }
+    if (o->cells) {
+        draw_cells(t, o, &b);
         return;
     }
     /* the current curve bright, a pinned one dim */

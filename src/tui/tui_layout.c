@@ -62,7 +62,7 @@ void tui_request_plot(Tui *t)
     if (t->lay.small || !t->run) return;
     if (t->view == TUI_VIEW_FIG8 && p->h < 21) return;
     if (p->w < 20 || p->h < 8) return;
-    TuiPlotReq rq = {t->run, t->pin, t->view, p->w, p->h, t->bars, NULL, SJ_PLOT_TEXT, ""};
+    TuiPlotReq rq = {t->run, t->pin, t->view, p->w, p->h, t->bars, t->braille, NULL, SJ_PLOT_TEXT, ""};
     snprintf(rq.pin_label, sizeof rq.pin_label, "%s", t->pin_label);
     tui_plot_request(t->work, &rq);
 }

@@ -131,6 +131,12 @@ static void init_colors(Tui *t)
     init_pair(C_WARN, COLOR_YELLOW, -1);
     init_pair(C_MOD, COLOR_GREEN, -1);
     init_pair(C_IN, COLOR_CYAN, -1);
+    /* a braille plot's cells in the 8 colours of sj_plot_cell_ansi (30-37;
+     * 39 the default) */
+    for (int k = 0; k < C_NCELL; k++) {
+        int sgr = sj_plot_cell_ansi(k);
+        init_pair((short)(C_CELL0 + k), (short)(sgr >= 30 && sgr <= 37 ? sgr - 30 : -1), -1);
+    }
 }
 
 int tui_term_start(Tui *t)

@@ -9,7 +9,9 @@
 #include "tui_app.h"
 
 /* colour pairs */
-enum { C_HEAD = 1, C_SEL, C_GROUP, C_ERR, C_OK, C_DIM, C_CURVE1, C_CURVE2, C_WARN, C_MOD, C_IN };
+enum { C_HEAD = 1, C_SEL, C_GROUP, C_ERR, C_OK, C_DIM, C_CURVE1, C_CURVE2, C_WARN, C_MOD, C_IN,
+       C_CELL0 /* + SJ_PLOT_CELL_*: a braille plot's cells */ };
+#define C_NCELL (SJ_PLOT_CELL_SERIES + SJ_PLOT_CELL_NSERIES)
 
 /* The wake-up pipe (before the workers start). 0 or -1. */
 int tui_term_pipe(Tui *t);

@@ -158,8 +158,9 @@ int tui_sim_busy(TuiWork *w)
 void tui_plot_out_free(TuiPlotOut *o)
 {
     if (!o) return;
-    for (int i = 0; i < o->nlines; i++) free(o->lines[i]);
+    for (int i = 0; o->lines && i < o->nlines; i++) free(o->lines[i]);
     free(o->lines);
+    free(o->cells);
     free(o);
 }
 
@@ -218,17 +219,24 @@ static void plot_spec(const TuiPlotReq *rq, int ns, SjPlotSpec *sp, char *title,
         sp->path = rq->file;
         snprintf(title, n, "%s: %s", rq->run ? rq->run->label : "skipjet", tui_view_names[rq->view]);
         sp->title = title;
-        sp->no_engine = 0;
     } else {
-        sp->term = SJ_PLOT_TEXT;
+        sp->term = rq->braille ? SJ_PLOT_BRAILLE : SJ_PLOT_TEXT;
         sp->width = rq->w;
         sp->height = rq->h;
         sp->color = SJ_PLOT_MONO;
     }
 }
 
+/* the pane's plot: braille cells, or lines of text */
 static void copy_lines(TuiPlotOut *o, const SjPlotResult *res)
 {
+    if (res->term == SJ_PLOT_BRAILLE && res->cells && res->ncols > 0) {
+        size_t n = (size_t)res->nlines * (size_t)res->ncols;
+        if (!(o->cells = malloc(n * sizeof *o->cells))) return;
+        memcpy(o->cells, res->cells, n * sizeof *o->cells);
+        o->nlines = res->nlines, o->ncols = res->ncols;
+        return;
+    }
     o->lines = calloc((size_t)(res->nlines > 0 ? res->nlines : 1), sizeof *o->lines);
     if (!o->lines) return;
     for (int i = 0; i < res->nlines; i++) {

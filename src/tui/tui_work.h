@@ -47,11 +47,12 @@ void tui_sim_request(TuiWork *w, const SjScenario *sc, unsigned long gen);
 TuiRun *tui_sim_take(TuiWork *w);
 int tui_sim_busy(TuiWork *w);
 
-/* Plot: text for the pane (w x h cells) or a file (PNG, SVG, PDF). */
+/* Plot: braille or text for the pane (w x h cells) or a file (PNG, SVG, PDF). */
 typedef struct TuiPlotReq {
     TuiRun *run, *pin; /* references taken by the request */
     int view, w, h;
     int bars;          /* engine-on shading */
+    int braille;       /* the pane: braille dots (else gnuplot's dumb text) */
     const char *file;  /* NULL: text */
     SjPlotTerm term;   /* the file's terminal */
     char pin_label[96]; /* the pinned curve's legend ("pinned: K 3.5") */
@@ -64,7 +65,9 @@ typedef struct TuiPlotOut {
     char msg[SJ_ERRMSG_MAX + 64];
     char path[1024];
     int nlines;
-    char **lines;
+    char **lines;          /* text: nlines lines */
+    int ncols;             /* braille: nlines x ncols cells, row by row */
+    SjPlotCell *cells;
     unsigned long run_gen; /* gen of the run drawn */
     int nseries;           /* 2: pinned ('*') and current ('#') */
 } TuiPlotOut;

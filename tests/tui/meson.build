@@ -11,6 +11,12 @@ if curses.found()
       args : [files(t[0] + '.sh'), skipjet_exe.full_path()], env : ['W=' + t[1], 'H=' + t[2]],
       depends : skipjet_exe, suite : ['skipjet', 'tui'], timeout : 600, protocol : 'tap')
   endforeach
+  # the live plot (braille, text) where it has room: 120x40 and 80x24
+  foreach sz : [['120', '40'], ['80', '24']]
+    test('tui-plots-' + sz[0] + 'x' + sz[1], find_program('bash'),
+      args : [files('plots.sh'), skipjet_exe.full_path()], env : ['W=' + sz[0], 'H=' + sz[1]],
+      depends : skipjet_exe, suite : ['skipjet', 'tui'], timeout : 300, protocol : 'tap')
+  endforeach
   foreach sz : [['120', '40'], ['80', '24'], ['60', '15']]
     test('tui-size-' + sz[0] + 'x' + sz[1], find_program('bash'),
       args : [files('sizes.sh'), skipjet_exe.full_path()], env : ['W=' + sz[0], 'H=' + sz[1]],

@@ -53,10 +53,10 @@ check eval 'wait_for "skipjet help" && keys Escape && wait_gone "skipjet help" &
 keys v v v v v
 if [ "$H" -ge 24 ] && [ "$H" -lt 40 ]; then
     DESC="${W}x${H}: Fig. 8 asks for the zoom, z draws its three panels"
-    check eval 'wait_for "Fig. 8 needs 21 rows: z zooms" && keys z && wait_for "theta \[deg\]" && keys z'
+    check eval 'wait_for "Fig. 8 needs 21 rows: z zooms" && keys z && wait_for "(theta|θ) \[deg\]" && keys z'
 elif [ "$H" -ge 40 ]; then
     DESC="${W}x${H}: Fig. 8 draws its three panels"
-    check eval 'wait_for "theta \[deg\]" && wait_for "V \[m/s\]"'
+    check eval 'wait_for "(theta|θ) \[deg\]" && wait_for "V \[m/s\]"'
 else
     DESC="${W}x${H}: Fig. 8 says it does not fit and which key shows another view"
     check wait_for 'Fig. 8 needs 21 rows: v shows'

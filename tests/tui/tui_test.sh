@@ -80,7 +80,7 @@ DESC="v cycles the plot view (H-L -> V-t)"
 check eval 'wait_for "view V-t" && wait_for "V \[m/s\]"'
 keys v v v v z
 DESC="the Fig. 8 view draws H, V and theta panels (zoomed at 80x24)"
-check eval 'wait_for "view Fig. 8" && wait_for "theta \[deg\]" && wait_for "H \[km\]"'
+check eval 'wait_for "view Fig. 8" && wait_for "(theta|θ) \[deg\]" && wait_for "H \[km\]"'
 stop
 
 # 16 PNG export
