@@ -156,7 +156,12 @@ static void loop(Tui *t)
     while (!t->quit) {
         take_results(t);
         tui_optim_poll(t);
-        if (LINES != t->H || COLS != t->W) tui_request_plot(t);
+        if (LINES != t->H || COLS != t->W) {
+            /* a resized terminal may have reflowed what it showed (tmux
+             * does): repaint every cell, not only those curses changed */
+            clearok(curscr, TRUE);
+            tui_request_plot(t);
+        }
         tui_draw(t);
         int cap = t->term.cap[0];
         struct pollfd fds[3] = {{0, POLLIN, 0}, {t->term.wake[0], POLLIN, 0}, {cap, POLLIN, 0}};
