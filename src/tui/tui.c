@@ -79,10 +79,24 @@ static void take_run(Tui *t, TuiRun *r)
     tui_request_plot(t);
 }
 
+/* the window's answer: a window, or why there is none (it closes then) */
+static void take_window(Tui *t, const TuiPlotOut *p)
+{
+    if (p->rc < 0 || p->term != SJ_PLOT_WINDOW) {
+        t->window = 0;
+        if (p->rc < 0) tui_msg(t, 1, "window: %s", p->msg);
+        else tui_msg(t, 1, "window: this gnuplot has no window terminal (install gnuplot-qt or gnuplot-x11)");
+    } else if (t->window == 1) {
+        t->window = 2;
+        tui_msg(t, 0, "gnuplot window open: it follows every edit (w stops that; it stays open)");
+    }
+}
+
 static void take_plot(Tui *t, TuiPlotOut *p)
 {
-    if (p->is_file) {
-        if (p->rc < 0) tui_msg(t, 1, "%s", p->msg);
+    if (p->kind != TUI_PLOT_PANE) {
+        if (p->kind == TUI_PLOT_WINDOW) take_window(t, p);
+        else if (p->rc < 0) tui_msg(t, 1, "%s", p->msg);
         else tui_msg(t, 0, "wrote %s", p->path);
         tui_plot_out_free(p);
         return;

@@ -13,6 +13,7 @@
 #include <curses.h>
 #include <limits.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "tui_console.h"
@@ -224,10 +225,29 @@ static TuiRedo act_pin(Tui *t, TuiAction a)
     return REDO_PLOT;
 }
 
+static TuiRedo toggle_window(Tui *t)
+{
+    const char *d = getenv("DISPLAY");
+    if (t->window) {
+        t->window = 0;
+        tui_msg(t, 0, "the gnuplot window no longer follows the edits (it stays open)");
+        return REDO_NONE;
+    }
+    if (!d || !*d) {
+        tui_msg(t, 1, "window: no display ($DISPLAY is not set)");
+        return REDO_NONE;
+    }
+    t->window = 1;
+    tui_msg(t, 0, "opening a gnuplot window ...");
+    return REDO_PLOT;
+}
+
 static TuiRedo act_toggle(Tui *t, TuiAction a)
 {
     if (a == ACT_BARS) {
         t->bars = !t->bars;
+    } else if (a == ACT_WINDOW) {
+        return toggle_window(t);
     } else if (a == ACT_BRAILLE) {
         t->braille = !t->braille;
         if (t->braille && !sj_plot_braille_ok()) {
@@ -449,7 +469,7 @@ static const TuiHandler handlers[ACT_COUNT] = {
     [ACT_COL_LEFT] = act_column, [ACT_COL_RIGHT] = act_column,
     [ACT_BURN_ADD] = act_burn, [ACT_BURN_DEL] = act_burn,
     [ACT_VIEW_NEXT] = act_view, [ACT_VIEW_PREV] = act_view, [ACT_PIN] = act_pin,
-    [ACT_BARS] = act_toggle, [ACT_BRAILLE] = act_toggle, [ACT_ZOOM] = act_toggle,
+    [ACT_BARS] = act_toggle, [ACT_BRAILLE] = act_toggle, [ACT_WINDOW] = act_toggle, [ACT_ZOOM] = act_toggle,
     [ACT_OPTIMIZE] = act_optimize, [ACT_CONSOLE] = act_console,
     [ACT_OPEN] = act_file, [ACT_SAVE] = act_file, [ACT_PNG] = act_file, [ACT_CSV] = act_file,
     [ACT_HELP] = act_help, [ACT_QUIT] = act_quit, [ACT_REDRAW] = act_redraw, [ACT_ESC] = act_esc,

@@ -127,6 +127,7 @@ typedef struct Tui {
     /* plot */
     int view, bars, zoom;
     int braille;            /* the plot pane in braille dots (t toggles; off: gnuplot's text) */
+    int window;             /* gnuplot's window follows the runs: 1 asked for, 2 open */
     TuiPlotOut *plot;       /* last text plot */
 
     TuiConsole con;

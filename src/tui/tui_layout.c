@@ -59,10 +59,14 @@ void tui_request_plot(Tui *t)
 {
     tui_layout(t);
     const TuiBox *p = &t->lay.plot;
-    if (t->lay.small || !t->run) return;
+    if (!t->run) return;
+    TuiPlotReq rq = {TUI_PLOT_WINDOW, t->run, t->pin, t->view, 0, 0, t->bars, 0, NULL, SJ_PLOT_WINDOW, ""};
+    snprintf(rq.pin_label, sizeof rq.pin_label, "%s", t->pin_label);
+    /* the window follows every run, whatever room the pane has */
+    if (t->window) tui_plot_request(t->work, &rq);
+    if (t->lay.small) return;
     if (t->view == TUI_VIEW_FIG8 && p->h < 21) return;
     if (p->w < 20 || p->h < 8) return;
-    TuiPlotReq rq = {t->run, t->pin, t->view, p->w, p->h, t->bars, t->braille, NULL, SJ_PLOT_TEXT, ""};
-    snprintf(rq.pin_label, sizeof rq.pin_label, "%s", t->pin_label);
+    rq.kind = TUI_PLOT_PANE, rq.w = p->w, rq.h = p->h, rq.braille = t->braille, rq.term = SJ_PLOT_TEXT;
     tui_plot_request(t->work, &rq);
 }

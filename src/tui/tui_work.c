@@ -62,15 +62,17 @@ typedef struct SimWorker {
     TuiRun *done;
 } SimWorker;
 
+/* one pending request and one result not taken yet of each kind; a file
+ * goes first, then the window, then the pane */
 typedef struct PlotWorker {
     pthread_t th;
     pthread_mutex_t mu;
     pthread_cond_t cv;
     int started, quit, running;
-    int has_text, has_file;
-    TuiPlotReq text, pfile;
+    int has[TUI_PLOT_NKINDS];
+    TuiPlotReq req[TUI_PLOT_NKINDS];
     char file_path[1024];
-    TuiPlotOut *out_text, *out_file;
+    TuiPlotOut *out[TUI_PLOT_NKINDS];
 } PlotWorker;
 
 struct TuiWork {
@@ -213,9 +215,9 @@ static void plot_spec(const TuiPlotReq *rq, int ns, SjPlotSpec *sp, char *title,
     sp->npanels = rq->view == TUI_VIEW_FIG8 ? 3 : 1;
     sp->panels = pan[rq->view];
     sp->no_engine = !rq->bars;
-    sp->no_key = ns < 2 && !rq->file;
-    if (rq->file) {
-        sp->term = rq->term;
+    sp->no_key = ns < 2 && rq->kind == TUI_PLOT_PANE;
+    if (rq->kind != TUI_PLOT_PANE) {
+        sp->term = rq->kind == TUI_PLOT_WINDOW ? SJ_PLOT_WINDOW : rq->term;
         sp->path = rq->file;
         snprintf(title, n, "%s: %s", rq->run ? rq->run->label : "skipjet", tui_view_names[rq->view]);
         sp->title = title;
@@ -250,7 +252,7 @@ static TuiPlotOut *do_plot(SjPlotter *pl, const TuiPlotReq *rq)
 {
     TuiPlotOut *o = calloc(1, sizeof *o);
     if (!o) return NULL;
-    o->is_file = rq->file != NULL;
+    o->kind = rq->kind;
     o->run_gen = rq->run ? rq->run->gen : 0;
     SjPlotColumn c[2][SJ_NCOLS];
     SjPlotSeries s[2];
@@ -267,42 +269,58 @@ static TuiPlotOut *do_plot(SjPlotter *pl, const TuiPlotReq *rq)
     SjPlotResult res;
     SjErr err = {0};
     o->rc = sj_plot(pl, s, ns, &sp, &res, &err);
+    o->term = o->rc < 0 ? sp.term : res.term;
     if (o->rc < 0) snprintf(o->msg, sizeof o->msg, "%s%s", strncmp(err.msg, "plot:", 5) ? "plot: " : "", err.msg);
-    else if (rq->file) snprintf(o->path, sizeof o->path, "%s", res.path ? res.path : rq->file);
-    else copy_lines(o, &res);
+    else if (rq->kind == TUI_PLOT_FILE) snprintf(o->path, sizeof o->path, "%s", res.path ? res.path : rq->file);
+    else if (rq->kind == TUI_PLOT_PANE) copy_lines(o, &res);
     return o;
 }
 
+/* the most urgent kind with a request pending, or -1 */
+static int next_kind(const PlotWorker *P)
+{
+    static const int order[TUI_PLOT_NKINDS] = {TUI_PLOT_FILE, TUI_PLOT_WINDOW, TUI_PLOT_PANE};
+    for (int i = 0; i < TUI_PLOT_NKINDS; i++)
+        if (P->has[order[i]]) return order[i];
+    return -1;
+}
+
+/* The window has a gnuplot of its own, started when it is first asked
+ * for: it keeps the window (and its data files, read again as the user
+ * zooms) while the pane's gnuplot goes on drawing; at the end its window
+ * stays open (persist). */
 static void *plot_main(void *arg)
 {
     TuiWork *w = arg;
     PlotWorker *P = &w->P;
-    SjPlotter *pl = sj_plotter_new();
+    SjPlotter *pl = sj_plotter_new(), *win = NULL;
     if (pl) sj_plotter_set_timeout(pl, 8000);
     pthread_mutex_lock(&P->mu);
     for (;;) {
-        while (!P->quit && !P->has_text && !P->has_file) pthread_cond_wait(&P->cv, &P->mu);
+        int k;
+        while (!P->quit && (k = next_kind(P)) < 0) pthread_cond_wait(&P->cv, &P->mu);
         if (P->quit) break;
-        TuiPlotReq rq;
-        if (P->has_file) rq = P->pfile, P->has_file = 0;
-        else rq = P->text, P->has_text = 0;
+        TuiPlotReq rq = P->req[k];
+        P->has[k] = 0;
         P->running = 1;
         pthread_mutex_unlock(&P->mu);
+        if (k == TUI_PLOT_WINDOW && !win && (win = sj_plotter_new())) sj_plotter_set_timeout(win, 8000);
+        SjPlotter *use = k == TUI_PLOT_WINDOW ? win : pl;
         TuiPlotOut *o = NULL;
-        if (pl) o = do_plot(pl, &rq);
-        else if ((o = calloc(1, sizeof *o))) o->rc = SJ_ENOMEM, snprintf(o->msg, sizeof o->msg, "plot: out of memory");
+        if (use) o = do_plot(use, &rq);
+        else if ((o = calloc(1, sizeof *o))) o->kind = k, o->rc = SJ_ENOMEM, snprintf(o->msg, sizeof o->msg, "plot: out of memory");
         req_release(&rq);
         pthread_mutex_lock(&P->mu);
         P->running = 0;
         if (o) {
-            TuiPlotOut **slot = o->is_file ? &P->out_file : &P->out_text;
-            tui_plot_out_free(*slot);
-            *slot = o;
+            tui_plot_out_free(P->out[k]);
+            P->out[k] = o;
             wake(w);
         }
     }
     pthread_mutex_unlock(&P->mu);
     sj_plotter_free(pl);
+    sj_plotter_free(win);
     return NULL;
 }
 
@@ -310,17 +328,16 @@ void tui_plot_request(TuiWork *w, const TuiPlotReq *rq)
 {
     PlotWorker *P = &w->P;
     pthread_mutex_lock(&P->mu);
-    TuiPlotReq *slot = rq->file ? &P->pfile : &P->text;
-    int *has = rq->file ? &P->has_file : &P->has_text;
-    if (*has) req_release(slot);
+    TuiPlotReq *slot = &P->req[rq->kind];
+    if (P->has[rq->kind]) req_release(slot);
     *slot = *rq;
     tui_run_ref(slot->run);
     tui_run_ref(slot->pin);
-    if (rq->file) {
+    if (rq->kind == TUI_PLOT_FILE) {
         snprintf(P->file_path, sizeof P->file_path, "%s", rq->file);
         slot->file = P->file_path;
     }
-    *has = 1;
+    P->has[rq->kind] = 1;
     pthread_cond_signal(&P->cv);
     pthread_mutex_unlock(&P->mu);
 }
@@ -329,9 +346,8 @@ TuiPlotOut *tui_plot_take(TuiWork *w)
 {
     PlotWorker *P = &w->P;
     pthread_mutex_lock(&P->mu);
-    TuiPlotOut *o = P->out_file;
-    if (o) P->out_file = NULL;
-    else o = P->out_text, P->out_text = NULL;
+    TuiPlotOut *o = NULL;
+    for (int k = TUI_PLOT_NKINDS - 1; k >= 0 && !o; k--) o = P->out[k], P->out[k] = NULL;
     pthread_mutex_unlock(&P->mu);
     return o;
 }
@@ -340,7 +356,7 @@ int tui_plot_busy(TuiWork *w)
 {
     PlotWorker *P = &w->P;
     pthread_mutex_lock(&P->mu);
-    int b = P->running || P->has_text || P->has_file;
+    int b = P->running || next_kind(P) >= 0;
     pthread_mutex_unlock(&P->mu);
     return b;
 }
@@ -384,10 +400,10 @@ void tui_work_free(TuiWork *w)
         pthread_mutex_unlock(&w->P.mu);
         pthread_join(w->P.th, NULL);
     }
-    if (w->P.has_text) req_release(&w->P.text);
-    if (w->P.has_file) req_release(&w->P.pfile);
-    tui_plot_out_free(w->P.out_text);
-    tui_plot_out_free(w->P.out_file);
+    for (int k = 0; k < TUI_PLOT_NKINDS; k++) {
+        if (w->P.has[k]) req_release(&w->P.req[k]);
+        tui_plot_out_free(w->P.out[k]);
+    }
     pthread_mutex_destroy(&w->S.mu);
     pthread_cond_destroy(&w->S.cv);
     pthread_mutex_destroy(&w->P.mu);

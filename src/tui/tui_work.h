@@ -47,20 +47,24 @@ void tui_sim_request(TuiWork *w, const SjScenario *sc, unsigned long gen);
 TuiRun *tui_sim_take(TuiWork *w);
 int tui_sim_busy(TuiWork *w);
 
-/* Plot: braille or text for the pane (w x h cells) or a file (PNG, SVG, PDF). */
+/* Plot: braille or text for the pane (w x h cells), gnuplot's window (qt
+ * or x11, following every run while it is open) or a file (PNG, SVG, PDF). */
+typedef enum { TUI_PLOT_PANE, TUI_PLOT_WINDOW, TUI_PLOT_FILE, TUI_PLOT_NKINDS } TuiPlotKind;
 typedef struct TuiPlotReq {
+    TuiPlotKind kind;
     TuiRun *run, *pin; /* references taken by the request */
     int view, w, h;
     int bars;          /* engine-on shading */
     int braille;       /* the pane: braille dots (else gnuplot's dumb text) */
-    const char *file;  /* NULL: text */
+    const char *file;  /* TUI_PLOT_FILE: the path */
     SjPlotTerm term;   /* the file's terminal */
     char pin_label[96]; /* the pinned curve's legend ("pinned: K 3.5") */
 } TuiPlotReq;
 void tui_plot_request(TuiWork *w, const TuiPlotReq *rq);
 
 typedef struct TuiPlotOut {
-    int is_file;
+    TuiPlotKind kind;
+    SjPlotTerm term;       /* the terminal used (a window asked for may be text: none there) */
     int rc;
     char msg[SJ_ERRMSG_MAX + 64];
     char path[1024];
