@@ -2,7 +2,7 @@
 test_inc = include_directories('.')
 
 core_tests = [
-  'atmosphere', 'isp', 'integrate', 'physics', 'flight', 'flight_limits', 'validate', 'schema',
+  'atmosphere', 'isp', 'integrate', 'physics', 'flight', 'flight_limits', 'validate', 'schema', 'heating',
 ]
 foreach t : core_tests
   exe = executable('test_' + t, 'core/test_' + t + '.c',
@@ -30,6 +30,8 @@ lua_interp = find_program('lua5.4', required : false)
 test('lua_api', skipjet_exe, args : ['run', src_root / 'tests/lua/test_api.lua'],
   suite : ['skipjet', 'lua'], protocol : 'tap', timeout : 300, workdir : src_root)
 test('lua_scenario_input', skipjet_exe, args : ['run', src_root / 'tests/lua/test_scenario_input.lua'],
+  suite : ['skipjet', 'lua'], protocol : 'tap', timeout : 300, workdir : src_root)
+test('lua_models', skipjet_exe, args : ['run', src_root / 'tests/lua/test_models.lua'],
   suite : ['skipjet', 'lua'], protocol : 'tap', timeout : 300, workdir : src_root)
 # the scenario table of lua-api.md is the schema's (tools/doc_fields.lua --write remakes it)
 test('doc_fields', skipjet_exe, args : ['run', src_root / 'tools/doc_fields.lua', '--check'],

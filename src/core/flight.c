@@ -9,6 +9,7 @@
 #include "booster.h"
 #include "dynamics.h"
 #include "earth.h"
+#include "flight_models.h"
 #include "integrate.h"
 
 /* Event functions of a flight (indices into SjEvents). */
@@ -48,6 +49,7 @@ typedef struct Flight {
     SjTrajectory *tr;
     SjSummary *s;
     SjDynamics dyn;
+    SjFlightModels mod;   /* the models beyond the paper's (components, columns) */
     SjOde *ode;
     SjEvents ev;
     const SjIspModel *isp;
@@ -78,6 +80,15 @@ static void forces(Flight *F, const double *y, SjForces *f)
 {
     if (!sj_dyn_cached(&F->dyn, y)) F->tr->cost.forces_rows++;
     sj_dyn_forces_at(&F->dyn, F->cruise, y, f);
+}
+
+/* the dynamics' right-hand side inner (free flight or cruise), with the
+ * models' components around it */
+static void use_rhs(Flight *F, SjRhs inner)
+{
+    void *ud;
+    SjRhs f = sj_models_rhs(&F->mod, inner, &ud);
+    sj_ode_set_rhs(F->ode, f, ud);
 }
 
 /* the model changed (engine, lift, cruise): cached derivatives and forces go */
@@ -119,6 +130,7 @@ static void track(Flight *F, double t, const double *y, const SjForces *f)
     }
     if (f->q > s->q_max) s->q_max = f->q;
     if (f->heat_rate > s->heat_rate_max) s->heat_rate_max = f->heat_rate;
+    sj_models_track(&F->mod, F->cruise ? F->dyn.cruise_V : y[SJ_Y_V], f, s);
 }
 
 static void push_row(Flight *F, double t, const double *y)
@@ -144,10 +156,12 @@ static void push_row(Flight *F, double t, const double *y)
     r[SJ_COL_HEAT] = f.heat_rate;
     r[SJ_COL_Q] = y[SJ_Y_Q];
     r[SJ_COL_ENGINE] = engine_code(F);
+    sj_models_row(&F->mod, y, r[SJ_COL_V], &f, r);
     SjTrajectory *tr = F->tr;
     if (tr->n > 0 && tr->col[SJ_COL_T][tr->n - 1] == t) {
         /* a second row at one instant (a switch): keep the state after it */
-        for (int i = 0; i < SJ_NCOLS; i++) tr->col[i][tr->n - 1] = r[i];
+        for (int i = 0; i < SJ_NCOLS; i++)
+            if (sj_traj_has(tr, i)) tr->col[i][tr->n - 1] = r[i];
         return;
     }
     if (sj_traj_push_row(tr, r)) F->error = SJ_ENOMEM;
@@ -176,8 +190,8 @@ static int on_step(void *ud, double t0, const double *y0, const double *f0, doub
             double to = F->out_t0 + (double)F->out_k * F->out_dt;
             if (to > t1) break;
             if (to > t0) {
-                double y[SJ_NY];
-                sj_hermite(SJ_NY, t0, y0, f0, t1, y1, f1, to, y);
+                double y[SJ_ODE_MAXDIM];
+                sj_hermite(F->mod.ny, t0, y0, f0, t1, y1, f1, to, y);
                 push_row(F, to, y);
             }
             F->out_k++;
@@ -372,7 +386,7 @@ static void start_cruise(Flight *F, double t, double *y)
     F->dyn.cruise_H = y[SJ_Y_H];
     F->dyn.cruise_V = y[SJ_Y_V];
     y[SJ_Y_TH] = 0;
-    sj_ode_set_rhs(F->ode, sj_cruise_rhs, &F->dyn);
+    use_rhs(F, sj_cruise_rhs);
     F->engine_on = 1;
     s->burns = 1;
     set_engine(F, SJ_ENG_RAMJET, t, y);
@@ -384,7 +398,7 @@ static void start_cruise(Flight *F, double t, double *y)
     if (!isfinite(f.G)) {
         /* no Isp here (cutoff outside the table): no cruise at all */
         F->cruise = 0;
-        sj_ode_set_rhs(F->ode, sj_dyn_rhs, &F->dyn);
+        use_rhs(F, sj_dyn_rhs);
         F->engine_on = 0;
         s->burns = 0;
         set_engine(F, SJ_ENG_OFF, t, y);
@@ -422,6 +436,7 @@ static void start_basic(Flight *F, double t, double *y)
     s->L_basic = y[SJ_Y_L];
     start_extremes(s, y);
     F->Q_basic = y[SJ_Y_Q];
+    sj_models_basic(&F->mod, y);
     F->m_basic = y[SJ_Y_M];
     F->m_fuel_out = y[SJ_Y_M] - sc->vehicle.fuel;
     F->dyn.lift_on = 1;
@@ -476,6 +491,7 @@ static void end_flight(Flight *F, SjEndReason why, double t, const double *y)
         start_extremes(s, y);
         s->H_min = y[SJ_Y_H];
         F->Q_basic = y[SJ_Y_Q];
+        sj_models_basic(&F->mod, y);
     }
     if (F->env_out) envelope_update(F, t, y, 0, -1, 0);
     s->end_reason = why;
@@ -579,7 +595,7 @@ static void state_event(Flight *F, int k, int dir, double t, double *y)
             add_event(F, SJ_EV_ENGINE_OFF, t, y);
             push_row(F, t, y);
             F->cruise = 0;
-            sj_ode_set_rhs(F->ode, sj_dyn_rhs, &F->dyn);
+            use_rhs(F, sj_dyn_rhs);
             model_changed(F);
             start_descent(F, t, y);
             return;
@@ -664,18 +680,23 @@ static int flight_open(Flight *F, const SjScenario *sc, atomic_int *cancel, SjTr
     F->s->envelope_M_min = F->s->envelope_H_min = INFINITY;
     F->s->envelope_M_max = F->s->envelope_H_max = -INFINITY;
     setup_events(F);
+    sj_models_init(&F->mod, sc, &F->dyn);
+    if (sj_traj_set_columns(tr, F->mod.cols)) return sj_err(err, SJ_ENOMEM, "out of memory");
     /* tolerances: component i is controlled to atol*scale[i] + rtol*|y_i| */
-    static const double scale[SJ_NY] = {1e4, 1e3, 1e2, 1.0, 1e2, 1e8};
+    double scale[SJ_ODE_MAXDIM] = {1e4, 1e3, 1e2, 1.0, 1e2, 1e8};
+    sj_models_scale(&F->mod, scale);
     /* PI step control with Hairer's weight for dopri5: on these flights it
      * halves the range error for 3 % more right-hand side calls */
     SjOdeSpec spec = {
-        .type = step_type(sc->integrator.method), .n = SJ_NY, .h = sc->integrator.dt,
+        .type = step_type(sc->integrator.method), .n = F->mod.ny, .h = sc->integrator.dt,
         .h_max = sc->integrator.dt_max, .rtol = sc->integrator.rtol, .atol = sc->integrator.atol, .pi_beta = 0.04,
         .scale = scale, .max_steps = sc->integrator.max_steps, .events = &F->ev,
         .hook = on_step, .hook_ud = F, .cancel = cancel,
     };
     F->dyn.cache = sj_dyn_cache_new();
-    F->ode = sj_ode_new(&spec, sj_dyn_rhs, &F->dyn);
+    void *ud;
+    SjRhs rhs = sj_models_rhs(&F->mod, sj_dyn_rhs, &ud);
+    F->ode = sj_ode_new(&spec, rhs, ud);
     if (!F->dyn.cache || !F->ode) return sj_err(err, SJ_ENOMEM, "out of memory");
     return SJ_OK;
 }
@@ -695,6 +716,7 @@ static void flight_start(Flight *F, double *t, double *y)
     y[SJ_Y_L] = sc->start.L;
     y[SJ_Y_M] = sc->vehicle.mass;
     y[SJ_Y_Q] = 0;
+    sj_models_start(&F->mod, y);
     if (sc->boost.kind != SJ_BOOST_NONE) {
         y[SJ_Y_H] = 0;
         y[SJ_Y_V] = 0;
@@ -790,6 +812,7 @@ static void finish_summary(Flight *F, double t, const double *y)
     if (!isfinite(s->envelope_M_min)) s->envelope_M_min = s->envelope_M_max = NAN;
     if (!isfinite(s->envelope_H_min)) s->envelope_H_min = s->envelope_H_max = NAN;
     s->burn_time = burn_time(F->tr, s);
+    sj_models_finish(&F->mod, y, s);
     F->tr->cost.ode = sj_ode_stats(F->ode);
     s->steps = F->tr->cost.ode.steps;
     s->rhs_evals = F->tr->cost.ode.rhs;
@@ -802,7 +825,9 @@ static int check_rows(const SjScenario *sc, SjErr *err)
     if (!(sc->output.dt > 0)) return SJ_OK;
     double rows = floor(sc->stop.t_max / sc->output.dt) + 1;
     if (rows <= (double)sc->output.max_rows) return SJ_OK;
-    double mb = (double)sc->output.max_rows * SJ_NCOLS * sizeof(double) / (1 << 20);
+    SjFlightModels mod;
+    sj_models_init(&mod, sc, NULL);
+    double mb = (double)sc->output.max_rows * __builtin_popcount(mod.cols) * sizeof(double) / (1 << 20);
     return sj_err(err, SJ_EINVAL,
                   "output.dt: %g s gives up to %.3g rows over stop.t_max = %g s, more than "
                   "output.max_rows = %ld (%.0f MB); raise output.dt or output.max_rows, or lower stop.t_max",
@@ -820,7 +845,7 @@ int sj_simulate(const SjScenario *sc, atomic_int *cancel, SjTrajectory *tr, SjEr
     Flight F;
     rc = flight_open(&F, sc, cancel, tr, err);
     if (rc == SJ_OK) {
-        double t, y[SJ_NY];
+        double t, y[SJ_ODE_MAXDIM];
         flight_start(&F, &t, y);
         rc = fly(&F, &t, y, err);
         finish_summary(&F, t, y);

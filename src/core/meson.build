@@ -20,6 +20,7 @@ core_sources = files(
   'scenario.c',
   'trajectory.c',
   'summary_fields.c',
+  'flight_models.c',
   'flight.c',
 ) + optim_sources + batch_sources
 

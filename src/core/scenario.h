@@ -22,6 +22,8 @@ typedef struct SjScenario {
         double diameter; /* m */
         double cx;       /* drag coefficient */
         double K;        /* lift-to-drag ratio */
+        double nose_radius; /* m, of the nose-heating model; 0: no such model */
+        double emissivity;  /* of the nose, for its radiative-equilibrium temperature */
     } vehicle;
     struct {
         SjIspSource isp;      /* table | fit | constant */

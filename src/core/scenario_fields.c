@@ -66,6 +66,11 @@ const SjField sj_fields[] = {
         "mid-section diameter; S = π d²/4"),
     NUM("vehicle.cx", vehicle.cx, 0.3, 0, 10, 0, "-", NULL, "drag coefficient on S"),
     NUM("vehicle.K", vehicle.K, 3.5, 0, 100, 0, "-", NULL, "lift-to-drag ratio Y/X"),
+    NUM("vehicle.nose_radius", vehicle.nose_radius, 0, 0, 100, 0, "m", "0: no nose-heating model",
+        "nose radius of the stagnation-point heating model (Sutton–Graves); 0: no such model, no `q_nose`, "
+        "`Q_nose`, `T_wall`"),
+    NUM("vehicle.emissivity", vehicle.emissivity, 0.8, 0, 1, SJ_FF_MIN_OPEN | SJ_FF_INTERVAL, "-", NULL,
+        "emissivity of the nose, for its radiative-equilibrium temperature `T_wall`"),
 
     {.path = "engine.isp", .type = SJ_FT_ISP, MEMBER(engine.isp), .aux = offsetof(SjScenario, engine.isp_const),
      .def = 10000, .sdef = "table", .min = 0, .max = SJ_ISP_MAX, .flags = SJ_FF_MIN_OPEN, .scale = 1,

@@ -30,6 +30,7 @@
 _Static_assert(sizeof(SjEndReason) == sizeof(int) && sizeof(SjSegment) == sizeof(int), "enum size");
 #define MAIN SJ_SUMF_MAIN
 #define BOOST SJ_SUMF_BOOST
+#define NOSE SJ_SUMF_NOSE
 
 const SjSummaryField sj_summary_fields[] = {
     REAL("range", NULL, range, "m", 1000, MAIN,
@@ -53,6 +54,12 @@ const SjSummaryField sj_summary_fields[] = {
     REAL("Q", NULL, Q, "J/m^2", 1, MAIN, "heat load after the boost: the integral of ρV³/2"),
     REAL("q_max", NULL, q_max, "Pa", 10, MAIN, "the highest dynamic pressure after the boost"),
     REAL("heat_rate_max", NULL, heat_rate_max, "W/m^2", 1, MAIN, "the highest heat rate ρV³/2 after the boost"),
+    REAL("q_nose_max", NULL, q_nose_max, "W/m^2", 1, NOSE,
+         "the highest stagnation-point heat flux after the boost (Sutton–Graves; with `vehicle.nose_radius`)"),
+    REAL("T_wall_max", NULL, T_wall_max, "K", 1, NOSE,
+         "the highest radiative-equilibrium nose temperature after the boost (with `vehicle.nose_radius`)"),
+    REAL("Q_nose", NULL, Q_nose, "J/m^2", 1, NOSE,
+         "stagnation-point heat load after the boost: the integral of `q_nose` (with `vehicle.nose_radius`)"),
     NAMES("end_reason", end_reason, MAIN,
           "why the flight ended: `ground`, `t_max`, `V_min`, `theta_max`, `max_steps`, `interrupted`, `error`",
           sj_end_names),
@@ -120,6 +127,25 @@ double sj_summary_value(const SjSummary *s, int q)
     case SJ_SUM_NAME: return (double)*(const int *)p;
     }
     return NAN;
+}
+
+unsigned sj_summary_model(int q)
+{
+    if (q < 0 || q >= sj_summary_nfields) return 0;
+    return sj_summary_fields[q].flags & SJ_SUMF_NOSE ? SJ_MODEL_NOSE : 0;
+}
+
+const char *sj_summary_needs(int q)
+{
+    return sj_summary_model(q) & SJ_MODEL_NOSE ? "vehicle.nose_radius > 0" : NULL;
+}
+
+int sj_summary_present(const SjSummary *s, int q)
+{
+    if (q < 0 || q >= sj_summary_nfields) return 0;
+    if ((sj_summary_fields[q].flags & SJ_SUMF_BOOST) && !s->has_boost) return 0;
+    unsigned need = sj_summary_model(q);
+    return (s->models & need) == need;
 }
 
 int sj_summary_is_angle(int q)

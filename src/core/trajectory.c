@@ -6,22 +6,25 @@
 #include "sj_error.h"
 
 const SjColumnInfo sj_columns[SJ_NCOLS] = {
-    {"t", "s", "time", 0},
-    {"L", "m", "ground range", 0},
-    {"H", "m", "altitude", 0},
-    {"V", "m/s", "speed", 0},
-    {"theta", "deg", "flight-path angle", 1},
-    {"m", "kg", "mass", 0},
-    {"M", "-", "Mach number", 0},
-    {"q", "Pa", "dynamic pressure", 0},
-    {"rho", "kg/m^3", "air density", 0},
-    {"P", "N", "thrust", 0},
-    {"X", "N", "drag", 0},
-    {"Y", "N", "lift", 0},
-    {"G", "kg/s", "fuel flow", 0},
-    {"heat_rate", "W/m^2", "heat-rate bound rho V^3 / 2", 0},
-    {"Q", "J/m^2", "heat-load bound", 0},
-    {"engine", "-", "engine state (0 off, 1 ramjet, 2 booster)", 0},
+    {"t", "s", "time", 0, NULL},
+    {"L", "m", "ground range", 0, NULL},
+    {"H", "m", "altitude", 0, NULL},
+    {"V", "m/s", "speed", 0, NULL},
+    {"theta", "deg", "flight-path angle", 1, NULL},
+    {"m", "kg", "mass", 0, NULL},
+    {"M", "-", "Mach number", 0, NULL},
+    {"q", "Pa", "dynamic pressure", 0, NULL},
+    {"rho", "kg/m^3", "air density", 0, NULL},
+    {"P", "N", "thrust", 0, NULL},
+    {"X", "N", "drag", 0, NULL},
+    {"Y", "N", "lift", 0, NULL},
+    {"G", "kg/s", "fuel flow", 0, NULL},
+    {"heat_rate", "W/m^2", "heat-rate bound rho V^3 / 2", 0, NULL},
+    {"Q", "J/m^2", "heat-load bound", 0, NULL},
+    {"engine", "-", "engine state (0 off, 1 ramjet, 2 booster)", 0, NULL},
+    {"q_nose", "W/m^2", "stagnation-point heat flux (Sutton-Graves)", 0, "vehicle.nose_radius > 0"},
+    {"Q_nose", "J/m^2", "stagnation-point heat load (integral of q_nose)", 0, "vehicle.nose_radius > 0"},
+    {"T_wall", "K", "radiative-equilibrium nose temperature", 0, "vehicle.nose_radius > 0"},
 };
 
 int sj_column_find(const char *name)
@@ -47,6 +50,7 @@ const char *const sj_segment_names[SJ_NSEGS] = {"boost", "basic", "descent"};
 void sj_traj_init(SjTrajectory *tr)
 {
     memset(tr, 0, sizeof *tr);
+    tr->cols = SJ_COLS_PAPER;
 }
 
 void sj_traj_free(SjTrajectory *tr)
@@ -54,7 +58,7 @@ void sj_traj_free(SjTrajectory *tr)
     for (int i = 0; i < SJ_NCOLS; i++) free(tr->col[i]);
     free(tr->ev);
     free(tr->work);
-    memset(tr, 0, sizeof *tr);
+    sj_traj_init(tr); /* empty, as new: the paper's columns with no rows */
 }
 
 void sj_traj_clear(SjTrajectory *tr)
@@ -65,18 +69,36 @@ void sj_traj_clear(SjTrajectory *tr)
     memset(&tr->cost, 0, sizeof tr->cost);
 }
 
+/* Room for cap rows in every column held (each held column's buffer has
+ * room for tr->cap rows; a column not held has none). */
+static int reserve(SjTrajectory *tr, size_t cap)
+{
+    for (int i = 0; i < SJ_NCOLS; i++) {
+        if (!sj_traj_has(tr, i) || (tr->col[i] && cap == tr->cap)) continue;
+        double *p = realloc(tr->col[i], cap * sizeof *p);
+        if (!p) return SJ_ENOMEM;
+        tr->col[i] = p;
+    }
+    tr->cap = cap;
+    return SJ_OK;
+}
+
+int sj_traj_set_columns(SjTrajectory *tr, unsigned cols)
+{
+    tr->cols = cols & ((1u << SJ_NCOLS) - 1);
+    for (int i = 0; i < SJ_NCOLS; i++)
+        if (!sj_traj_has(tr, i)) free(tr->col[i]), tr->col[i] = NULL;
+    if (!tr->cap || reserve(tr, tr->cap) == SJ_OK) return SJ_OK; /* a column taken up by a later run */
+    for (int i = 0; i < SJ_NCOLS; i++)
+        if (!tr->col[i]) tr->cols &= ~(1u << i); /* never a held column without its buffer */
+    return SJ_ENOMEM;
+}
+
 int sj_traj_push_row(SjTrajectory *tr, const double *row)
 {
-    if (tr->n == tr->cap) {
-        size_t cap = tr->cap ? tr->cap * 2 : 1024;
-        for (int i = 0; i < SJ_NCOLS; i++) {
-            double *p = realloc(tr->col[i], cap * sizeof *p);
-            if (!p) return SJ_ENOMEM;
-            tr->col[i] = p;
-        }
-        tr->cap = cap;
-    }
-    for (int i = 0; i < SJ_NCOLS; i++) tr->col[i][tr->n] = row[i];
+    if (tr->n == tr->cap && reserve(tr, tr->cap ? tr->cap * 2 : 1024)) return SJ_ENOMEM;
+    for (int i = 0; i < SJ_NCOLS; i++)
+        if (sj_traj_has(tr, i)) tr->col[i][tr->n] = row[i];
     tr->n++;
     return SJ_OK;
 }

@@ -12,14 +12,22 @@
 typedef enum {
     SJ_COL_T, SJ_COL_L, SJ_COL_H, SJ_COL_V, SJ_COL_THETA, SJ_COL_M, SJ_COL_MACH, SJ_COL_QDYN,
     SJ_COL_RHO, SJ_COL_P, SJ_COL_X, SJ_COL_Y, SJ_COL_G, SJ_COL_HEAT, SJ_COL_Q, SJ_COL_ENGINE,
+    /* with a nose-heating model (vehicle.nose_radius > 0) */
+    SJ_COL_Q_NOSE, SJ_COL_QN, SJ_COL_T_WALL,
     SJ_NCOLS
 } SjColumn;
+
+/* Which columns a trajectory holds: bit c for column c. The paper's model
+ * has the first sixteen; a model that asks for more adds its own. */
+#define SJ_COLS_PAPER ((1u << (SJ_COL_ENGINE + 1)) - 1)
+#define SJ_COLS_NOSE ((1u << SJ_COL_Q_NOSE) | (1u << SJ_COL_QN) | (1u << SJ_COL_T_WALL))
 
 typedef struct SjColumnInfo {
     const char *name;  /* "t", "L", ... (the Lua and CSV names) */
     const char *unit;  /* SI unit at the user interface ("deg" for theta) */
     const char *what;  /* one-line description */
     int is_angle;      /* stored in rad, shown in deg */
+    const char *needs; /* the scenario setting that brings the column; NULL: always there */
 } SjColumnInfo;
 
 extern const SjColumnInfo sj_columns[SJ_NCOLS];
@@ -59,6 +67,10 @@ typedef enum { SJ_SEG_BOOST, SJ_SEG_BASIC, SJ_SEG_DESCENT, SJ_NSEGS } SjSegment;
 
 extern const char *const sj_segment_names[SJ_NSEGS];
 
+enum { /* SjSummary.models */
+    SJ_MODEL_NOSE = 1 << 0 /* nose heating: vehicle.nose_radius > 0 */
+};
+
 typedef struct SjSummary {
     double range;         /* m, ground range of basic + descent segments */
     double range_basic;   /* m, basic segment */
@@ -75,6 +87,13 @@ typedef struct SjSummary {
     double Q;             /* J/m^2, heat-load bound: integral of rho V^3/2 after the boost */
     double q_max;         /* Pa, dynamic pressure, after the boost */
     double heat_rate_max; /* W/m^2 */
+    /* The models the flight carried besides the paper's (SJ_MODEL_*); the
+     * quantities of a model are only meaningful with it. */
+    unsigned models;
+    /* nose heating (SJ_MODEL_NOSE), after the boost as Q and the maxima */
+    double q_nose_max;    /* W/m^2, stagnation-point heat flux */
+    double T_wall_max;    /* K, radiative-equilibrium nose temperature */
+    double Q_nose;        /* J/m^2, stagnation-point heat load */
     SjEndReason end_reason;
     SjSegment end_segment; /* the segment the flight ended in */
     /* The state at the boost's end; has_boost = 0 when there was no boost
@@ -115,7 +134,8 @@ typedef enum SjSummaryType {
 enum { /* SjSummaryField.flags */
     SJ_SUMF_ANGLE = 1 << 0, /* rad in the core, deg at the user interface */
     SJ_SUMF_BOOST = 1 << 1, /* only when the flight got past a boost (has_boost) */
-    SJ_SUMF_MAIN = 1 << 2   /* in sweeps' CSV files by default */
+    SJ_SUMF_MAIN = 1 << 2,  /* in sweeps' CSV files by default */
+    SJ_SUMF_NOSE = 1 << 3   /* only with a nose-heating model (SJ_MODEL_NOSE) */
 };
 
 typedef struct SjSummaryField {
@@ -140,6 +160,13 @@ int sj_summary_find(const char *name);
 const char *sj_summary_key(const SjSummaryField *f);
 /* The quantity q of a summary as a double, SI units (rad for angles). */
 double sj_summary_value(const SjSummary *s, int q);
+/* Does the summary have quantity q (a boost's only after a boost, a
+ * model's only with the model)? */
+int sj_summary_present(const SjSummary *s, int q);
+/* The model a quantity needs (SJ_MODEL_*), 0 for the paper's, and the
+ * scenario setting that brings it ("vehicle.nose_radius > 0"; NULL). */
+unsigned sj_summary_model(int q);
+const char *sj_summary_needs(int q);
 /* 1 when q is an angle; 1 when a constraint can bound q. */
 int sj_summary_is_angle(int q);
 int sj_summary_is_quantity(int q);
@@ -157,6 +184,7 @@ typedef struct SjFlightWork {
 
 typedef struct SjTrajectory {
     size_t n, cap;
+    unsigned cols;         /* the columns held (SJ_COLS_*); the others are NULL or stale */
     double *col[SJ_NCOLS];
     size_t nev, evcap;
     SjEvent *ev;
@@ -166,9 +194,19 @@ typedef struct SjTrajectory {
 } SjTrajectory;
 
 void sj_traj_init(SjTrajectory *tr);
-void sj_traj_free(SjTrajectory *tr);
+void sj_traj_free(SjTrajectory *tr); /* frees its buffers and leaves it as sj_traj_init does */
+/* Empties tr, keeping the buffers. */
 void sj_traj_clear(SjTrajectory *tr);
-/* Appends a row (SJ_NCOLS values) or an event; return SJ_ENOMEM on failure. */
+/* The columns the next rows hold (SJ_COLS_PAPER and the models' sets);
+ * SJ_ENOMEM when a new column's buffer cannot be had. */
+int sj_traj_set_columns(SjTrajectory *tr, unsigned cols);
+/* Does tr hold column c? */
+static inline int sj_traj_has(const SjTrajectory *tr, int c)
+{
+    return c >= 0 && c < SJ_NCOLS && (tr->cols >> c & 1u);
+}
+/* Appends a row (SJ_NCOLS values, of which the columns held are stored)
+ * or an event; return SJ_ENOMEM on failure. */
 int sj_traj_push_row(SjTrajectory *tr, const double *row);
 int sj_traj_push_event(SjTrajectory *tr, const SjEvent *e);
 

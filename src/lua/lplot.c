@@ -132,7 +132,9 @@ static void add_trajectory(Data *d, int idx, SjTrajectory *tr)
     lua_State *L = d->L;
     if (d->ns >= MAX_SERIES) luaL_error(L, "plot: at most %d series", MAX_SERIES);
     SjPlotColumn *c = tmp(d, SJ_NCOLS * sizeof *c);
-    for (int k = 0; k < SJ_NCOLS; k++) c[k] = (SjPlotColumn){sj_columns[k].name, tr->col[k], 0, NULL};
+    int nc = 0; /* the columns the trajectory holds */
+    for (int k = 0; k < SJ_NCOLS; k++)
+        if (sj_traj_has(tr, k)) c[nc++] = (SjPlotColumn){sj_columns[k].name, tr->col[k], 0, NULL};
     const char *label = NULL;
     lua_getfield(L, idx, "scenario"); /* scenario */
     if (lua_type(L, -1) == LUA_TTABLE) {
@@ -143,7 +145,7 @@ static void add_trajectory(Data *d, int idx, SjTrajectory *tr)
     lua_pop(L, 1);
     d->cols[d->ns] = c;
     d->traj[d->ns] = 1;
-    d->ser[d->ns++] = (SjPlotSeries){.label = label, .n = tr->n, .ncols = SJ_NCOLS, .cols = c};
+    d->ser[d->ns++] = (SjPlotSeries){.label = label, .n = tr->n, .ncols = nc, .cols = c};
 }
 
 /* A table of columns {V = {...}, range = {...}, label = "..."}. */

@@ -95,7 +95,8 @@ static void push_quantity(lua_State *L, const SjSummary *s, const SjSummaryField
 }
 
 /* the summary table: one entry per row of the summary's schema, grouped
- * ones in their subtable (boost_end only with a boost) */
+ * ones in their subtable (boost_end only with a boost, a model's
+ * quantities only with the model) */
 void sjl_pushsummary(lua_State *L, const SjTrajectory *tr)
 {
     const SjSummary *s = &tr->sum;
@@ -103,7 +104,7 @@ void sjl_pushsummary(lua_State *L, const SjTrajectory *tr)
     lua_createtable(L, 0, 32);
     for (int q = 0; q < sj_summary_nfields; q++) {
         const SjSummaryField *f = &sj_summary_fields[q];
-        if ((f->flags & SJ_SUMF_BOOST) && !s->has_boost) continue;
+        if (!sj_summary_present(s, q)) continue;
         if (f->group) {
             if (lua_getfield(L, -1, f->group) != LUA_TTABLE) {
                 lua_pop(L, 1);
@@ -137,10 +138,14 @@ static void push_events(lua_State *L, const SjTrajectory *tr)
     }
 }
 
-static int col_index_of(lua_State *L, int arg)
+/* the column named at arg, which tr holds */
+static int col_index_of(lua_State *L, const SjTrajectory *tr, int arg)
 {
     const char *name = luaL_checkstring(L, arg);
     int c = sj_column_find(name);
+    if (c >= 0 && !sj_traj_has(tr, c))
+        return luaL_error(L, "column: this trajectory has no column \"%s\" (it needs %s)", name,
+                          sj_columns[c].needs ? sj_columns[c].needs : "another model");
     if (c < 0) {
         luaL_Buffer b;
         luaL_buffinit(L, &b);
@@ -157,7 +162,7 @@ static int col_index_of(lua_State *L, int arg)
 static int tr_column(lua_State *L)
 {
     LTraj *t = luaL_checkudata(L, 1, SJL_TRAJECTORY);
-    int c = col_index_of(L, 2);
+    int c = col_index_of(L, &t->tr, 2);
     LColumn *col = lua_newuserdatauv(L, sizeof *col, 1);
     col->t = t;
     col->col = c;
@@ -172,6 +177,7 @@ static void push_row(lua_State *L, const LTraj *t, size_t i)
 {
     lua_createtable(L, 0, SJ_NCOLS);
     for (int c = 0; c < SJ_NCOLS; c++) {
+        if (!sj_traj_has(&t->tr, c)) continue;
         lua_pushnumber(L, t->tr.col[c][i] * (sj_columns[c].is_angle ? 1 / SJ_DEG : 1));
         lua_setfield(L, -2, sj_columns[c].name);
     }
@@ -233,16 +239,21 @@ static int tr_csv(lua_State *L)
     o->len = 0;
     o->rc = sj_afile_open(&o->f, path, 0, &o->err);
     char cell[80];
-    for (int c = 0; o->rc == SJ_OK && c < SJ_NCOLS; c++) {
-        int n = snprintf(cell, sizeof cell, "%s%s [%s]", c ? "," : "", sj_columns[c].name, sj_columns[c].unit);
+    for (int c = 0, first = 1; o->rc == SJ_OK && c < SJ_NCOLS; c++) {
+        if (!sj_traj_has(&t->tr, c)) continue; /* only the columns the flight's models bring */
+        int n = snprintf(cell, sizeof cell, "%s%s [%s]", first ? "" : ",", sj_columns[c].name,
+                         sj_columns[c].unit);
         csv_put(o, cell, (size_t)n);
+        first = 0;
     }
     csv_put(o, "\n", 1);
     for (size_t i = 0; o->rc == SJ_OK && i < t->tr.n; i++) {
-        for (int c = 0; c < SJ_NCOLS; c++) {
+        for (int c = 0, first = 1; c < SJ_NCOLS; c++) {
+            if (!sj_traj_has(&t->tr, c)) continue;
             double v = t->tr.col[c][i] * (sj_columns[c].is_angle ? 1 / SJ_DEG : 1);
-            int n = snprintf(cell, sizeof cell, "%s%.10g", c ? "," : "", v);
+            int n = snprintf(cell, sizeof cell, "%s%.10g", first ? "" : ",", v);
             csv_put(o, cell, (size_t)n);
+            first = 0;
         }
         csv_put(o, "\n", 1);
     }
@@ -397,6 +408,10 @@ static int l_columns(lua_State *L)
         lua_setfield(L, -2, "unit");
         lua_pushstring(L, sj_columns[i].what);
         lua_setfield(L, -2, "what");
+        if (sj_columns[i].needs) {
+            lua_pushstring(L, sj_columns[i].needs);
+            lua_setfield(L, -2, "needs");
+        }
         lua_rawseti(L, -2, i + 1);
     }
     return 1;
@@ -421,6 +436,7 @@ static int l_summary_fields(lua_State *L)
         setstr(L, "doc", f->doc);
         setbool(L, "main", f->flags & SJ_SUMF_MAIN);
         setbool(L, "boost", f->flags & SJ_SUMF_BOOST);
+        if (sj_summary_needs(q)) setstr(L, "needs", sj_summary_needs(q));
         setbool(L, "quantity", sj_summary_is_quantity(q));
         lua_rawseti(L, -2, q + 1);
     }

@@ -309,10 +309,11 @@ static int p_set_traj(lua_State *L)
     }
     lua_setmetatable(L, -2);
     const SjTrajectory *s = &t->run->tr;
-    double row[SJ_NCOLS];
-    int rc = SJ_OK;
+    double row[SJ_NCOLS] = {0};
+    int rc = sj_traj_set_columns(c, s->cols); /* the columns the run's models bring */
     for (size_t i = 0; i < s->n && rc == SJ_OK; i++) {
-        for (int k = 0; k < SJ_NCOLS; k++) row[k] = s->col[k][i];
+        for (int k = 0; k < SJ_NCOLS; k++)
+            if (sj_traj_has(s, k)) row[k] = s->col[k][i];
         rc = sj_traj_push_row(c, row);
     }
     for (size_t i = 0; i < s->nev && rc == SJ_OK; i++) rc = sj_traj_push_event(c, &s->ev[i]);

@@ -173,17 +173,19 @@ static void req_release(TuiPlotReq *rq)
     rq->run = rq->pin = NULL;
 }
 
-static void fill_cols(SjPlotColumn *c, const TuiRun *r, int bars)
+/* the run's columns (without the engine's unless bars); returns how many */
+static int fill_cols(SjPlotColumn *c, const TuiRun *r, int bars)
 {
     int k = 0;
     for (int i = 0; i < SJ_NCOLS; i++) {
-        if (i == SJ_COL_ENGINE && !bars) continue;
+        if ((i == SJ_COL_ENGINE && !bars) || !sj_traj_has(&r->tr, i)) continue;
         c[k].name = sj_columns[i].name;
         c[k].v = r->tr.col[i];
         c[k].scale = 0;
         c[k].label = NULL;
         k++;
     }
+    return k;
 }
 
 /* The series of a request: the pinned run first, so the current one is
@@ -196,10 +198,10 @@ static int fill_series(const TuiPlotReq *rq, SjPlotSeries *s, SjPlotColumn c[][S
         const TuiRun *r = runs[i];
         if (!r || r->tr.n < 2) continue;
         int bars = rq->bars && i == 1;
-        fill_cols(c[ns], r, bars);
+        int nc = fill_cols(c[ns], r, bars);
         s[ns].label = i == 0 ? rq->pin_label : r->label;
         s[ns].n = r->tr.n;
-        s[ns].ncols = SJ_NCOLS - (bars ? 0 : 1);
+        s[ns].ncols = nc;
         s[ns].cols = c[ns];
         ns++;
     }

@@ -147,7 +147,7 @@ local present = true
 for path, q in pairs(rows_of) do
   local g, key = path:match("^(.-)%.(.+)$")
   local v = g and (s[g] or {})[key] or s[path]
-  if not q.boost and v == nil then present = false end
+  if not q.boost and not q.needs and v == nil then present = false end
   if v ~= nil and (q.type == "integer") ~= (math.type(v) == "integer") then present = false end
 end
 T.ok(covered and present and described, ("sj.summary_fields() describes the summary's %d entries"):format(in_table))

@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "earth.h"
+#include "flight_models.h"
 
 /* {==== options ====} */
 
@@ -174,6 +175,16 @@ static int eval_flight(void *ud, int thread, const double *x, double *phi, doubl
 
 /* {==== the run ====} */
 
+/* A quantity of a model the scenario does not fly (the nose's heat flux
+ * without a nose radius) has no value to bound or optimise. */
+static int check_model(const SjScenario *sc, int qty, const char *what, int j, SjErr *err)
+{
+    unsigned need = sj_summary_model(qty);
+    if ((sj_models_of(sc) & need) == need) return SJ_OK;
+    return sj_err(err, SJ_EINVAL, "opts.%s[%d]: %s needs %s in the scenario", what, j + 1, sj_summary_name(qty),
+                  sj_summary_needs(qty));
+}
+
 static int build_constraints(Ctx *k, SjSchedResult *res, SjConstraint *con, SjErr *err)
 {
     const SjSchedOptions *o = k->o;
@@ -191,6 +202,8 @@ static int build_constraints(Ctx *k, SjSchedResult *res, SjConstraint *con, SjEr
         if (!sj_summary_is_quantity(q->qty))
             return sj_err(err, SJ_EINVAL, "opts.constraints[%d]: %s is not a quantity a constraint can bound",
                           j + 1, sj_summary_name(q->qty));
+        int rc = check_model(k->sc, q->qty, "constraints", j, err);
+        if (rc) return rc;
         if (q->kind != SJ_SCON_MIN && q->kind != SJ_SCON_MAX && q->kind != SJ_SCON_EQ)
             return sj_err(err, SJ_EINVAL, "opts.constraints[%d]: unknown kind %d", j + 1,
                           (int)q->kind);
@@ -239,8 +252,8 @@ static int build_constraints(Ctx *k, SjSchedResult *res, SjConstraint *con, SjEr
 
 /* a multi-objective run's objectives, and their scales from the start
  * flight tr0 (NULL if none) */
-static int check_objectives(const SjSchedOptions *o, const SjTrajectory *tr0, double *scale,
-                            SjErr *err)
+static int check_objectives(const SjScenario *sc, const SjSchedOptions *o, const SjTrajectory *tr0,
+                            double *scale, SjErr *err)
 {
     if (o->nobj == 0 || o->nobj == 1) return SJ_OK;
     if (o->nobj < 0 || o->nobj > SJ_OPT_MAX_OBJECTIVES)
@@ -251,6 +264,8 @@ static int check_objectives(const SjSchedOptions *o, const SjTrajectory *tr0, do
         if (!sj_summary_is_quantity(o->objs[q].qty))
             return sj_err(err, SJ_EINVAL, "opts.objectives[%d]: %s is not a quantity to optimise", q + 1,
                           sj_summary_name(o->objs[q].qty));
+        int rc = check_model(sc, o->objs[q].qty, "objectives", q, err);
+        if (rc) return rc;
         for (int p = 0; p < q; p++)
             if (o->objs[p].qty == o->objs[q].qty)
                 return sj_err(err, SJ_EINVAL, "opts.objectives[%d]: %s given twice", q + 1,
@@ -295,7 +310,7 @@ static int from_start_flight(const SjScenario *sc, const SjSchedOptions *o, Ctx 
     sj_traj_init(&tr0);
     int flown = sc->schedule.n > 0 && fly_plain(sc, &tr0, NULL) == SJ_OK;
     if (flown && tr0.sum.end_reason == SJ_END_GROUND) res->initial_range_m = tr0.sum.range;
-    int rc = check_objectives(o, flown ? &tr0 : NULL, k->obj_scale, err);
+    int rc = check_objectives(sc, o, flown ? &tr0 : NULL, k->obj_scale, err);
     if (rc == SJ_OK) rc = derive_param(sc, o, flown ? &tr0 : NULL, &k->param, err);
     sj_traj_free(&tr0);
     if (rc == SJ_OK) res->param = k->param;

@@ -1,0 +1,103 @@
+#include "flight_models.h"
+
+#include <math.h>
+#include <string.h>
+
+#include "heating.h"
+
+unsigned sj_models_of(const SjScenario *sc)
+{
+    return sc->vehicle.nose_radius > 0 ? SJ_MODEL_NOSE : 0;
+}
+
+void sj_models_init(SjFlightModels *m, const SjScenario *sc, SjDynamics *dyn)
+{
+    memset(m, 0, sizeof *m);
+    m->ny = SJ_NY;
+    m->cols = SJ_COLS_PAPER;
+    m->dyn = dyn;
+    m->i_qn = -1;
+    if (sj_models_of(sc) & SJ_MODEL_NOSE) {
+        m->models |= SJ_MODEL_NOSE;
+        m->cols |= SJ_COLS_NOSE;
+        m->i_qn = m->ny++;
+        m->nose_factor = sj_nose_factor(sc->vehicle.nose_radius);
+        m->emissivity = sc->vehicle.emissivity;
+    }
+}
+
+void sj_models_scale(const SjFlightModels *m, double *scale)
+{
+    if (m->i_qn >= 0) scale[m->i_qn] = INFINITY; /* rides along: never shapes a step */
+}
+
+static int cruising(const SjFlightModels *m) { return m->inner == sj_cruise_rhs; }
+
+static double speed(const SjFlightModels *m, const double *y)
+{
+    return cruising(m) ? m->dyn->cruise_V : y[SJ_Y_V];
+}
+
+/* the dynamics' derivatives, then the models' from the forces of that call */
+static int models_rhs(double t, const double *y, double *dy, void *ud)
+{
+    SjFlightModels *m = ud;
+    int rc = m->inner(t, y, dy, m->dyn);
+    if (rc) return rc;
+    const SjForces *f = sj_dyn_cached(m->dyn, y);
+    SjForces local;
+    if (!f) {
+        sj_dyn_forces_at(m->dyn, cruising(m), y, &local);
+        f = &local;
+    }
+    if (m->i_qn >= 0) dy[m->i_qn] = sj_nose_flux(m->nose_factor, f->rho, speed(m, y));
+    return 0;
+}
+
+SjRhs sj_models_rhs(SjFlightModels *m, SjRhs inner, void **ud)
+{
+    m->inner = inner;
+    if (m->ny == SJ_NY) {
+        *ud = m->dyn;
+        return inner;
+    }
+    *ud = m;
+    return models_rhs;
+}
+
+void sj_models_start(const SjFlightModels *m, double *y)
+{
+    if (m->i_qn >= 0) y[m->i_qn] = 0;
+}
+
+void sj_models_basic(SjFlightModels *m, const double *y)
+{
+    if (m->i_qn >= 0) m->qn_basic = y[m->i_qn];
+}
+
+void sj_models_row(const SjFlightModels *m, const double *y, double V, const SjForces *f, double *row)
+{
+    if (m->i_qn >= 0) {
+        double q = sj_nose_flux(m->nose_factor, f->rho, V);
+        row[SJ_COL_Q_NOSE] = q;
+        row[SJ_COL_QN] = y[m->i_qn];
+        row[SJ_COL_T_WALL] = sj_wall_temperature(q, m->emissivity);
+    }
+}
+
+void sj_models_track(const SjFlightModels *m, double V, const SjForces *f, SjSummary *s)
+{
+    if (m->i_qn >= 0) {
+        double q = sj_nose_flux(m->nose_factor, f->rho, V);
+        if (q > s->q_nose_max) s->q_nose_max = q;
+    }
+}
+
+void sj_models_finish(const SjFlightModels *m, const double *y, SjSummary *s)
+{
+    s->models = m->models;
+    if (m->i_qn >= 0) {
+        s->Q_nose = y[m->i_qn] - m->qn_basic;
+        s->T_wall_max = sj_wall_temperature(s->q_nose_max, m->emissivity); /* T_w grows with q */
+    }
+}
