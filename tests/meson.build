@@ -2,7 +2,7 @@
 test_inc = include_directories('.')
 
 core_tests = [
-  'atmosphere', 'isp', 'integrate', 'physics', 'flight', 'flight_limits', 'validate', 'schema', 'heating',
+  'atmosphere', 'isp', 'integrate', 'physics', 'flight', 'flight_limits', 'validate', 'schema', 'heating', 'throttle',
 ]
 foreach t : core_tests
   exe = executable('test_' + t, 'core/test_' + t + '.c',

@@ -358,6 +358,16 @@ static void start_descent(Flight *F, double t, const double *y)
     add_event(F, SJ_EV_DESCENT, t, y);
 }
 
+/* burn F->bi starts, at its throttle */
+static void skip_engine_on(Flight *F, double t, const double *y)
+{
+    F->engine_on = 1;
+    F->s->burns++;
+    F->dyn.throttle = sj_burn_throttle(&F->sc->schedule.burn[F->bi]);
+    set_engine(F, SJ_ENG_RAMJET, t, y);
+    add_event(F, SJ_EV_ENGINE_ON, t, y);
+}
+
 static void skip_engine_off(Flight *F, double t, const double *y)
 {
     F->engine_on = 0;
@@ -418,12 +428,7 @@ static void start_skip(Flight *F, double t, const double *y)
         start_descent(F, t, y);
         return;
     }
-    if (sch->burn[F->bi].on_s <= 0) {
-        F->engine_on = 1;
-        F->s->burns++;
-        set_engine(F, SJ_ENG_RAMJET, t, y);
-        add_event(F, SJ_EV_ENGINE_ON, t, y);
-    }
+    if (sch->burn[F->bi].on_s <= 0) skip_engine_on(F, t, y);
 }
 
 static void start_basic(Flight *F, double t, double *y)
@@ -553,10 +558,7 @@ static void time_event(Flight *F, double t, double *y)
             F->bi++;
             if (F->bi >= sc->schedule.n) start_descent(F, t, y);
         } else {
-            F->engine_on = 1;
-            F->s->burns++;
-            set_engine(F, SJ_ENG_RAMJET, t, y);
-            add_event(F, SJ_EV_ENGINE_ON, t, y);
+            skip_engine_on(F, t, y);
             push_row(F, t, y);
         }
         return;

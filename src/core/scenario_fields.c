@@ -114,7 +114,9 @@ const SjField sj_fields[] = {
     NUM("start.t", start.t, 0, -1e7, 1e7, 0, "s", NULL, "time at the start"),
 
     {.path = "schedule", .type = SJ_FT_SCHEDULE, MEMBER(schedule), .scale = 1, .unit = "s",
-     .doc = "engine-on intervals `{ {on, off}, ... }` from the start of the basic segment; sorted, not overlapping"},
+     .doc = "engine-on intervals `{ {on, off}, {on, off, throttle = 0.6}, ... }` from the start of the basic "
+            "segment; sorted, not overlapping; a throttle in (0, 1] scales the burn's fuel flow and thrust (default "
+            "1: the paper's on/off)"},
 
     ENUM("integrator.method", integrator.method, method_names, "dopri5", 0,
          "`\"rk2\"` (Heun, constant step: the paper's method), `\"rk4\"` (constant step), `\"dopri5\"` "

@@ -17,6 +17,9 @@ int sj_schedule_check(const SjSchedule *s, const char *field, SjErr *err)
         if (off <= on)
             return sj_err(err, SJ_EINVAL, "%s[%d]: off time must be > on time (got {%g, %g})",
                           field, i + 1, on, off);
+        double thr = s->burn[i].throttle;
+        if (!(thr >= 0 && thr <= 1))
+            return sj_err(err, SJ_EINVAL, "%s[%d].throttle: must be in (0, 1] (got %g)", field, i + 1, thr);
         if (i > 0 && on < s->burn[i - 1].off_s)
             return sj_err(err, SJ_EINVAL,
                           "%s[%d]: intervals must be sorted and must not overlap "
@@ -37,10 +40,14 @@ int sj_schedule_normalize(SjSchedule *s)
     qsort(s->burn, (size_t)s->n, sizeof s->burn[0], cmp_on);
     int k = 0;
     for (int i = 1; i < s->n; i++) {
-        if (s->burn[i].on_s <= s->burn[k].off_s) {
-            if (s->burn[i].off_s > s->burn[k].off_s) s->burn[k].off_s = s->burn[i].off_s;
+        SjBurn *a = &s->burn[k], b = s->burn[i];
+        if (b.on_s <= a->off_s && sj_burn_throttle(&b) == sj_burn_throttle(a)) {
+            if (b.off_s > a->off_s) a->off_s = b.off_s;
+        } else if (b.on_s < a->off_s) {
+            /* overlapping at another throttle: the later burn starts where the earlier ends */
+            if (b.off_s > a->off_s) b.on_s = a->off_s, s->burn[++k] = b;
         } else {
-            s->burn[++k] = s->burn[i];
+            s->burn[++k] = b;
         }
     }
     s->n = k + 1;

@@ -12,7 +12,7 @@ static const char *const known_opts[] = {
     "burns", "param", "method", "seed", "evals", "time", "threads", "batch", "target", "stall",
     "objective", "range", "constraints", "bounds", "horizon", "burn_max", "burn_min",
     "from_scenario", "search_rtol", "progress", "progress_every", "islands", "population",
-    "migrate_every", "objectives", "ref", "polish", "polish_evals", NULL};
+    "migrate_every", "objectives", "ref", "polish", "polish_evals", "throttle_min", NULL};
 
 static int opt_field(lua_State *L, int opts, const char *key)
 {
@@ -298,6 +298,12 @@ static void read_run_options(lua_State *L, int opts, SjSchedOptions *o)
     o->horizon_s = opt_number(L, opts, "horizon", 0);
     o->burn_max_s = opt_number(L, opts, "burn_max", 0);
     o->burn_min_s = opt_number(L, opts, "burn_min", 0);
+    o->throttle_min = opt_number(L, opts, "throttle_min", 0.1);
+    if (!(o->throttle_min > 0 && o->throttle_min <= 1)) {
+        char got[32];
+        snprintf(got, sizeof got, "%g", sj_printable(o->throttle_min));
+        luaL_error(L, "optimize: opts.throttle_min: must be in (0, 1] (got %s)", got);
+    }
     o->search_rtol = opt_number(L, opts, "search_rtol", 0);
     o->required_range_m = opt_number(L, opts, "range", 0);
     if (opt_field(L, opts, "from_scenario") != LUA_TNIL) o->from_scenario = lua_toboolean(L, -1);
@@ -394,6 +400,7 @@ void lopt_read_box(lua_State *L, int opts, const SjScenario *sc, LOpt *lo, SjSch
         o->horizon_s = p.horizon_s;
         o->burn_max_s = p.burn_max_s;
         o->burn_min_s = p.burn_min_s;
+        o->throttle_min = p.throttle_min;
         o->burns = p.burns;
     }
     if (opts) {

@@ -57,11 +57,16 @@ void sjl_pushschedule(lua_State *L, const SjSchedule *s)
     luaL_checkstack(L, 3, "schedule");
     lua_createtable(L, s->n, 0);
     for (int i = 0; i < s->n; i++) {
-        lua_createtable(L, 2, 0);
+        double thr = sj_burn_throttle(&s->burn[i]);
+        lua_createtable(L, 2, thr != 1);
         lua_pushnumber(L, s->burn[i].on_s);
         lua_rawseti(L, -2, 1);
         lua_pushnumber(L, s->burn[i].off_s);
         lua_rawseti(L, -2, 2);
+        if (thr != 1) {
+            lua_pushnumber(L, thr);
+            lua_setfield(L, -2, "throttle");
+        }
         lua_rawseti(L, -2, i + 1);
     }
 }

@@ -202,6 +202,48 @@ static int parse_isp_table(lua_State *L, int idx, SjIspTable *t)
     return isp_values(L, idx, t);
 }
 
+/* the keys of burn b: 1, 2 and optionally "throttle" */
+static int check_burn_keys(lua_State *L, int b, const char *path)
+{
+    lua_pushnil(L);
+    while (lua_next(L, b)) {
+        lua_pop(L, 1);
+        int ok = lua_isinteger(L, -1) ? lua_tointeger(L, -1) == 1 || lua_tointeger(L, -1) == 2
+                                      : lua_type(L, -1) == LUA_TSTRING && lua_rawlen(L, -1) == 8 &&
+                                            !strcmp(lua_tostring(L, -1), "throttle");
+        if (!ok) {
+            const char *k = sjl_describe(L, -1);
+            lua_pushfstring(L, "%s: unexpected key %s (expected {on, off} or {on, off, throttle = x})", path, k);
+            return -1;
+        }
+    }
+    return 0;
+}
+
+/* burn i's throttle, when given: a number in (0, 1] */
+static int burn_throttle(lua_State *L, int b, const char *path, double *out)
+{
+    *out = 0; /* not given: full */
+    lua_pushliteral(L, "throttle");
+    if (lua_rawget(L, b) == LUA_TNIL) {
+        lua_pop(L, 1);
+        return 0;
+    }
+    char tpath[48];
+    snprintf(tpath, sizeof tpath, "%s.throttle", path);
+    if (lua_type(L, -1) != LUA_TNUMBER) return sjl_type_error(L, tpath, "a number in (0, 1]", -1);
+    double v = lua_tonumber(L, -1);
+    lua_pop(L, 1);
+    if (!(v > 0 && v <= 1)) {
+        char got[32];
+        snprintf(got, sizeof got, "%g", sj_printable(v));
+        lua_pushfstring(L, "%s: must be in (0, 1] (got %s)", tpath, got);
+        return -1;
+    }
+    *out = v;
+    return 0;
+}
+
 static int parse_schedule(lua_State *L, int idx, SjSchedule *s)
 {
     if (!lua_istable(L, idx)) return sjl_type_error(L, "schedule", "a list of {on, off} pairs", idx);
@@ -218,7 +260,8 @@ static int parse_schedule(lua_State *L, int idx, SjSchedule *s)
         lua_rawgeti(L, idx, i);
         int b = lua_gettop(L);
         if (!lua_istable(L, b) || lua_rawlen(L, b) != 2) return sjl_type_error(L, path, "{on, off}", b);
-        if (check_list(L, b, 2, path, "{on, off}")) return -1;
+        if (check_burn_keys(L, b, path)) return -1;
+        if (burn_throttle(L, b, path, &s->burn[i - 1].throttle)) return -1;
         snprintf(ipath, sizeof ipath, "%s[1]", path);
         if (list_number(L, b, 1, ipath, "a number (s)", &s->burn[i - 1].on_s)) return -1;
         snprintf(ipath, sizeof ipath, "%s[2]", path);

@@ -97,7 +97,7 @@ static void put_number(Out *o, int idx)
 
 static void put_value(Out *o, int idx, int depth);
 
-/* a table: its list part, or (when it has none) its string keys */
+/* a table: its list part, then its string keys (a burn's throttle) */
 static void put_table(Out *o, int idx, int depth)
 {
     lua_State *L = o->L;
@@ -117,21 +117,19 @@ static void put_table(Out *o, int idx, int depth)
         lua_pop(L, 1);
     }
     int first = 1;
-    if (n == 0) {
-        lua_pushnil(L);
-        while (lua_next(L, idx)) {
-            if (lua_type(L, -2) == LUA_TSTRING) {
-                size_t len;
-                const char *k = lua_tolstring(L, -2, &len);
-                out_str(o, first ? " " : ", ");
-                put_key(o, k, len);
-                put_value(o, -1, depth + 1);
-                first = 0;
-            }
-            lua_pop(L, 1);
+    lua_pushnil(L);
+    while (lua_next(L, idx)) {
+        if (lua_type(L, -2) == LUA_TSTRING) {
+            size_t len;
+            const char *k = lua_tolstring(L, -2, &len);
+            out_str(o, n > 0 ? ", " : first ? " " : ", ");
+            put_key(o, k, len);
+            put_value(o, -1, depth + 1);
+            first = 0;
         }
+        lua_pop(L, 1);
     }
-    out_str(o, first ? "}" : " }");
+    out_str(o, first || n > 0 ? "}" : " }");
     lua_pushvalue(L, idx);
     lua_pushnil(L);
     lua_rawset(L, o->seen);

@@ -206,7 +206,7 @@ end
 
 local function copy_sched(sc)
   local s = {}
-  for i, b in ipairs(sc.schedule or {}) do s[i] = { b[1], b[2] } end
+  for i, b in ipairs(sc.schedule or {}) do s[i] = { b[1], b[2], throttle = b.throttle } end
   return s
 end
 
@@ -216,7 +216,7 @@ local function edit_burn(sc, text, burn, col)
   if not s[burn] then error('schedule: no burn ' .. burn, 0) end
   local path = fmt('schedule[%d]', burn)
   local vs = numbers(text, path)
-  if vs and #vs == 2 then s[burn] = { vs[1], vs[2] }
+  if vs and #vs == 2 then s[burn] = { vs[1], vs[2], throttle = s[burn].throttle }
   elseif vs and #vs == 1 then s[burn][col + 1] = vs[1]
   else error(fmt('%s: expected a time in s, or "on, off" (got "%s")', path, text), 0) end
   return sc:with { schedule = s }
@@ -341,7 +341,7 @@ function T.burn_shift(sc, a)
   local b = s[a.burn]
   if not b then error('schedule: no burn ' .. a.burn, 0) end
   local d = a.dir * steps.schedule
-  s[a.burn] = { tonumber(num(b[1] + d)), tonumber(num(b[2] + d)) }
+  s[a.burn] = { tonumber(num(b[1] + d)), tonumber(num(b[2] + d)), throttle = b.throttle }
   return sc:with { schedule = s }
 end
 

@@ -48,9 +48,9 @@ static void fuel_integral(void)
     sj_scenario_fig7(&sc);
     sc.vehicle.fuel = 60;
     sc.schedule.n = 3;
-    sc.schedule.burn[0] = (SjBurn){0, 50};
-    sc.schedule.burn[1] = (SjBurn){100, 150};
-    sc.schedule.burn[2] = (SjBurn){200, 260};
+    sc.schedule.burn[0] = (SjBurn){.on_s = 0, .off_s = 50};
+    sc.schedule.burn[1] = (SjBurn){.on_s = 100, .off_s = 150};
+    sc.schedule.burn[2] = (SjBurn){.on_s = 200, .off_s = 260};
     sc.integrator.method = SJ_METHOD_RK4;
     sc.integrator.dt = 0.002;
     sc.output.dt = 0.002;

@@ -74,4 +74,44 @@ local r = sj.optimize(base:with { vehicle = { nose_radius = 0.1, emissivity = 0.
   { constraints = { T_wall_max = cap }, evals = 300, threads = 1 })
 T.ok(r.summary.T_wall_max <= cap + 1, ("a T_wall_max constraint holds: %.1f K <= %.1f K"):format(r.summary.T_wall_max, cap))
 
+-- {==== throttle per burn ====}
+
+local thr_bad = {
+  { { schedule = { { 0, 10, throttle = 0 } } }, "schedule[1].throttle: must be in (0, 1] (got 0)" },
+  { { schedule = { { 0, 10, throttle = 1.5 } } }, "schedule[1].throttle: must be in (0, 1] (got 1.5)" },
+  { { schedule = { { 0, 10 }, { 20, 30, throttle = -1 } } }, "schedule[2].throttle: must be in (0, 1] (got -1)" },
+  { { schedule = { { 0, 10, throttle = 0 / 0 } } }, "schedule[1].throttle: must be in (0, 1] (got nan)" },
+  { { schedule = { { 0, 10, throttle = "0.5" } } }, 'schedule[1].throttle: expected a number in (0, 1] (got string "0.5")' },
+  { { schedule = { { 0, 10, thrust = 1 } } }, 'schedule[1]: unexpected key string "thrust" (expected {on, off} or {on, off, throttle = x})' },
+  { { schedule = { { 0, 10, 0.5 } } }, "schedule[1]: expected {on, off}" },
+}
+for _, c in ipairs(thr_bad) do T.raises(function() sj.scenario(c[1]) end, c[2]) end
+
+local full, half = {}, {}
+for i, b in ipairs(base.schedule) do
+  full[i] = { b[1], b[2], throttle = 1 }
+  half[i] = { b[1], b[2], throttle = 0.5 }
+end
+T.ok(sj.simulate(base:with { schedule = full }).summary.range == plain.summary.range,
+  "throttle = 1 on every burn is the paper's flight")
+local hs = base:with { schedule = half }
+local h = sj.simulate(hs).summary
+T.ok(h.range < plain.summary.range and h.burns == 15, ("half throttle flies %.0f km (full: %.0f km)"):format(
+  h.range / 1e3, plain.summary.range / 1e3))
+local back = sj.load and load(tostring(hs))()
+T.ok(back.schedule[3].throttle == 0.5 and sj.scenario(back).schedule[3].throttle == 0.5,
+  "tostring(sc) keeps each burn's throttle")
+T.ok(sj.scenario { schedule = { { 0, 10 } } }.schedule[1].throttle == nil, "a burn without a throttle stays {on, off}")
+
+T.raises(function() sj.optimize(base, { param = "direct_throttle", throttle_min = 0, evals = 10 }) end,
+  "opts.throttle_min: must be in (0, 1] (got 0")
+T.raises(function() sj.optimize(base, { param = "direct_throttle", throttle_min = 2, evals = 10 }) end,
+  "opts.throttle_min: must be in (0, 1]")
+T.raises(function() sj.optimize(base, { param = "throttle", evals = 10 }) end, "direct_throttle")
+local ro = sj.optimize(base, { param = "direct_throttle", burns = 4, throttle_min = 0.3, evals = 60, threads = 1 })
+local rs = ro.best_scenario.schedule
+local ok = #rs == 4
+for _, b in ipairs(rs) do ok = ok and (b.throttle == nil or (b.throttle >= 0.3 and b.throttle <= 1)) end
+T.ok(ok and ro.param == "direct_throttle", "direct_throttle optimises each burn's throttle within [throttle_min, 1]")
+
 T.done()

@@ -9,7 +9,7 @@ local tab = function() return { M = { 3, 6 }, H = { 2000, 40000 }, isp = { { 1, 
 
 -- junk inside lists and tables that used to be copied unchecked
 local junk = {
-  { { schedule = { { 0, 85, junk = { { { { { { { {} } } } } } } } } } }, 'schedule[1]: unexpected key string "junk" (expected {on, off})' },
+  { { schedule = { { 0, 85, junk = { { { { { { { {} } } } } } } } } } }, 'schedule[1]: unexpected key string "junk" (expected {on, off} or {on, off, throttle = x})' },
   { { schedule = { { 0, 85, 7 } } }, "schedule[1]: expected {on, off}" },
   { { schedule = { { 0, 85 }, x = 1 } }, 'schedule: unexpected key string "x"' },
   { { engine = { isp_table = (function() local t = tab(); t.junk = {} return t end)() } },

@@ -231,7 +231,7 @@ static void test_direct(void)
 
     /* a schedule typed in by a user: schedule -> x -> schedule */
     SjParam q = make(SJ_PARAM_DIRECT, 3, 1000, 200, 0);
-    SjSchedule typed = {3, {{0, 85}, {280, 365}, {560, 640}}};
+    SjSchedule typed = {3, {{0, 85, 0}, {280, 365, 0}, {560, 640, 0}}};
     int adj = sj_param_from_schedule(&q, &typed, x, &err);
     tap_ok(adj == 0 && x[0] == 0 && x[1] == 85 && x[2] == 195 && x[3] == 85,
            "direct: {0,85},{280,365},{560,640} -> gap/dur 0, 85, 195, 85, ...");
@@ -242,14 +242,14 @@ static void test_direct(void)
     tap_ok(same, "direct: and back to the same on/off times");
 
     /* a schedule outside the box is clamped, and says so */
-    SjSchedule wide = {3, {{0, 85}, {280, 665}, {900, 950}}};
+    SjSchedule wide = {3, {{0, 85, 0}, {280, 665, 0}, {900, 950, 0}}};
     adj = sj_param_from_schedule(&q, &wide, x, &err);
     tap_ok(adj == 1 && x[3] == 200, "direct: a 385 s burn is clamped to t_d = 200 (%d clamped)",
            adj);
 
     /* paper from a schedule that does not start at T_0 */
     SjParam r = make(SJ_PARAM_PAPER, 3, 1000, 200, 0);
-    SjSchedule late = {3, {{10, 85}, {280, 365}, {560, 640}}};
+    SjSchedule late = {3, {{10, 85, 0}, {280, 365, 0}, {560, 640, 0}}};
     adj = sj_param_from_schedule(&r, &late, x, &err);
     tap_ok(adj == 1 && x[4] == 560, "paper: a first burn at 10 s is moved to T_0 (1 adjusted)");
 }
@@ -300,6 +300,70 @@ static void test_bad(void)
            "negative duration in x: %s", err.msg);
 }
 
+/* direct_throttle: direct's times and a throttle per burn */
+static void test_direct_throttle(void)
+{
+    SjParam p = make(SJ_PARAM_DIRECT_THROTTLE, 3, 1000, 200, 0);
+    char a[32];
+    tap_ok(p.dim == 9 && !strcmp(sj_param_name(&p, 5, a, sizeof a), "throttle[2]") && p.lower[2] == 0.1 &&
+               p.upper[2] == 1 && p.lower[1] == 2 && p.upper[1] == 200,
+           "direct_throttle, 3 burns: 9 parameters, throttle[i] in [0.1, 1] (%s)", a);
+    double x[9] = {10, 50, 0.5, 20, 30, 1, 5, 40, 0.25};
+    SjSchedule s;
+    memset(&s, 0, sizeof s);
+    SjErr err = {0};
+    int n = sj_param_to_schedule(&p, x, &s, &err);
+    tap_ok(n == 3 && s.burn[0].on_s == 10 && s.burn[0].off_s == 60 && s.burn[0].throttle == 0.5 &&
+               s.burn[1].on_s == 80 && s.burn[1].off_s == 110 && s.burn[1].throttle == 1 &&
+               s.burn[2].on_s == 115 && s.burn[2].off_s == 155 && s.burn[2].throttle == 0.25,
+           "x -> schedule: on/off as direct, each burn at its throttle");
+    double back[9];
+    tap_ok(sj_param_from_schedule(&p, &s, back, &err) == 0 && max_rel_diff(back, x, 9) == 0,
+           "schedule -> x gives x back exactly");
+    SjParam d = make(SJ_PARAM_DIRECT, 3, 1000, 200, 0);
+    double xd[6];
+    sj_param_center(&d, xd);
+    n = sj_param_to_schedule(&d, xd, &s, &err);
+    tap_ok(n == 3 && s.burn[0].throttle == 0 && s.burn[2].throttle == 0 && sj_burn_throttle(&s.burn[2]) == 1,
+           "direct writes full throttle over a throttled schedule");
+    SjSchedule full = {3, {{0, 85, 0}, {280, 365, 0}, {560, 640, 0}}};
+    tap_ok(sj_param_from_schedule(&p, &full, back, &err) >= 0 && back[2] == 1 && back[8] == 1,
+           "an on/off schedule reads as full throttle");
+
+    p.upper[5] = 1.5;
+    tap_ok(sj_param_check_bounds(&p, &err) == SJ_EINVAL && strstr(err.msg, "throttle[2]") && strstr(err.msg, "1]"),
+           "a throttle bound above 1: %s", err.msg);
+    p.upper[5] = 1;
+    p.lower[5] = 0;
+    tap_ok(sj_param_check_bounds(&p, &err) == SJ_EINVAL && strstr(err.msg, "throttle[2]"),
+           "a throttle bound of 0: %s", err.msg);
+    x[8] = 0;
+    tap_ok(sj_param_to_schedule(&p, x, &s, &err) == SJ_EINVAL && strstr(err.msg, "throttle[3]"),
+           "a throttle of 0 in x: %s", err.msg);
+
+    SjParamSpec spec = {.kind = SJ_PARAM_DIRECT_THROTTLE, .burns = 2, .horizon_s = 100, .burn_max_s = 10,
+                        .throttle_min = 0.3};
+    tap_ok(sj_param_init(&p, &spec, "opts", &err) == SJ_OK && p.lower[2] == 0.3 && p.lower[5] == 0.3,
+           "throttle_min sets the throttles' lower bound");
+    spec.throttle_min = 1.5;
+    tap_ok(sj_param_init(&p, &spec, "opts", &err) == SJ_EINVAL && strstr(err.msg, "opts.throttle_min"),
+           "throttle_min above 1: %s", err.msg);
+    spec.throttle_min = NAN;
+    tap_ok(sj_param_init(&p, &spec, "opts", &err) == SJ_EINVAL && strstr(err.msg, "(got nan)"),
+           "throttle_min NaN: %s", err.msg);
+    SjParamKind kind;
+    tap_ok(sj_param_kind_parse("direct_throttle", &kind, "opts.param", &err) == SJ_OK &&
+               kind == SJ_PARAM_DIRECT_THROTTLE,
+           "'direct_throttle' parses");
+
+    /* merging burns: only at one throttle; at another the later starts where the earlier ends */
+    SjSchedule m = {3, {{0, 100, 0.5}, {50, 150, 0.5}, {120, 200, 1}}};
+    n = sj_schedule_normalize(&m);
+    tap_ok(n == 2 && m.burn[0].off_s == 150 && m.burn[1].on_s == 150 && m.burn[1].off_s == 200 &&
+               m.burn[1].throttle == 1 && sj_schedule_check(&m, "schedule", &err) == SJ_OK,
+           "normalize merges burns at one throttle only");
+}
+
 int main(void)
 {
     test_layout();
@@ -308,5 +372,6 @@ int main(void)
     test_duty();
     test_direct();
     test_bad();
+    test_direct_throttle();
     return tap_done();
 }

@@ -50,6 +50,17 @@ T.ok(#M.burn_del(fig7, { burn = 1 }).schedule == #fig7.schedule - 1, "burn_del r
 T.ok(M.nudge(fig7, { path = "schedule", burn = 1, col = 1, dir = 1 }).schedule[1][2] == fig7.schedule[1][2] + 1,
   "nudge a burn's off time by 1 s")
 T.ok(M.edit_text(fig7, { path = "vehicle.K" }) == "3.5", "edit text of K")
+-- a burn's throttle survives the editor's burn operations
+local thr = fig7:with { schedule = { { 0, 40, throttle = 0.6 }, { 100, 130 } } }
+local function thr1(sc) return sc.schedule[1].throttle end
+T.ok(thr1(M.edit(thr, { path = "schedule", text = "5, 45", burn = 1, col = 0 })) == 0.6,
+  "editing a burn's on and off keeps its throttle")
+T.ok(thr1(M.edit(thr, { path = "schedule", text = "5", burn = 1, col = 0 })) == 0.6, "editing its on time keeps it")
+T.ok(thr1(M.nudge(thr, { path = "schedule", burn = 1, col = 1, dir = 1 })) == 0.6, "nudging its off time keeps it")
+T.ok(thr1(M.burn_shift(thr, { burn = 1, dir = 1 })) == 0.6, "shifting the burn keeps it")
+local added = M.burn_add(thr, { burn = 1 })
+T.ok(thr1(M.burn_del(thr, { burn = 2 })) == 0.6 and thr1(added) == 0.6 and added.schedule[2].throttle == nil,
+  "deleting or adding another burn keeps it (a new burn is full throttle)")
 local sc, source = M.accept({ vehicle = { K = 3 } })
 T.ok(sc.vehicle.K == 3 and source == tostring(sc), "accept validates a table and gives its source")
 T.raises(function() M.accept(5) end, "scenario: expected a scenario (got number)", "accept refuses a number")

@@ -10,12 +10,17 @@ static int n_lambda(int n) { return n > 2 ? n - 2 : 0; }
 static int i_dur(int n) { return n_lambda(n); }
 static int i_tk(int n) { return n_lambda(n) + n; }
 
+/* direct kinds: components per burn (gap, dur[, thr]) */
+static int is_direct(const SjParam *p) { return p->kind == SJ_PARAM_DIRECT || p->kind == SJ_PARAM_DIRECT_THROTTLE; }
+static int per_burn(const SjParam *p) { return p->kind == SJ_PARAM_DIRECT_THROTTLE ? 3 : 2; }
+
 const char *sj_param_kind_name(SjParamKind kind)
 {
     switch (kind) {
     case SJ_PARAM_PAPER: return "paper";
     case SJ_PARAM_DUTY: return "duty";
     case SJ_PARAM_DIRECT: return "direct";
+    case SJ_PARAM_DIRECT_THROTTLE: return "direct_throttle";
     }
     return NULL;
 }
@@ -23,14 +28,14 @@ const char *sj_param_kind_name(SjParamKind kind)
 int sj_param_kind_parse(const char *name, SjParamKind *kind, const char *field, SjErr *err)
 {
     if (!field) field = "param";
-    static const SjParamKind all[] = {SJ_PARAM_PAPER, SJ_PARAM_DUTY, SJ_PARAM_DIRECT};
+    static const SjParamKind all[] = {SJ_PARAM_PAPER, SJ_PARAM_DUTY, SJ_PARAM_DIRECT, SJ_PARAM_DIRECT_THROTTLE};
     for (size_t i = 0; name && i < sizeof all / sizeof all[0]; i++) {
         if (strcmp(name, sj_param_kind_name(all[i])) == 0) {
             *kind = all[i];
             return SJ_OK;
         }
     }
-    return sj_err(err, SJ_EINVAL, "%s: unknown parameterisation '%s' (paper, duty, direct)",
+    return sj_err(err, SJ_EINVAL, "%s: unknown parameterisation '%s' (paper, duty, direct, direct_throttle)",
                   field, name ? name : "(null)");
 }
 
@@ -39,8 +44,9 @@ const char *sj_param_name(const SjParam *p, int i, char *buf, size_t size)
     int n = p->burns;
     if (i < 0 || i >= p->dim) {
         snprintf(buf, size, "x[%d]", i + 1);
-    } else if (p->kind == SJ_PARAM_DIRECT) {
-        snprintf(buf, size, "%s[%d]", i % 2 == 0 ? "gap" : "dur", i / 2 + 1);
+    } else if (is_direct(p)) {
+        static const char *const what[] = {"gap", "dur", "throttle"};
+        snprintf(buf, size, "%s[%d]", what[i % per_burn(p)], i / per_burn(p) + 1);
     } else if (i < n_lambda(n)) {
         snprintf(buf, size, "lambda[%d]", i + 1);
     } else if (i < i_tk(n)) {
@@ -74,6 +80,9 @@ int sj_param_init(SjParam *p, const SjParamSpec *spec, const char *field, SjErr 
     if (!(spec->t0_s >= 0) || !isfinite(spec->t0_s))
         return sj_err(err, SJ_EINVAL, "%s.t0: must be >= 0 s and finite (got %g)", field,
                       spec->t0_s);
+    if (!(spec->throttle_min >= 0 && spec->throttle_min <= 1))
+        return sj_err(err, SJ_EINVAL, "%s.throttle_min: must be in (0, 1], 0 meaning 0.1 (got %g)", field,
+                      sj_printable(spec->throttle_min));
 
     p->kind = spec->kind;
     p->burns = n;
@@ -81,16 +90,19 @@ int sj_param_init(SjParam *p, const SjParamSpec *spec, const char *field, SjErr 
     p->horizon_s = spec->horizon_s;
     p->burn_max_s = spec->burn_max_s;
     p->burn_min_s = spec->burn_min_s > 0 ? spec->burn_min_s : spec->burn_max_s / 100;
+    p->throttle_min = spec->throttle_min > 0 ? spec->throttle_min : 0.1;
 
     double bmin = p->burn_min_s, bmax = p->burn_max_s, h = p->horizon_s;
-    if (p->kind == SJ_PARAM_DIRECT) {
+    if (is_direct(p)) {
         double g = fmax(2 * h / n, 2 * bmin);
-        p->dim = 2 * n;
+        int k = per_burn(p);
+        p->dim = k * n;
         for (int i = 0; i < n; i++) {
-            p->lower[2 * i] = i == 0 ? 0 : bmin;
-            p->upper[2 * i] = g;
-            p->lower[2 * i + 1] = bmin;
-            p->upper[2 * i + 1] = bmax;
+            p->lower[k * i] = i == 0 ? 0 : bmin;
+            p->upper[k * i] = g;
+            p->lower[k * i + 1] = bmin;
+            p->upper[k * i + 1] = bmax;
+            if (k == 3) p->lower[k * i + 2] = p->throttle_min, p->upper[k * i + 2] = 1;
         }
         return SJ_OK;
     }
@@ -116,9 +128,11 @@ static void domain(const SjParam *p, int i, double *lo, double *hi, int *lo_open
     int n = p->burns;
     *hi = HUGE_VAL;
     *hi_open = 0;
-    if (p->kind == SJ_PARAM_DIRECT) {
+    if (is_direct(p)) {
+        int c = i % per_burn(p);
         *lo = 0;
-        *lo_open = i % 2 == 1; /* durations > 0, gaps >= 0 */
+        *lo_open = c >= 1; /* durations and throttles > 0, gaps >= 0 */
+        if (c == 2) *hi = 1; /* a throttle is at most full */
     } else if (i < n_lambda(n)) {
         *lo = 0, *hi = 1, *lo_open = *hi_open = 1;
     } else if (i < i_tk(n)) {
@@ -210,12 +224,13 @@ int sj_param_instants(const SjParam *p, const double *x, double *T, SjErr *err)
 {
     int rc = check_x(p, x, err);
     if (rc < 0) return rc;
-    if (p->kind == SJ_PARAM_DIRECT) {
+    if (is_direct(p)) {
         double t = p->t0_s;
+        int k = per_burn(p);
         for (int i = 0; i < p->burns; i++) {
-            t += x[2 * i];
+            t += x[k * i];
             T[i] = t;
-            t += x[2 * i + 1];
+            t += x[k * i + 1];
         }
     } else {
         instants(p, x, T);
@@ -229,11 +244,13 @@ int sj_param_to_schedule(const SjParam *p, const double *x, SjSchedule *s, SjErr
     int rc = check_x(p, x, err);
     if (rc < 0) return rc;
     s->n = n;
-    if (p->kind == SJ_PARAM_DIRECT) {
+    if (is_direct(p)) {
         double t = p->t0_s;
+        int k = per_burn(p);
         for (int i = 0; i < n; i++) {
-            s->burn[i].on_s = t + x[2 * i];
-            s->burn[i].off_s = s->burn[i].on_s + x[2 * i + 1];
+            s->burn[i].on_s = t + x[k * i];
+            s->burn[i].off_s = s->burn[i].on_s + x[k * i + 1];
+            s->burn[i].throttle = k == 3 ? x[k * i + 2] : 0; /* 0: full */
             t = s->burn[i].off_s;
         }
     } else {
@@ -255,6 +272,7 @@ int sj_param_to_schedule(const SjParam *p, const double *x, SjSchedule *s, SjErr
                 off = nextafter(T[i + 1], -HUGE_VAL);
             s->burn[i].on_s = T[i];
             s->burn[i].off_s = off;
+            s->burn[i].throttle = 0; /* full */
         }
     }
     return sj_schedule_normalize(s);
@@ -278,11 +296,13 @@ int sj_param_from_schedule(const SjParam *p, const SjSchedule *s, double *x, SjE
         return sj_err(err, SJ_EINVAL, "schedule: has %d burns, the parameterisation has %d",
                       s->n, n);
     int adjusted = 0;
-    if (p->kind == SJ_PARAM_DIRECT) {
+    if (is_direct(p)) {
         double t = p->t0_s;
+        int k = per_burn(p);
         for (int i = 0; i < n; i++) {
-            x[2 * i] = s->burn[i].on_s - t;
-            x[2 * i + 1] = s->burn[i].off_s - s->burn[i].on_s;
+            x[k * i] = s->burn[i].on_s - t;
+            x[k * i + 1] = s->burn[i].off_s - s->burn[i].on_s;
+            if (k == 3) x[k * i + 2] = sj_burn_throttle(&s->burn[i]);
             t = s->burn[i].off_s;
         }
     } else {

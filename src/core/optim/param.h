@@ -20,6 +20,13 @@
  *   direct  x = [gap_1, dur_1, gap_2, dur_2, ..., gap_n, dur_n]
  *           Explicit on/off times: on_1 = T_0 + gap_1,
  *           off_i = on_i + dur_i, on_{i+1} = off_i + gap_{i+1}.
+ *   direct_throttle
+ *           x = [gap_1, dur_1, thr_1, ..., gap_n, dur_n, thr_n]
+ *           direct's times, and each burn's throttle thr_i in (0, 1]
+ *           (the fraction of the full fuel flow it burns at).
+ *
+ * The schedules of paper, duty and direct are at full throttle, the
+ * paper's on/off.
  *
  * T_0 (t0_s) is fixed, 0 by default. Pure C, no allocation. */
 #ifndef SJ_PARAM_H
@@ -30,12 +37,13 @@
 #include "schedule.h"
 #include "sj_error.h"
 
-#define SJ_PARAM_MAX_DIM (2 * SJ_MAX_BURNS)
+#define SJ_PARAM_MAX_DIM (3 * SJ_MAX_BURNS)
 
 typedef enum SjParamKind {
     SJ_PARAM_PAPER = 0,
     SJ_PARAM_DUTY = 1,
-    SJ_PARAM_DIRECT = 2
+    SJ_PARAM_DIRECT = 2,
+    SJ_PARAM_DIRECT_THROTTLE = 3
 } SjParamKind;
 
 /* The scenario-level numbers the default bounds come from. */
@@ -46,6 +54,7 @@ typedef struct SjParamSpec {
     double burn_max_s; /* t_d > 0: longest single burn */
     double burn_min_s; /* shortest burn, 0 <= .. < t_d; 0 means t_d / 100 */
     double t0_s;       /* T_0 >= 0: first instant (paper, duty) or origin of gap_1 (direct) */
+    double throttle_min; /* direct_throttle: the lowest throttle, in (0, 1]; 0 means 0.1 */
 } SjParamSpec;
 
 typedef struct SjParam {
@@ -56,17 +65,19 @@ typedef struct SjParam {
     double horizon_s;
     double burn_max_s;
     double burn_min_s;
+    double throttle_min;
     /* The box. sj_param_init sets the defaults below; a caller may
      * overwrite entries and must then call sj_param_check_bounds.
      *   lambda in [0.2, 0.8] (interval ratios 1/4 .. 4)
      *   t_i, dur_i in [burn_min, t_d];  f_i in [0.05, 0.95]
      *   T_k in [T_0 + horizon/10, T_0 + horizon]
-     *   gap_1 in [0, G], gap_i in [burn_min, G], G = max(2 horizon/n, 2 burn_min) */
+     *   gap_1 in [0, G], gap_i in [burn_min, G], G = max(2 horizon/n, 2 burn_min)
+ *   thr_i in [throttle_min, 1] */
     double lower[SJ_PARAM_MAX_DIM];
     double upper[SJ_PARAM_MAX_DIM];
 } SjParam;
 
-/* "paper", "duty", "direct"; NULL for an unknown kind. */
+/* "paper", "duty", "direct", "direct_throttle"; NULL for an unknown kind. */
 const char *sj_param_kind_name(SjParamKind kind);
 
 /* Parses a kind name; errors name `field` ("opts.param: unknown
@@ -84,7 +95,7 @@ int sj_param_init(SjParam *p, const SjParamSpec *spec, const char *field, SjErr 
 int sj_param_check_bounds(const SjParam *p, SjErr *err);
 
 /* Name of component i of x: "lambda[1]", "t[3]", "f[2]", "T_k", "gap[1]",
- * "dur[4]" (1-based, as a user reads them). Returns buf. */
+ * "dur[4]", "throttle[2]" (1-based, as a user reads them). Returns buf. */
 const char *sj_param_name(const SjParam *p, int i, char *buf, size_t size);
 
 /* The n on-instants T_1..T_n in s (paper and duty: increasing, T_1 = T_0,

@@ -62,6 +62,8 @@ static int derive_param(const SjScenario *sc, const SjSchedOptions *o, const SjT
     if (!(T_on > 0) || !isfinite(T_on)) T_on = 1000;
     double burn_max = o->burn_max_s > 0 ? o->burn_max_s : fmax(3 * T_on / n, 10);
     double horizon = o->horizon_s > 0 ? o->horizon_s : fmax(fmax(1.5 * t_fuel, 4 * T_on), 1000);
+    /* a throttled burn spends its fuel more slowly: it may fill its slot */
+    if (o->param == SJ_PARAM_DIRECT_THROTTLE && !(o->burn_max_s > 0)) burn_max = fmax(burn_max, 2 * horizon / n);
     if (o->burn_max_s < 0 || !isfinite(o->burn_max_s))
         return sj_err(err, SJ_EINVAL, "opts.burn_max: must be > 0 s, 0 meaning derived (got %g)",
                       o->burn_max_s);
@@ -69,7 +71,8 @@ static int derive_param(const SjScenario *sc, const SjSchedOptions *o, const SjT
         return sj_err(err, SJ_EINVAL, "opts.horizon: must be > 0 s, 0 meaning derived (got %g)",
                       o->horizon_s);
     SjParamSpec spec = {.kind = o->param, .burns = n, .horizon_s = horizon,
-                        .burn_max_s = burn_max, .burn_min_s = o->burn_min_s, .t0_s = 0};
+                        .burn_max_s = burn_max, .burn_min_s = o->burn_min_s, .t0_s = 0,
+                        .throttle_min = o->throttle_min};
     int rc = sj_param_init(p, &spec, "opts", err);
     if (rc < 0) return rc;
     if (o->lower || o->upper) {

@@ -75,11 +75,12 @@ typedef int (*SjSchedUserFn)(void *ud, int thread, const SjSchedule *s, const Sj
                              double *phi, double *c);
 
 typedef struct SjSchedOptions {
-    SjParamKind param;       /* paper (default), duty, direct */
+    SjParamKind param;       /* paper (default), duty, direct, direct_throttle */
     int burns;               /* 0: the scenario schedule's count, or 15 if it has none */
     double horizon_s;        /* 0: derived from a flight of the scenario's own schedule */
     double burn_max_s;       /* 0: derived likewise */
     double burn_min_s;       /* 0: burn_max / 100 */
+    double throttle_min;     /* direct_throttle: the lowest throttle; 0: 0.1 */
     const double *lower;     /* optional box (param dim values each), replacing the defaults */
     const double *upper;
     int from_scenario;       /* 1 (default): start from the scenario's schedule when it fits */
