@@ -25,6 +25,7 @@
 local sj = require "skipjet"
 local opts_of = require "skipjet.batch_opts"
 local units = require "skipjet.units"
+local csv = require "skipjet.csv"
 
 local M = {}
 
@@ -56,8 +57,15 @@ function M.run(scenario, axes, opts)
   return res
 end
 
---- Writes rows to path as CSV with a header (the given column order), each
---- column named with its unit when it has one.
+local function head_of(columns)
+  local head = {}
+  for i, c in ipairs(columns) do head[i] = units.header(c) end
+  return head
+end
+
+--- Writes rows to path as CSV (skipjet.csv: whole or not at all, symlinks
+--- written through, modes kept) with a header (the given column order),
+--- each column named with its unit when it has one.
 function M.csv(rows, path, columns)
   if not columns then
     columns = {}
@@ -72,36 +80,16 @@ function M.csv(rows, path, columns)
     end
     table.sort(columns)
   end
-  local tmp = path .. ".tmp"
-  local f, err = io.open(tmp, "w")
-  if not f then error(("sweep.csv: cannot write '%s': %s"):format(path, err), 2) end
-  local head = {}
-  for i, c in ipairs(columns) do
-    local h = units.header(c)
-    head[i] = h:find('[",\n]') and '"' .. h:gsub('"', '""') .. '"' or h
-  end
-  local out = { table.concat(head, ",") }
+  -- one quoting rule and one way of writing files for every skipjet CSV
+  local out = { csv.line(head_of(columns), #columns), "\n" }
   for _, r in ipairs(rows) do
     local cells = {}
-    for i, c in ipairs(columns) do
-      local v = r[c]
-      if type(v) == "number" then cells[i] = ("%.10g"):format(v)
-      elseif v == nil then cells[i] = ""
-      else cells[i] = '"' .. tostring(v):gsub('"', '""') .. '"' end
-    end
-    out[#out + 1] = table.concat(cells, ",")
+    for i, c in ipairs(columns) do cells[i] = r[c] end
+    out[#out + 1] = csv.line(cells, #columns)
+    out[#out + 1] = "\n"
   end
-  local ok, werr = f:write(table.concat(out, "\n"), "\n")
-  local cok = f:close()
-  if not ok or not cok then
-    os.remove(tmp)
-    error(("sweep.csv: cannot write '%s': %s"):format(path, werr or "close failed"), 2)
-  end
-  local rok, rerr = os.rename(tmp, path)
-  if not rok then
-    os.remove(tmp)
-    error(("sweep.csv: cannot write '%s': %s"):format(path, rerr), 2)
-  end
+  local ok, err = pcall(sj.write_file, path, out)
+  if not ok then error("sweep.csv: " .. (tostring(err):gsub("^.-write_file: ", "")), 2) end
   return #rows
 end
 

@@ -1,4 +1,5 @@
--- Files that skipjet writes from Lua: tr:csv, sj.write_file and sj.csv
+-- Files that skipjet writes from Lua: tr:csv, sj.write_file, sj.csv and
+-- sweep.csv
 -- write whole files with the umask's or the old file's mode, through
 -- symlinks, and into FIFOs in place; sj.mkdir, sj.isatty; and `skipjet run`
 -- finds the modules beside the script (this file has no package.path line).
@@ -93,6 +94,25 @@ local rows = C.write(dir .. "/t.csv", { "name", "K", "range [km]" },
 T.ok(rows == 3 and read(dir .. "/t.csv") ==
   'name,K,range [km]\n"fig7, K 3.5",3.5,5757.4\nburya,4,\n,2,1e-20\n', "csv.write: lists and keyed rows")
 T.raises(function() C.write(dir .. "/nope/t.csv", { "a" }, {}) end, "csv.write: cannot write", "csv.write errors")
+
+-- sweep's CSV: the same quoting and the same writer
+local sweep = require "skipjet.sweep"
+local srows = { { ["vehicle.K"] = 2.5, end_reason = "ground", ok = true, error = nil },
+                { ["vehicle.K"] = 3, end_reason = "fuel out, then ground", ok = false, error = 'bad "K"' } }
+local scols = { "vehicle.K", "end_reason", "ok", "error" }
+local want = C.line({ "vehicle.K [-]", "end_reason", "ok", "error" }) .. "\n"
+  .. C.line({ 2.5, "ground", true, nil }, 4) .. "\n" .. C.line({ 3, "fuel out, then ground", false, 'bad "K"' }) .. "\n"
+T.ok(sweep.csv(srows, dir .. "/sweep.csv", scols) == 2 and read(dir .. "/sweep.csv") == want,
+  "sweep.csv quotes as sj.csv does: " .. (read(dir .. "/sweep.csv") or ""):gsub("\n", "|"))
+os.execute("chmod 600 " .. q(dir .. "/sweep.csv"))
+os.execute("ln -s sweep.csv " .. q(dir .. "/sweep_link.csv"))
+sweep.csv(srows, dir .. "/sweep_link.csv", scols)
+T.ok(kind(dir .. "/sweep_link.csv") == "symbolic link" and mode(dir .. "/sweep.csv") == "600"
+  and read(dir .. "/sweep.csv") == want, "sweep.csv writes through a symlink and keeps the file's mode")
+T.raises(function() sweep.csv(srows, dir .. "/nope/s.csv", scols) end, "sweep.csv: cannot write '" .. dir .. "/nope/s.csv'",
+  "sweep.csv errors name the path")
+T.ok(leftovers() == "0" and sh("ls -A " .. q(dir) .. " | grep -c '%.tmp$' || true") == "0",
+  "and leave no temporary file")
 
 os.execute("rm -rf " .. q(dir))
 T.done()
