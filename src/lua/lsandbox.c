@@ -44,7 +44,7 @@ typedef struct Sandbox {
     double seconds;
     long long left;            /* instructions left */
     struct timespec deadline;  /* CLOCK_MONOTONIC */
-    volatile int *cancel;      /* the host's flag, or NULL */
+    atomic_int *cancel;        /* the host's flag, or NULL */
     int over;                  /* which budget stopped the chunk */
     int refused;               /* the memory budget refused an allocation */
     lua_Alloc f;               /* the state's allocator, wrapped */
@@ -73,7 +73,7 @@ static int past(const struct timespec *t)
 static int check(Sandbox *s)
 {
     if (s->over) return s->over;
-    if (s->cancel && *s->cancel) s->over = OVER_CANCEL;
+    if (s->cancel && atomic_load(s->cancel)) s->over = OVER_CANCEL;
     else if (s->left <= 0) s->over = OVER_INSTRUCTIONS;
     else if (past(&s->deadline)) s->over = OVER_TIME;
     return s->over;
@@ -187,7 +187,7 @@ static void push_sandbox(lua_State *L)
 
 /* {==== running a chunk ====} */
 
-static void fill(Sandbox *s, const SjlBudgets *b, volatile int *cancel)
+static void fill(Sandbox *s, const SjlBudgets *b, atomic_int *cancel)
 {
     memset(s, 0, sizeof *s);
     s->instructions = b && b->instructions > 0 ? b->instructions : SJL_SANDBOX_INSTRUCTIONS;
@@ -463,7 +463,7 @@ static int isolated_main(lua_State *L)
     return 0;
 }
 
-int sjl_load_isolated(const char *path, const SjlBudgets *b, volatile int *cancel, char **src, SjErr *err)
+int sjl_load_isolated(const char *path, const SjlBudgets *b, atomic_int *cancel, char **src, SjErr *err)
 {
     *src = NULL;
     lua_State *L = luaL_newstate();
@@ -482,7 +482,7 @@ int sjl_load_isolated(const char *path, const SjlBudgets *b, volatile int *cance
     int rc = lua_pcall(L, 1, 0, 0);
     if (rc != LUA_OK) {
         const char *m = lua_tostring(L, -1);
-        sj_err(err, cancel && *cancel ? SJ_EINTR : SJ_EINVAL, "%s", m ? m : "(error object is not a string)");
+        sj_err(err, cancel && atomic_load(cancel) ? SJ_EINTR : SJ_EINVAL, "%s", m ? m : "(error object is not a string)");
         free(job.src);
         job.src = NULL;
     }

@@ -6,6 +6,7 @@
 #define SJ_LSANDBOX_H
 
 #include <lua.h>
+#include <stdatomic.h>
 
 #include "sj_error.h"
 
@@ -42,7 +43,7 @@ int sjl_load_scenario_file(lua_State *L, const char *path, const char *label, co
  * another thread or a signal handler, stops it within a few milliseconds.
  * The caller turns the source into a scenario object of its own state with
  * sjl_load_source, which takes microseconds. */
-int sjl_load_isolated(const char *path, const SjlBudgets *b, volatile int *cancel, char **src,
+int sjl_load_isolated(const char *path, const SjlBudgets *b, atomic_int *cancel, char **src,
                       SjErr *err);
 
 /* Runs Lua source that returns a scenario table (a file's text, or what

@@ -31,7 +31,7 @@ static const char *write_file(const char *name, const char *text)
 typedef struct Job {
     const char *path;
     SjlBudgets b;
-    volatile int cancel;
+    atomic_int cancel;
     int rc;
     char *src;
     SjErr err;
@@ -79,7 +79,7 @@ int main(void)
     pthread_create(&th, NULL, run, &spin);
     struct timespec ms50 = {0, 50000000};
     nanosleep(&ms50, NULL);
-    spin.cancel = 1;
+    atomic_store(&spin.cancel, 1);
     pthread_join(th, NULL);
     tap_ok(spin.rc == SJ_EINTR && !spin.src && strstr(spin.err.msg, "interrupted"),
            "the cancel flag stops a file that catches every error: %s", spin.err.msg);
