@@ -12,6 +12,11 @@
 
 void sjl_fmt_number(char *buf, size_t n, double v)
 {
+    /* "-0" would read back as the integer 0, losing the sign */
+    if (v == 0 && signbit(v)) {
+        snprintf(buf, n, "-0.0");
+        return;
+    }
     for (int p = 15; p <= 17; p++) {
         snprintf(buf, n, "%.*g", p, v);
         if (strtod(buf, NULL) == v) return;

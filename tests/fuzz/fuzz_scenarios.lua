@@ -370,7 +370,7 @@ local function check(i, path)
       local sok, sc2 = try(i, "round trip", sj.scenario, t)
       if not sok then violation(i, "round trip", "sj.scenario refuses tostring's output: " .. tostring(sc2))
       elseif tostring(sc2) ~= src then
-        -- the promise is an equal scenario; equal text is more (-0.0 reads back as 0)
+        -- the promise is an equal scenario; equal text is more
         local a, b = load(src, "=a", "t", {})(), load(tostring(sc2), "=b", "t", {})()
         local diff = differ(a, b, "")
         if diff then violation(i, "round trip", "a different scenario after the round trip at " .. diff)

@@ -57,6 +57,10 @@ T.ok(tostring(back) == src, "tostring(sc) loads back to an equal scenario")
 T.ok(#back.schedule == 15 and back.schedule[15][2] == 280 * 14 + 85, "schedule survives the round trip")
 local weird = sj.scenario { name = 'a "quoted" [[name]]\\ ]==]', start = { theta = 1 / 3 } }
 T.ok(tostring(sj.scenario(load(tostring(weird))())) == tostring(weird), "round trip with odd strings and numbers")
+local nz = sj.scenario { start = { theta = -0.0 }, schedule = { { -0.0, 85 } } }
+local nzback = sj.scenario(load(tostring(nz))())
+T.ok(1 / nzback.start.theta == -math.huge and 1 / nzback.schedule[1][1] == -math.huge
+  and tostring(nzback) == tostring(nz), "-0.0 keeps its sign through the round trip: " .. tostring(nz):match("theta = [^,]*"))
 local long = {}
 for i = 0, 14 do long[#long + 1] = { 280 * i + 0.123456789012345, 280 * i + 85.98765432109876 } end
 local lsc = sj.scenario { schedule = long }
