@@ -36,9 +36,9 @@ int sj_isp_table_check(const SjIspTable *t, SjErr *err)
                           j + 1, SJ_ISP_H_MAX, sj_printable(t->H_m[j]));
     for (int i = 0; i < t->nM; i++)
         for (int j = 0; j < t->nH; j++)
-            if (!(t->isp[i][j] > 0 && t->isp[i][j] <= SJ_ISP_MAX))
-                return sj_err(err, SJ_EINVAL, "engine.isp_table.isp[%d][%d]: must be in (0, %g] m/s (got %g)",
-                              i + 1, j + 1, SJ_ISP_MAX, sj_printable(t->isp[i][j]));
+            if (!(t->isp[i][j] >= SJ_ISP_MIN && t->isp[i][j] <= SJ_ISP_MAX))
+                return sj_err(err, SJ_EINVAL, "engine.isp_table.isp[%d][%d]: must be in [%g, %g] m/s (got %g)",
+                              i + 1, j + 1, SJ_ISP_MIN, SJ_ISP_MAX, sj_printable(t->isp[i][j]));
     return SJ_OK;
 }
 

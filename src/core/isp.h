@@ -15,8 +15,10 @@
 #define SJ_ISP_MAXN 16
 
 /* Physical bounds of a table and of a constant Isp: any air-breathing
- * engine's Isp (m/s) is below SJ_ISP_MAX; the axes are M in [0, 100], H in
- * [0, 1000 km]. */
+ * engine's Isp (m/s) is below SJ_ISP_MAX, and one below SJ_ISP_MIN gives no
+ * thrust worth the name (a cruise's fuel flow P / Isp would overflow to
+ * inf); the axes are M in [0, 100], H in [0, 1000 km]. */
+#define SJ_ISP_MIN 1.0
 #define SJ_ISP_MAX 1e5
 #define SJ_ISP_M_MAX 100.0
 #define SJ_ISP_H_MAX 1e6

@@ -73,7 +73,7 @@ const SjField sj_fields[] = {
         "emissivity of the nose, for its radiative-equilibrium temperature `T_wall`"),
 
     {.path = "engine.isp", .type = SJ_FT_ISP, MEMBER(engine.isp), .aux = offsetof(SjScenario, engine.isp_const),
-     .def = 10000, .sdef = "table", .min = 0, .max = SJ_ISP_MAX, .flags = SJ_FF_MIN_OPEN, .scale = 1,
+     .def = 10000, .sdef = "table", .min = SJ_ISP_MIN, .max = SJ_ISP_MAX, .scale = 1,
      .unit = "m/s", .names = source_names,
      .doc = "`\"table\"` (Table 1 interpolated), `\"fit\"` (polynomial fit), or a constant in m/s"},
     ENUM("engine.interp", engine.interp, interp_names, "cubic", 0,
@@ -97,7 +97,7 @@ const SjField sj_fields[] = {
     DEG("boost.theta0", boost.theta0, 60, 0, 90, SJ_FF_MIN_OPEN, "launch angle"),
     NUM("boost.thrust_ratio", boost.thrust_ratio, 10, 1, 1000, SJ_FF_MIN_OPEN, "-",
         "thrust must exceed the weight", "booster thrust / launch weight"),
-    NUM("boost.isp", boost.isp, 2200, 1, SJ_ISP_MAX, 0, "m/s", NULL, "booster specific impulse"),
+    NUM("boost.isp", boost.isp, 2200, SJ_ISP_MIN, SJ_ISP_MAX, 0, "m/s", NULL, "booster specific impulse"),
     NUM("boost.delay", boost.delay, 1, 0, 1e4, 0, "s", NULL, "hybrid: burn-out to intake opening"),
     NUM("boost.ramjet_fuel", boost.ramjet_fuel, 0, 0, 1e7, 0, "kg", NULL,
         "hybrid: ramjet fuel burnt during the boost (> 0 for a hybrid)"),

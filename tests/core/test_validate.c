@@ -138,7 +138,7 @@ int main(void)
     tab.engine.table = *sj_isp_table1();
     tab.engine.table.isp[1][2] = 1e300;
     rc = sj_simulate(&tab, NULL, &tr, &err);
-    tap_ok(rc == SJ_EINVAL && strstr(err.msg, "engine.isp_table.isp[2][3]: must be in (0, 100000] m/s (got 1e+300)"),
+    tap_ok(rc == SJ_EINVAL && strstr(err.msg, "engine.isp_table.isp[2][3]: must be in [1, 100000] m/s (got 1e+300)"),
            "an Isp of 1e300 in a table is refused: \"%s\"", err.msg);
     sj_traj_free(&tr);
     return tap_done();

@@ -99,7 +99,11 @@ local bad = {
   { { start = { H = math.huge } }, "start.H: must be a finite number (got inf)" },
   { { integrator = { method = "rk2", dt = 0 } }, "integrator.dt: must be > 0 (got 0)" },
   { { engine = { isp = "foo" } }, 'engine.isp: unknown value "foo"' },
-  { { engine = { isp = -3 } }, "engine.isp: must be > 0 (got -3)" },
+  { { engine = { isp = -3 } }, "engine.isp: must be >= 1 (got -3)" },
+  -- below 1 m/s a cruise's fuel flow P / Isp overflowed: tau_max = inf
+  { { engine = { isp = 4.9e-324 } }, "engine.isp: must be >= 1 (got 4.94066e-324)" },
+  { { engine = { isp_table = { M = { 0, 10 }, H = { 0, 1e5 }, isp = { { 1e4, 1e4 }, { 1e4, 0.5 } } } } },
+    "engine.isp_table.isp[2][2]: must be in [1, 100000] m/s (got 0.5)" },
   { { engine = { envelope = "cut" } }, 'engine.envelope: unknown value "cut" (expected extrapolate, clamp or cutoff)' },
   { { boost = { kind = "liquid" } }, 'boost.kind: unknown value "liquid" (expected solid or hybrid)' },
   { { vehicle = { mass = 1000 }, boost = { theta0 = 0 } }, "boost.theta0: must be in (0, 90] deg (got 0)" },
@@ -117,6 +121,8 @@ local bad = {
 for _, c in ipairs(bad) do
   T.raises(function() sj.scenario(c[1]) end, c[2])
 end
+local slowest = sj.simulate(sj.scenario { mode = "cruise", engine = { isp = 1 } }).summary
+T.ok(slowest.tau_max > 1 and slowest.tau_max < math.huge, "a cruise at the smallest Isp, 1 m/s, has a finite throttle: " .. slowest.tau_max)
 T.raises(function() sj.scenario("x") end, "bad argument #1 to 'scenario'", "a non-table scenario")
 T.raises(function() sj.simulate({ vehicle = { mass = -1 } }) end, "vehicle.mass: must be > 0 (got -1)",
   "simulate validates plain tables")
