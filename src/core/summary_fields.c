@@ -89,7 +89,8 @@ const SjSummaryField sj_summary_fields[] = {
     REAL("envelope_H_min", "envelope", envelope_H_min, "m", 10, 0, "the lowest altitude while the ramjet ran"),
     REAL("envelope_H_max", "envelope", envelope_H_max, "m", 10, 0, "the highest altitude while the ramjet ran"),
     REAL("tau_max", NULL, tau_max, "-", 1e-3, 0,
-         "cruise: the highest throttle needed (> 1: the ramjet cannot hold the cruise)"),
+         "cruise: the highest throttle needed (> 1: the ramjet cannot hold the cruise; inf: no thrust at "
+         "the start, so no cruise was flown)"),
     REAL("thrust_short_time", NULL, thrust_short_time, "s", 0.5, 0, "cruise: time with a throttle above 1"),
     ROW("steps", NULL, SJ_SUM_LONG, steps, "", 0, 0, "integrator steps"),
     ROW("rhs_evals", NULL, SJ_SUM_LONG, rhs_evals, "", 0, 0, "evaluations of the right-hand side"),

@@ -296,7 +296,11 @@ local patches = {
 local function check_flight(i, sc, tr)
   local s = tr.summary
   for k, v in pairs(s) do
-    if type(v) == "number" and not finite(v) then violation(i, "non-finite summary", k .. " = " .. tostring(v)) end
+    -- tau_max = inf is documented: no thrust at a cruise's start (cutoff outside the table), no cruise flown
+    local no_cruise = k == "tau_max" and v == math.huge and s.burns == 0 and s.fuel_used == 0 and s.range_basic == 0
+    if type(v) == "number" and not finite(v) and not no_cruise then
+      violation(i, "non-finite summary", k .. " = " .. tostring(v))
+    end
   end
   local env = s.envelope
   if type(env) == "table" and env.time and env.time > 0 then
