@@ -23,6 +23,7 @@ tui_sources = files(
   'tui_optim.c',
   'tui_prompt.c',
   'tui_recover.c',
+  'tui_sixel.c',
   'tui_term.c',
   'tui_work.c',
 ) + [tui_lua_chunks]

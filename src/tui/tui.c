@@ -105,6 +105,10 @@ static void take_plot(Tui *t, TuiPlotOut *p)
         t->latency_ms = 1e3 * sj_monotonic_s() - t->req_ms;
         t->req_ms = 0;
     }
+    if (p->no_sixel && t->term.sixel) {
+        t->term.sixel = 0;
+        tui_msg(t, 1, "this gnuplot has no sixelgd terminal (gnuplot-x11 or gnuplot-qt has it): braille");
+    }
     tui_plot_out_free(t->plot);
     t->plot = p;
 }
@@ -237,7 +241,9 @@ static int session_start(Tui *t, const char *file)
         fprintf(stderr, "skipjet: cannot start the worker threads\n");
         return 1;
     }
-    t->braille = sj_plot_braille_ok(); /* after setlocale; NO_COLOR or a non-UTF-8 locale: text */
+    /* after setlocale; NO_COLOR or a non-UTF-8 locale: text, unless the
+     * terminal shows sixel images */
+    t->braille = sj_plot_braille_ok() || t->term.sixel;
     tui_console_line(t, "-- skipjet Lua console: `scenario`, `traj`, sj = require \"skipjet\"; ? for help",
                      CL_INFO);
     tui_model_simulate(t);

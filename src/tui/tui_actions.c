@@ -250,11 +250,11 @@ static TuiRedo act_toggle(Tui *t, TuiAction a)
         return toggle_window(t);
     } else if (a == ACT_BRAILLE) {
         t->braille = !t->braille;
-        if (t->braille && !sj_plot_braille_ok()) {
+        if (t->braille && !sj_plot_braille_ok() && !t->term.sixel) {
             t->braille = 0;
             tui_msg(t, 1, "braille plots need a UTF-8 locale and no NO_COLOR");
         } else {
-            tui_msg(t, 0, t->braille ? "plot in braille dots" : "plot in gnuplot's text");
+            tui_msg(t, 0, !t->braille ? "plot in gnuplot's text" : t->term.sixel ? "plot as a sixel image" : "plot in braille dots");
         }
     } else {
         t->zoom = !t->zoom;

@@ -91,6 +91,13 @@ typedef struct TuiRecover {
 
 /* {==== the terminal ====} */
 
+/* the sixel image on screen: its plot and where it went */
+typedef struct TuiSixelShown {
+    const void *plot;         /* the TuiPlotOut drawn, NULL: none */
+    int y, x, h, w, W, H;     /* the pane and the terminal then */
+    int repaint;              /* curses repaints the whole screen this frame */
+} TuiSixelShown;
+
 typedef struct TuiTerm {
     void *screen;             /* SCREEN * */
     volatile sig_atomic_t on; /* curses owns the terminal */
@@ -98,6 +105,9 @@ typedef struct TuiTerm {
     int wake[2];              /* workers and signal handlers wake the loop */
     int cap[2];               /* stdout and stderr while curses runs */
     int saved_out, saved_err; /* the real stdout and stderr */
+    int tty;                  /* curses' output: sixel images go there too */
+    int sixel;                /* the terminal shows sixel images */
+    TuiSixelShown sixel_shown;
 } TuiTerm;
 
 typedef struct Tui {

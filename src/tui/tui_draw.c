@@ -14,6 +14,7 @@
 
 #include "earth.h"
 #include "tui_optim.h"
+#include "tui_sixel.h"
 #include "tui_term.h"
 
 #define A(pair, plain) ((attr_t)tui_attr(t, pair, plain))
@@ -212,6 +213,7 @@ static void draw_plot(Tui *t)
         draw_wrapped(b.y + 1, b.x + 1, b.w - 2, b.y + b.h, A(C_ERR, A_BOLD), o->msg);
         return;
     }
+    if (o->sixel) return; /* written over the blank pane after the refresh */
     if (o->cells) {
         draw_cells(t, o, &b);
         return;
@@ -425,20 +427,28 @@ static void draw_status(Tui *t)
     else tui_put_clip(b.y, 0, b.w, A(C_DIM, A_DIM), hints(t));
 }
 
+/* curses' refresh, with the plot's sixel image over it */
+static void frame_refresh(Tui *t)
+{
+    tui_sixel_before_refresh(t);
+    refresh();
+    tui_sixel_after_refresh(t);
+}
+
 void tui_draw(Tui *t)
 {
     tui_layout(t);
     if (t->mode == MODE_HELP && !t->lay.small) {
         curs_set(0);
         tui_draw_help(t);
-        refresh();
+        frame_refresh(t);
         return;
     }
     erase();
     if (t->lay.small) {
         curs_set(0);
         mvaddnstr(LINES / 2, 0, "terminal too small for skipjet (needs 50x14)", COLS);
-        refresh();
+        frame_refresh(t);
         return;
     }
     draw_header(t);
@@ -453,5 +463,5 @@ void tui_draw(Tui *t)
     draw_status(t);
     if (t->mode == MODE_CONSOLE) move(cy, cx);
     curs_set(t->mode == MODE_CONSOLE || t->mode == MODE_PROMPT ? 1 : 0);
-    refresh();
+    frame_refresh(t);
 }

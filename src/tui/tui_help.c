@@ -19,6 +19,7 @@ static const char *const help_files[] = {
     "  The write is atomic (a temporary file renamed over the target).",
     "  e writes ./<name>-<view>.png (or .svg, .pdf), c writes ./<name>.csv (paths prompted).",
     "  Console history: $XDG_STATE_HOME/skipjet/history (~/.local/state/skipjet/history).",
+    "  SKIPJET_SIXEL=1 draws the plot as a sixel image, =0 never; unset, the terminal is asked.",
     "  Documentation: share/doc/tui.md.",
 };
 

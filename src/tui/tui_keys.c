@@ -37,7 +37,7 @@ const TuiKey tui_keys[] = {
     {TUI_CTX_MAIN, {'b'}, ACT_BARS, "b", "engine-on bars in the plot (and in its exports) on/off"},
     {TUI_CTX_MAIN, {'w'}, ACT_WINDOW, "w",
      "the plot in a gnuplot window (qt or x11; needs $DISPLAY) that follows every edit; w again stops that"},
-    {TUI_CTX_MAIN, {'t'}, ACT_BRAILLE, "t", "plot in braille dots (8 a character; the default in a UTF-8 terminal) or gnuplot's text"},
+    {TUI_CTX_MAIN, {'t'}, ACT_BRAILLE, "t", "plot as a sixel image (sixel terminals), in braille dots (8 a character; the default in a UTF-8 terminal) or gnuplot's text"},
     {TUI_CTX_MAIN, {'z'}, ACT_ZOOM, "z", "plot over the whole screen, and back"},
     {TUI_CTX_MAIN, {'o'}, ACT_OPTIMIZE, "o", "optimise the engine schedule in the background (sj.optimize)"},
     {TUI_CTX_MAIN, {':', '\t'}, ACT_CONSOLE, ":, Tab", "Lua console"},

@@ -5,6 +5,7 @@
 #include <string.h>
 
 #include "tui_draw.h"
+#include "tui_sixel.h"
 
 /* the console's rows: small when closed, larger with the focus, 2/3 with F2 */
 static int console_rows(const Tui *t, int zoom, int H)
@@ -60,7 +61,7 @@ void tui_request_plot(Tui *t)
     tui_layout(t);
     const TuiBox *p = &t->lay.plot;
     if (!t->run) return;
-    TuiPlotReq rq = {TUI_PLOT_WINDOW, t->run, t->pin, t->view, 0, 0, t->bars, 0, NULL, SJ_PLOT_WINDOW, ""};
+    TuiPlotReq rq = {TUI_PLOT_WINDOW, t->run, t->pin, t->view, 0, 0, t->bars, 0, NULL, SJ_PLOT_WINDOW, "", 0, 0};
     snprintf(rq.pin_label, sizeof rq.pin_label, "%s", t->pin_label);
     /* the window follows every run, whatever room the pane has */
     if (t->window) tui_plot_request(t->work, &rq);
@@ -68,5 +69,10 @@ void tui_request_plot(Tui *t)
     if (t->view == TUI_VIEW_FIG8 && p->h < 21) return;
     if (p->w < 20 || p->h < 8) return;
     rq.kind = TUI_PLOT_PANE, rq.w = p->w, rq.h = p->h, rq.braille = t->braille, rq.term = SJ_PLOT_TEXT;
+    if (t->term.sixel && t->braille) { /* the image: the pane's cells in pixels */
+        int cw, ch;
+        tui_sixel_cell(0, &cw, &ch);
+        rq.sixel_w = p->w * cw, rq.sixel_h = p->h * ch;
+    }
     tui_plot_request(t->work, &rq);
 }

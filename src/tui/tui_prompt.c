@@ -64,7 +64,7 @@ static void export_plot(Tui *t, const char *path)
         tui_msg(t, 1, "export: no trajectory yet");
         return;
     }
-    TuiPlotReq rq = {TUI_PLOT_FILE, t->run, t->pin, t->view, 0, 0, t->bars, 0, path, (SjPlotTerm)term, ""};
+    TuiPlotReq rq = {TUI_PLOT_FILE, t->run, t->pin, t->view, 0, 0, t->bars, 0, path, (SjPlotTerm)term, "", 0, 0};
     snprintf(rq.pin_label, sizeof rq.pin_label, "%s", t->pin_label);
     tui_plot_request(t->work, &rq);
     tui_msg(t, 0, "exporting %s ...", path);

@@ -18,6 +18,7 @@
 #include <unistd.h>
 
 #include "script.h"
+#include "tui_sixel.h"
 
 /* The session the signal handlers act on (a handler gets no argument). */
 static Tui *sig_tui;
@@ -86,7 +87,7 @@ static void nonblock(int fd)
 int tui_term_pipe(Tui *t)
 {
     t->term.wake[0] = t->term.wake[1] = t->term.cap[0] = t->term.cap[1] = -1;
-    t->term.saved_out = t->term.saved_err = -1;
+    t->term.saved_out = t->term.saved_err = t->term.tty = -1;
     if (pipe(t->term.wake) != 0) return -1;
     nonblock(t->term.wake[0]);
     nonblock(t->term.wake[1]);
@@ -141,13 +142,19 @@ static void init_colors(Tui *t)
 
 int tui_term_start(Tui *t)
 {
+    /* asked before curses reads keys, so the answer is not taken for keys */
+    unsigned char typed[64];
+    int ntyped = 0;
+    t->term.sixel = tui_sixel_detect(typed, (int)sizeof typed, &ntyped);
     int tty = dup(1);
+    t->term.tty = tty;
     FILE *out = tty >= 0 ? fdopen(tty, "w") : NULL;
     if (!out) return -1;
     SCREEN *screen = newterm(NULL, out, stdin);
     if (!screen) return -1;
     set_term(screen);
     t->term.screen = screen;
+    while (ntyped > 0) ungetch(typed[--ntyped]); /* keys typed during the query */
     t->term.on = 1;
     capture_output(t);
     cbreak(); /* not raw: Ctrl-C stays a signal */

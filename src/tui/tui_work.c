@@ -163,6 +163,7 @@ void tui_plot_out_free(TuiPlotOut *o)
     for (int i = 0; o->lines && i < o->nlines; i++) free(o->lines[i]);
     free(o->lines);
     free(o->cells);
+    free(o->sixel);
     free(o);
 }
 
@@ -223,6 +224,10 @@ static void plot_spec(const TuiPlotReq *rq, int ns, SjPlotSpec *sp, char *title,
         sp->path = rq->file;
         snprintf(title, n, "%s: %s", rq->run ? rq->run->label : "skipjet", tui_view_names[rq->view]);
         sp->title = title;
+    } else if (rq->sixel_w > 0 && rq->sixel_h > 0) {
+        sp->term = SJ_PLOT_SIXEL;
+        sp->width = rq->sixel_w;
+        sp->height = rq->sixel_h;
     } else {
         sp->term = rq->braille ? SJ_PLOT_BRAILLE : SJ_PLOT_TEXT;
         sp->width = rq->w;
@@ -231,9 +236,13 @@ static void plot_spec(const TuiPlotReq *rq, int ns, SjPlotSpec *sp, char *title,
     }
 }
 
-/* the pane's plot: braille cells, or lines of text */
+/* the pane's plot: a sixel image, braille cells, or lines of text */
 static void copy_lines(TuiPlotOut *o, const SjPlotResult *res)
 {
+    if (res->term == SJ_PLOT_SIXEL) {
+        o->sixel = strdup(res->output ? res->output : "");
+        return;
+    }
     if (res->term == SJ_PLOT_BRAILLE && res->cells && res->ncols > 0) {
         size_t n = (size_t)res->nlines * (size_t)res->ncols;
         if (!(o->cells = malloc(n * sizeof *o->cells))) return;
@@ -271,6 +280,13 @@ static TuiPlotOut *do_plot(SjPlotter *pl, const TuiPlotReq *rq)
     SjPlotResult res;
     SjErr err = {0};
     o->rc = sj_plot(pl, s, ns, &sp, &res, &err);
+    if (o->rc == SJ_ENOTFOUND && sp.term == SJ_PLOT_SIXEL) { /* no sixelgd: braille */
+        o->no_sixel = 1;
+        TuiPlotReq cells = *rq;
+        cells.sixel_w = cells.sixel_h = 0;
+        plot_spec(&cells, ns, &sp, title, sizeof title);
+        o->rc = sj_plot(pl, s, ns, &sp, &res, &err);
+    }
     o->term = o->rc < 0 ? sp.term : res.term;
     if (o->rc < 0) snprintf(o->msg, sizeof o->msg, "%s%s", strncmp(err.msg, "plot:", 5) ? "plot: " : "", err.msg);
     else if (rq->kind == TUI_PLOT_FILE) snprintf(o->path, sizeof o->path, "%s", res.path ? res.path : rq->file);

@@ -47,7 +47,7 @@ void tui_sim_request(TuiWork *w, const SjScenario *sc, unsigned long gen);
 TuiRun *tui_sim_take(TuiWork *w);
 int tui_sim_busy(TuiWork *w);
 
-/* Plot: braille or text for the pane (w x h cells), gnuplot's window (qt
+/* Plot: a sixel image, braille or text for the pane (w x h cells), gnuplot's window (qt
  * or x11, following every run while it is open) or a file (PNG, SVG, PDF). */
 typedef enum { TUI_PLOT_PANE, TUI_PLOT_WINDOW, TUI_PLOT_FILE, TUI_PLOT_NKINDS } TuiPlotKind;
 typedef struct TuiPlotReq {
@@ -59,6 +59,7 @@ typedef struct TuiPlotReq {
     const char *file;  /* TUI_PLOT_FILE: the path */
     SjPlotTerm term;   /* the file's terminal */
     char pin_label[96]; /* the pinned curve's legend ("pinned: K 3.5") */
+    int sixel_w, sixel_h; /* the pane as a sixel image of these pixels (0: cells) */
 } TuiPlotReq;
 void tui_plot_request(TuiWork *w, const TuiPlotReq *rq);
 
@@ -72,6 +73,8 @@ typedef struct TuiPlotOut {
     char **lines;          /* text: nlines lines */
     int ncols;             /* braille: nlines x ncols cells, row by row */
     SjPlotCell *cells;
+    char *sixel;           /* sixel: the image's bytes (ESC P ... ESC \\) */
+    int no_sixel;          /* sixel asked for but gnuplot has no sixelgd: braille */
     unsigned long run_gen; /* gen of the run drawn */
     int nseries;           /* 2: pinned ('*') and current ('#') */
 } TuiPlotOut;

@@ -17,6 +17,12 @@ if curses.found()
       args : [files('plots.sh'), skipjet_exe.full_path()], env : ['W=' + sz[0], 'H=' + sz[1]],
       depends : skipjet_exe, suite : ['skipjet', 'tui'], timeout : 300, protocol : 'tap')
   endforeach
+  # the plot pane's sixel image, in the bytes written (tmux shows none)
+  foreach sz : [['120', '40'], ['80', '24']]
+    test('tui-sixel-' + sz[0] + 'x' + sz[1], find_program('bash'),
+      args : [files('sixel.sh'), skipjet_exe.full_path()], env : ['W=' + sz[0], 'H=' + sz[1]],
+      depends : skipjet_exe, suite : ['skipjet', 'tui'], timeout : 300, protocol : 'tap')
+  endforeach
   foreach sz : [['120', '40'], ['80', '24'], ['60', '15']]
     test('tui-size-' + sz[0] + 'x' + sz[1], find_program('bash'),
       args : [files('sizes.sh'), skipjet_exe.full_path()], env : ['W=' + sz[0], 'H=' + sz[1]],
