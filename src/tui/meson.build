@@ -1,13 +1,14 @@
 # The ncurses shell (ncursesw), linked into the skipjet program by
 # src/meson.build when the 'tui' feature is on. Its Lua chunks
-# (tui_model.lua, tui_optim.lua, tui_options.lua) are compiled in as byte
+# (tui_model.lua, tui_optim.lua, tui_options.lua,
+# tui_montecarlo.lua) are compiled in as byte
 # arrays by the embed_lua build tool.
 embed_lua = executable('embed_lua', 'embed_lua.c', native : true)
 tui_lua_chunks = custom_target('tui_chunks',
-  input : ['tui_model.lua', 'tui_optim.lua', 'tui_options.lua'],
+  input : ['tui_model.lua', 'tui_optim.lua', 'tui_options.lua', 'tui_montecarlo.lua'],
   output : 'tui_chunks.c',
   command : [embed_lua, '@OUTPUT@', 'tui_model_lua', '@INPUT0@', 'tui_optim_lua', '@INPUT1@',
-             'tui_options_lua', '@INPUT2@'])
+             'tui_options_lua', '@INPUT2@', 'tui_montecarlo_lua', '@INPUT3@'])
 tui_sources = files(
   'tui.c',
   'tui_actions.c',
@@ -20,6 +21,8 @@ tui_sources = files(
   'tui_line.c',
   'tui_lua.c',
   'tui_model.c',
+  'tui_montecarlo.c',
+  'tui_montecarlo_draw.c',
   'tui_optim.c',
   'tui_prompt.c',
   'tui_recover.c',

@@ -30,6 +30,7 @@
 #include "tui_console.h"
 #include "tui_draw.h"
 #include "tui_model.h"
+#include "tui_montecarlo.h"
 #include "tui_optim.h"
 #include "tui_prompt.h"
 #include "tui_recover.h"
@@ -135,6 +136,7 @@ static void take_results(Tui *t)
 static void on_interrupt(Tui *t)
 {
     if (tui_optim_state(t->opt) == OPT_RUNNING) tui_optim_stop(t->opt);
+    else if (tui_mc_state(t->mc) == MC_RUNNING) tui_mc_stop(t->mc);
     else if (t->mode == MODE_PROMPT) tui_prompt_cancel(t);
     else tui_msg(t, 0, "Ctrl-C: nothing to stop (q quits)");
 }
@@ -174,6 +176,7 @@ static void loop(Tui *t)
     while (!t->quit) {
         take_results(t);
         tui_optim_poll(t);
+        tui_mc_poll(t);
         if (LINES != t->H || COLS != t->W) {
             /* a resized terminal may have reflowed what it showed (tmux
              * does): repaint every cell, not only those curses changed */
@@ -183,7 +186,8 @@ static void loop(Tui *t)
         tui_draw(t);
         int cap = t->term.cap[0];
         struct pollfd fds[3] = {{0, POLLIN, 0}, {t->term.wake[0], POLLIN, 0}, {cap, POLLIN, 0}};
-        int busy = tui_sim_busy(t->work) || tui_plot_busy(t->work) || tui_optim_state(t->opt) == OPT_RUNNING;
+        int busy = tui_sim_busy(t->work) || tui_plot_busy(t->work) || tui_optim_state(t->opt) == OPT_RUNNING ||
+                   tui_mc_state(t->mc) == MC_RUNNING;
         int wait = busy ? 100 : 1000, due = tui_recover_tick(t);
         int pr = poll(fds, cap >= 0 ? 3 : 2, due >= 0 && due < wait ? due : wait);
         if (pr < 0 && errno != EINTR) break;
@@ -200,6 +204,7 @@ static void loop(Tui *t)
 
 static void session_free(Tui *t)
 {
+    tui_mc_free(t->mc);
     tui_optim_free(t->opt);
     tui_work_free(t->work);
     tui_term_stop(t);
@@ -236,7 +241,8 @@ static int session_start(Tui *t, const char *file)
     tui_term_signals(t);
     t->work = tui_work_new(t->term.wake[1]);
     t->opt = tui_optim_new(t->term.wake[1]);
-    if (!t->work || !t->opt) {
+    t->mc = tui_mc_new(t->term.wake[1]);
+    if (!t->work || !t->opt || !t->mc) {
         tui_term_stop(t);
         fprintf(stderr, "skipjet: cannot start the worker threads\n");
         return 1;

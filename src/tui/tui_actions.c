@@ -19,6 +19,7 @@
 #include "tui_console.h"
 #include "tui_draw.h"
 #include "tui_model.h"
+#include "tui_montecarlo.h"
 #include "tui_optim.h"
 #include "tui_prompt.h"
 
@@ -290,6 +291,22 @@ static TuiRedo act_opt_result(Tui *t, TuiAction a)
     return REDO_NONE;
 }
 
+/* {==== the Monte Carlo ====} */
+
+static TuiRedo act_montecarlo(Tui *t, TuiAction a)
+{
+    (void)a;
+    tui_mc_prompt(t);
+    return REDO_NONE;
+}
+
+static TuiRedo act_mc(Tui *t, TuiAction a)
+{
+    if (a == ACT_MC_STOP) tui_mc_stop(t->mc);
+    else tui_mc_close(t);
+    return REDO_NONE;
+}
+
 /* {==== files, modes, screen ====} */
 
 /* the scenario's name as a file name: letters, digits, '.', '_' and '-'
@@ -470,7 +487,7 @@ static const TuiHandler handlers[ACT_COUNT] = {
     [ACT_BURN_ADD] = act_burn, [ACT_BURN_DEL] = act_burn,
     [ACT_VIEW_NEXT] = act_view, [ACT_VIEW_PREV] = act_view, [ACT_PIN] = act_pin,
     [ACT_BARS] = act_toggle, [ACT_BRAILLE] = act_toggle, [ACT_WINDOW] = act_toggle, [ACT_ZOOM] = act_toggle,
-    [ACT_OPTIMIZE] = act_optimize, [ACT_CONSOLE] = act_console,
+    [ACT_OPTIMIZE] = act_optimize, [ACT_MONTECARLO] = act_montecarlo, [ACT_CONSOLE] = act_console,
     [ACT_OPEN] = act_file, [ACT_SAVE] = act_file, [ACT_PNG] = act_file, [ACT_CSV] = act_file,
     [ACT_HELP] = act_help, [ACT_QUIT] = act_quit, [ACT_REDRAW] = act_redraw, [ACT_ESC] = act_esc,
     [ACT_CON_LEAVE] = act_console, [ACT_CON_GROW] = act_console,
@@ -481,6 +498,7 @@ static const TuiHandler handlers[ACT_COUNT] = {
     [ACT_LE_PREV] = act_line_history, [ACT_LE_NEXT] = act_line_history, [ACT_LE_COMPLETE] = act_line_complete,
     [ACT_LE_ACCEPT] = act_line_accept, [ACT_LE_CANCEL] = act_line_cancel,
     [ACT_OPT_STOP] = act_opt_result, [ACT_OPT_ACCEPT] = act_opt_result, [ACT_OPT_DISCARD] = act_opt_result,
+    [ACT_MC_STOP] = act_mc, [ACT_MC_CLOSE] = act_mc,
     [ACT_HELP_DOWN] = act_help, [ACT_HELP_UP] = act_help, [ACT_HELP_PGDN] = act_help,
     [ACT_HELP_PGUP] = act_help, [ACT_HELP_CLOSE] = act_help,
 };
@@ -497,6 +515,9 @@ static int contexts(Tui *t, TuiCtx *ctx)
         TuiOptState os = tui_optim_state(t->opt);
         if (os == OPT_RUNNING) ctx[n++] = TUI_CTX_OPTIM_RUN;
         if (os == OPT_DONE) ctx[n++] = TUI_CTX_OPTIM_DONE;
+        TuiMcState ms = tui_mc_state(t->mc);
+        if (ms == MC_RUNNING) ctx[n++] = TUI_CTX_MC_RUN;
+        if (ms == MC_DONE) ctx[n++] = TUI_CTX_MC_DONE;
         if (on_schedule(t)) ctx[n++] = TUI_CTX_SCHED;
         ctx[n++] = TUI_CTX_MAIN;
         break;

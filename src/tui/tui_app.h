@@ -14,6 +14,7 @@
 #include "tui_work.h"
 
 typedef struct TuiOptim TuiOptim;
+typedef struct TuiMc TuiMc;
 
 /* {==== rows of the parameter editor ====} */
 
@@ -68,7 +69,7 @@ typedef enum { MODE_NORMAL, MODE_CONSOLE, MODE_PROMPT, MODE_HELP } TuiMode;
 
 /* What a prompt's answer is for. Yes/no questions end in _CONFIRM. */
 typedef enum {
-    PR_EDIT, PR_OPEN, PR_SAVE, PR_PNG, PR_CSV, PR_OPTIM, PR_SEARCH,
+    PR_EDIT, PR_OPEN, PR_SAVE, PR_PNG, PR_CSV, PR_OPTIM, PR_MONTECARLO, PR_SEARCH,
     PR_OVERWRITE_CONFIRM, PR_QUIT_CONFIRM, PR_OPEN_CONFIRM, PR_RECOVER_CONFIRM
 } TuiPrompt;
 
@@ -127,6 +128,7 @@ typedef struct Tui {
     /* runs */
     TuiWork *work;
     TuiOptim *opt;
+    TuiMc *mc;              /* the Monte Carlo (m) */
     unsigned long gen;      /* newest simulation request */
     TuiRun *run;            /* the run on screen */
     TuiRun *pin;            /* pinned for overlay */

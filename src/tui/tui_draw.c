@@ -13,6 +13,7 @@
 #include <string.h>
 
 #include "earth.h"
+#include "tui_montecarlo.h"
 #include "tui_optim.h"
 #include "tui_sixel.h"
 #include "tui_term.h"
@@ -404,6 +405,7 @@ static const char *hints(Tui *t)
     default:
         if (tui_optim_state(t->opt) == OPT_RUNNING) return "optimising...  Esc stop (keeps the best)";
         if (tui_optim_state(t->opt) == OPT_DONE) return "optimiser done:  a accept into the editor  d discard";
+        if (tui_mc_state(t->mc) == MC_RUNNING) return "Monte Carlo running...  Esc stop (keeps the samples)";
         if (t->sel < t->nrows && (t->rows[t->sel].kind == ROW_BURN || t->rows[t->sel].kind == ROW_ADD))
             return "Enter edit  +/- 1 s  h/l on/off  a add  d delete  u undo  v view  ? help  q quit";
         return "Enter edit  +/- nudge  u undo  v view  p pin  o optimise  : Lua  ? help  q quit";
@@ -454,7 +456,7 @@ void tui_draw(Tui *t)
     draw_header(t);
     if (!t->zoom) {
         draw_editor(t);
-        draw_results(t);
+        if (!tui_mc_draw(t, t->lay.res)) draw_results(t);
     }
     draw_plot(t);
     if (t->lay.con.h) draw_console(t);

@@ -15,7 +15,8 @@ int tui_zoomed_plot_rows(const Tui *t);
 /* Asks the plot worker for the plot pane's text plot at its current size. */
 void tui_request_plot(Tui *t);
 
-/* tui_help.c: the help screen, drawn from the key table */
+/* tui_help.c: the help screen, drawn from the key table (and
+ * tui_montecarlo_draw.c: the Monte Carlo's panel) */
 void tui_draw_help(Tui *t);
 
 /* The `!` lines of a run's results (at most max, TUI_WARN_W bytes each): a

@@ -8,7 +8,7 @@
 
 const char *const tui_ctx_title[TUI_NCTX] = {
     "Editor and screen", "Schedule rows", "Lua console", "Typing a line (console, edits, prompts)",
-    "Optimiser running", "Optimiser finished", "Help screen and message log",
+    "Optimiser running", "Optimiser finished", "Monte Carlo running", "Monte Carlo finished", "Help screen and message log",
 };
 
 const TuiKey tui_keys[] = {
@@ -40,6 +40,8 @@ const TuiKey tui_keys[] = {
     {TUI_CTX_MAIN, {'t'}, ACT_BRAILLE, "t", "plot as a sixel image (sixel terminals), in braille dots (8 a character; the default in a UTF-8 terminal) or gnuplot's text"},
     {TUI_CTX_MAIN, {'z'}, ACT_ZOOM, "z", "plot over the whole screen, and back"},
     {TUI_CTX_MAIN, {'o'}, ACT_OPTIMIZE, "o", "optimise the engine schedule in the background (sj.optimize)"},
+    {TUI_CTX_MAIN, {'m'}, ACT_MONTECARLO, "m",
+     "Monte Carlo of the scenario in the background: dispersions of mass, cx, K, Isp and V0, live range histogram and percentiles"},
     {TUI_CTX_MAIN, {':', '\t'}, ACT_CONSOLE, ":, Tab", "Lua console"},
     {TUI_CTX_MAIN, {CTRL('o')}, ACT_OPEN, "Ctrl-O", "open a scenario file"},
     {TUI_CTX_MAIN, {CTRL('s')}, ACT_SAVE, "Ctrl-S", "save the scenario (asks before overwriting another file)"},
@@ -82,6 +84,9 @@ const TuiKey tui_keys[] = {
     {TUI_CTX_OPTIM_RUN, {27, 's'}, ACT_OPT_STOP, "Esc, s", "stop the run and keep the best so far"},
     {TUI_CTX_OPTIM_DONE, {'a', 'y'}, ACT_OPT_ACCEPT, "a, y", "accept the best schedule into the editor (u undoes it)"},
     {TUI_CTX_OPTIM_DONE, {'d', 'n'}, ACT_OPT_DISCARD, "d, n", "discard the result"},
+
+    {TUI_CTX_MC_RUN, {27}, ACT_MC_STOP, "Esc", "stop the Monte Carlo and keep the samples done (their statistics stay)"},
+    {TUI_CTX_MC_DONE, {27}, ACT_MC_CLOSE, "Esc", "close the Monte Carlo's results (m runs another)"},
 
     {TUI_CTX_HELP, {'j', KEY_DOWN}, ACT_HELP_DOWN, "j, Down", "scroll down"},
     {TUI_CTX_HELP, {'k', KEY_UP}, ACT_HELP_UP, "k, Up", "scroll up"},

@@ -14,6 +14,8 @@ typedef enum TuiCtx {
     TUI_CTX_LINE,    /* any line being typed: console, field edit, prompts */
     TUI_CTX_OPTIM_RUN,  /* an optimisation is running */
     TUI_CTX_OPTIM_DONE, /* an optimisation has finished: its result waits */
+    TUI_CTX_MC_RUN,  /* a Monte Carlo is running */
+    TUI_CTX_MC_DONE, /* a Monte Carlo's results are shown */
     TUI_CTX_HELP,    /* the help screen */
     TUI_NCTX
 } TuiCtx;
@@ -25,7 +27,7 @@ typedef enum TuiAction {
     ACT_SEARCH, ACT_SEARCH_NEXT, ACT_SEARCH_PREV, ACT_MESSAGES,
     ACT_COL_LEFT, ACT_COL_RIGHT, ACT_BURN_ADD, ACT_BURN_DEL, ACT_BURN_EARLIER, ACT_BURN_LATER,
     ACT_VIEW_NEXT, ACT_VIEW_PREV, ACT_PIN, ACT_BARS, ACT_BRAILLE, ACT_WINDOW, ACT_ZOOM,
-    ACT_OPTIMIZE, ACT_CONSOLE, ACT_OPEN, ACT_SAVE, ACT_PNG, ACT_CSV,
+    ACT_OPTIMIZE, ACT_MONTECARLO, ACT_CONSOLE, ACT_OPEN, ACT_SAVE, ACT_PNG, ACT_CSV,
     ACT_HELP, ACT_QUIT, ACT_REDRAW, ACT_ESC,
     /* console */
     ACT_CON_LEAVE, ACT_CON_GROW, ACT_CON_SCROLL_UP, ACT_CON_SCROLL_DOWN, ACT_CON_INTERRUPT,
@@ -35,6 +37,8 @@ typedef enum TuiAction {
     ACT_LE_ACCEPT, ACT_LE_CANCEL,
     /* optimiser */
     ACT_OPT_STOP, ACT_OPT_ACCEPT, ACT_OPT_DISCARD,
+    /* Monte Carlo */
+    ACT_MC_STOP, ACT_MC_CLOSE,
     /* help */
     ACT_HELP_DOWN, ACT_HELP_UP, ACT_HELP_PGDN, ACT_HELP_PGUP, ACT_HELP_CLOSE,
     ACT_COUNT

@@ -12,6 +12,7 @@
 #include "tui_actions.h"
 #include "tui_files.h"
 #include "tui_model.h"
+#include "tui_montecarlo.h"
 #include "tui_optim.h"
 #include "tui_recover.h"
 
@@ -217,6 +218,7 @@ void tui_prompt_answer(Tui *t, int yes, const char *text)
     case PR_PNG:
     case PR_CSV: write_or_confirm(t, kind, path); break;
     case PR_OPTIM: tui_optim_start(t, text); break;
+    case PR_MONTECARLO: tui_mc_start(t, text); break;
     case PR_SEARCH:
         if (*text) snprintf(t->search, sizeof t->search, "%s", text);
         tui_search(t, 1);

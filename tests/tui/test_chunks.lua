@@ -128,4 +128,25 @@ run(tostring(fig7), "burns=3, evals=100000, seed=1", options, function() stops =
 T.ok(stops == 1, "returning false stops the run at the first progress call")
 local ok5, err5 = pcall(run, tostring(fig7), 'burns=3, method="nope"', options, function() return true end)
 T.ok(not ok5 and err5:find("^optimize: opts.method") ~= nil, "sj.optimize's message without a chunk position: " .. tostring(err5))
+-- the Monte Carlo's settings (m) and the plan they stand for
+local MC = assert(loadfile(src .. "tui_montecarlo.lua"))()
+local d = MC.parse(MC.text)
+T.ok(d.mass == 0.01 and d.cx == 0.05 and d.K == 0.05 and d.isp == 0.03 and d.V0 == 0.01 and d.dist == "normal"
+  and d.samples == 500 and d.seed == 1, "the Monte Carlo's defaults: " .. MC.text)
+for _, bad in ipairs { { "K=-0.05", "K = -0.05: a fraction" }, { "cx=0.6", "cx = 0.6: a fraction" },
+                      { "mass=0/0", "nan: a fraction" }, { "K=0.1, samples=1.5", "samples = 1.5: an integer" },
+                      { "K=0.1, samples=100001", "samples = 100001: an integer" },
+                      { 'K=0.1, dist="beta"', "dist = beta" }, { "Kk=0.1", "unknown setting Kk" },
+                      { "seed=2", "every dispersion is 0" }, { "K=", "montecarlo settings:1:" },
+                      { "K=(function() while true do end end)()", "take too long" } } do
+  T.raises(function() MC.parse(bad[1]) end, bad[2], "refused: " .. bad[1])
+end
+local plan = MC.plan(tostring(fig7), MC.parse('K=0.05, isp=0.03, dist="uniform", samples=7, seed=9'))
+local dk, di = plan.montecarlo.dispersions["vehicle.K"], plan.montecarlo.dispersions["engine.isp_scale"]
+T.ok(plan.montecarlo.samples == 7 and plan.montecarlo.seed == 9 and dk[1] == "uniform" and dk[2] == -0.05
+  and dk[3] == 0.05 and dk.relative and di[3] == 0.03 and not plan.montecarlo.dispersions["vehicle.mass"],
+  "uniform half-widths as relative bounds, fields at 0 left out")
+local res = sj.batch(plan)
+T.ok(res.n == 7 and res.stats.range.n == 7 and res.stats.range.min < res.stats.range.max,
+  "the plan flies with sj.batch")
 T.done()
