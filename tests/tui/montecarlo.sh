@@ -74,6 +74,11 @@ keys Escape
 DESC="the session goes on: the edited K is still there"
 check eval 'wait_for "K +3.4" && ! screen | grep -q "Monte Carlo ("'
 
+keys '?'
+DESC="the help screen lists m"
+check eval 'for i in 1 2 3 4 5; do wait_for "m +Monte Carlo of the scenario in the background" 1 && break; keys Space; done'
+keys Escape; wait_gone 'Monte Carlo of the scenario'
+
 mc "$DISP, samples=100000"
 wait_for 'samples [1-9]' 30
 keys q
