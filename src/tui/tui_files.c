@@ -10,6 +10,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include "atomic_file.h"
 #include "tui_lua.h"
 #include "tui_model.h"
 #include "tui_recover.h"
@@ -39,38 +40,25 @@ int tui_file_open(Tui *t, const char *path)
     return 0;
 }
 
-/* writes text to path through a temporary file in the same folder renamed
- * over it: the file is written whole or not at all; mode < 0 keeps the
- * temporary file's 0600 */
-static int write_atomic(const char *path, const char *head, const char *text, int mode, int *err)
+/* head and text to path, whole or not at all, the way every file of
+ * skipjet is written (atomic_file.h: symlinks written through, an existing
+ * file's mode kept, a new one 0666 less the umask); a private file gets
+ * 0600 whatever the umask */
+static int write_whole(const char *path, const char *head, const char *text, int private_,
+                       SjErr *err)
 {
-    char tmp[1100];
-    const char *slash = strrchr(path, '/');
-    if (slash) snprintf(tmp, sizeof tmp, "%.*s/.%s.XXXXXX", (int)(slash - path), path, slash + 1);
-    else snprintf(tmp, sizeof tmp, ".%s.XXXXXX", path);
-    int fd = mkstemp(tmp);
-    if (fd < 0) {
-        *err = errno;
-        return -1;
+    SjAtomicFile f;
+    int rc = sj_afile_open(&f, path, 0, err);
+    if (rc != SJ_OK) return rc;
+    if (private_ && !f.in_place && fchmod(f.fd, 0600) != 0)
+        rc = sj_err(err, SJ_EIO, "cannot write '%s': %s", path, strerror(errno));
+    if (rc == SJ_OK) rc = sj_afile_write(&f, head, strlen(head), err);
+    if (rc == SJ_OK) rc = sj_afile_write(&f, text, strlen(text), err);
+    if (rc != SJ_OK) {
+        sj_afile_abort(&f);
+        return rc;
     }
-    if (mode >= 0) fchmod(fd, (mode_t)mode);
-    FILE *f = fdopen(fd, "w");
-    int ok = f != NULL;
-    if (ok) {
-        ok = fputs(head, f) >= 0 && fputs(text, f) >= 0;
-        ok = fflush(f) == 0 && ok;
-        ok = fsync(fd) == 0 && ok;
-        ok = fclose(f) == 0 && ok;
-    } else {
-        close(fd);
-    }
-    *err = errno;
-    if (!ok || rename(tmp, path) != 0) {
-        if (ok) *err = errno;
-        unlink(tmp);
-        return -1;
-    }
-    return 0;
+    return sj_afile_commit(&f, err);
 }
 
 static int p_saved(lua_State *L)
@@ -81,8 +69,8 @@ static int p_saved(lua_State *L)
 
 int tui_file_write_private(const char *path, const char *head, const char *text)
 {
-    int e = 0;
-    return write_atomic(path, head, text, -1, &e);
+    SjErr e;
+    return write_whole(path, head, text, 1, &e) == SJ_OK ? 0 : -1;
 }
 
 int tui_file_save(Tui *t, const char *path)
@@ -94,11 +82,11 @@ int tui_file_save(Tui *t, const char *path)
     }
     char head[200];
     snprintf(head, sizeof head, "-- skipjet scenario \"%s\" (saved from the TUI; load with sj.load)\n", t->name);
-    int e = 0;
-    int rc = write_atomic(path, head, src, 0644, &e);
+    SjErr e;
+    int rc = write_whole(path, head, src, 0, &e);
     free(src);
-    if (rc != 0) {
-        tui_msg(t, 1, "save: cannot write '%s': %s", path, strerror(e));
+    if (rc != SJ_OK) {
+        tui_msg(t, 1, "save: %s", e.msg);
         return -1;
     }
     int renamed = strcmp(t->file, path) != 0;

@@ -106,6 +106,13 @@ keys C-s; wait_for 'save scenario as: '
 keys C-u; lit "$WORK/plot.png"; keys Enter
 DESC="saving over another existing file asks first"
 check eval 'wait_for "exists. Overwrite" && keys n && wait_for "not written: .*plot.png exists" && [ "$(head -c 4 "$WORK/plot.png" | od -An -c | tr -d " ")" = "211PNG" ]'
+# 18b a save writes through a symlink and keeps the mode of the file it replaces
+printf -- '-- old\n' >"$WORK/private.lua"; chmod 600 "$WORK/private.lua"
+ln -s private.lua "$WORK/link.lua"
+keys C-s; wait_for 'save scenario as: '
+keys C-u; lit "$WORK/link.lua"; keys Enter
+DESC="Ctrl-S over a symlink to a 0600 file: the link stays, the file it names gets the scenario and keeps 0600"
+check eval 'wait_for "exists. Overwrite" && keys y && wait_for "saved .*link.lua" && [ -L "$WORK/link.lua" ] && [ "$(stat -c %a "$WORK/private.lua")" = 600 ] && grep -q "skipjet scenario" "$WORK/private.lua"'
 stop
 
 # 19 quit with unsaved changes
