@@ -19,6 +19,10 @@ if curses.found()
   benchmark('tui', find_program('bash'),
     args : [src_root / 'tests' / 'tui' / 'latency.sh', skipjet_exe.full_path()],
     depends : skipjet_exe, suite : 'tui', timeout : 0)
+  # the 10-minute scripted session (tests/tui/soak.sh --long): actions, RSS
+  benchmark('tui-soak', find_program('bash'),
+    args : [src_root / 'tests' / 'tui' / 'soak.sh', skipjet_exe.full_path(), '--long'],
+    depends : skipjet_exe, suite : 'tui', timeout : 0)
 endif
 
 # the batch engine: a 10 000-sample Monte Carlo of Fig. 7 on 1 and 2 threads

@@ -28,6 +28,11 @@ if curses.found()
       args : [files('sizes.sh'), skipjet_exe.full_path()], env : ['W=' + sz[0], 'H=' + sz[1]],
       depends : skipjet_exe, suite : ['skipjet', 'tui'], timeout : 300, protocol : 'tap')
   endforeach
+  # a scripted session (edits, optimiser, exports, resizes, quit) in a loop:
+  # the short mode, three cycles; scripts/bench tui runs the 10-minute one
+  test('tui-soak', find_program('bash'),
+    args : [files('soak.sh'), skipjet_exe.full_path()],
+    depends : skipjet_exe, suite : ['skipjet', 'tui'], timeout : 600, protocol : 'tap')
   tui_keys_doc = executable('tui_keys_doc', 'keys_doc.c', tui_keys_sources,
     include_directories : tui_inc, dependencies : [curses])
   test('tui-keys-doc', find_program('bash'),
