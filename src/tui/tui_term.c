@@ -113,6 +113,27 @@ static void capture_output(Tui *t)
     setvbuf(stdout, NULL, _IOLBF, 0);
 }
 
+/* the xterm 256-colour index nearest to "#rrggbb": the 6x6x6 cube or the
+ * grey ramp, whichever is closer */
+static int nearest_256(const char *hex)
+{
+    unsigned rgb = (unsigned)strtoul(hex + 1, NULL, 16);
+    int c[3] = {(int)(rgb >> 16) & 255, (int)(rgb >> 8) & 255, (int)rgb & 255};
+    static const int level[6] = {0, 95, 135, 175, 215, 255};
+    int idx[3], cube_d = 0;
+    for (int i = 0; i < 3; i++) {
+        int best = 0;
+        for (int l = 1; l < 6; l++)
+            if (abs(level[l] - c[i]) < abs(level[best] - c[i])) best = l;
+        idx[i] = best;
+        cube_d += (level[best] - c[i]) * (level[best] - c[i]);
+    }
+    int mean = (c[0] + c[1] + c[2]) / 3, g = mean < 8 ? 0 : mean > 238 ? 23 : (mean - 8 + 5) / 10;
+    int gv = 8 + 10 * g, grey_d = 0;
+    for (int i = 0; i < 3; i++) grey_d += (gv - c[i]) * (gv - c[i]);
+    return grey_d < cube_d ? 232 + g : 16 + 36 * idx[0] + 6 * idx[1] + idx[2];
+}
+
 static void init_colors(Tui *t)
 {
     t->term.color = 0;
@@ -132,11 +153,13 @@ static void init_colors(Tui *t)
     init_pair(C_WARN, COLOR_YELLOW, -1);
     init_pair(C_MOD, COLOR_GREEN, -1);
     init_pair(C_IN, COLOR_CYAN, -1);
-    /* a braille plot's cells in the 8 colours of sj_plot_cell_ansi (30-37;
-     * 39 the default) */
+    /* a braille plot's cells: with 256 colours the nearest to the PNG
+     * palette (sj_plot_cell_rgb), else the 8 of sj_plot_cell_ansi (30-37;
+     * 39 the default); text and axes stay in the default colour */
     for (int k = 0; k < C_NCELL; k++) {
-        int sgr = sj_plot_cell_ansi(k);
-        init_pair((short)(C_CELL0 + k), (short)(sgr >= 30 && sgr <= 37 ? sgr - 30 : -1), -1);
+        int sgr = sj_plot_cell_ansi(k), fg = sgr >= 30 && sgr <= 37 ? sgr - 30 : -1;
+        if (COLORS >= 256 && k >= SJ_PLOT_CELL_ENGINE) fg = nearest_256(sj_plot_cell_rgb(k));
+        init_pair((short)(C_CELL0 + k), (short)fg, -1);
     }
 }
 

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The live plot: braille dots (U+2800-U+28FF) by default in a UTF-8
 # terminal, gnuplot's text with LANG=C, with NO_COLOR or after `t`; the
-# PNG export follows the `b` (engine bars) toggle. TAP.
+# PNG export follows the `b` (engine bars) toggle; the dots in 256 colours
+# where the terminal has them, in the 8 ANSI colours otherwise. TAP.
 # Usage: plots.sh SKIPJET_EXE   (W=.. H=.. for another size)
 EXE=${1:?usage: plots.sh SKIPJET_EXE}
 . "$(dirname "$0")/lib.sh"
@@ -37,6 +38,20 @@ check eval 'wait_for "L \[km\]" && plot_text'
 keys t
 DESC="... where t says why braille cannot show"
 check wait_for 'braille plots need a UTF-8 locale'
+stop
+
+# the SGR codes in the plot pane (its rows above the results, right of the
+# editor's border), as capture-pane -e gives them: the dots' colours (the
+# labels and axes are in the default colour)
+plot_sgr() { tmux -L "$S" capture-pane -e -p -t "$S" | sed -n '2,/─ results/p' | grep '│' | sed 's/^[^│]*│//' | grep -aoE $'\033\\[[0-9;]*m' | sed 's/^.\[//; s/m$//' | sort -u; }
+start TERM=tmux-256color; ready
+DESC="a 256-colour terminal: the curve's dots in the palette's colours (38;5;N, N >= 16)"
+check eval 'until_true plot_braille && plot_sgr | grep -Eq "(^|;)38;5;(1[6-9]|[2-9][0-9]|1[0-9][0-9]|2[0-5][0-9])(;|$)"'
+stop
+
+start TERM=screen; ready
+DESC="an 8-colour terminal: the dots in the 8 ANSI colours only"
+check eval 'until_true plot_braille && plot_sgr | grep -Eq "(^|;)3[1-6](;|$)" && ! plot_sgr | grep -q "38;5"'
 stop
 
 start NO_COLOR=1; ready
