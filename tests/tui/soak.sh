@@ -34,7 +34,7 @@ if [ "$LONG" = 1 ]; then
     ok() { N=$((N + 1)); }
     not_ok() {
         N=$((N + 1)); FAILED=$((FAILED + 1)); echo "# failed: $1"
-        screen 2>/dev/null | sed 's/^/#   /'
+        screen 2>/dev/null | tail -3 | sed 's/^/#   /'
     }
 fi
 OUT=$WORK/out
@@ -127,8 +127,8 @@ csv_ok() {
     [ -s "$1" ] && head -1 "$1" | grep -q '^t' &&
         awk -F, 'NR == 1 { n = NF; next } NF != n { bad = 1 } END { exit (bad || NR < 2) }' "$1"
 }
-scenario_ok() { # scenario_ok FILE K
-    [ "$("$EXE" run -e 'print(require("skipjet").load(arg[1]).vehicle.K)' "$1" 2>&1)" = "$2" ]
+scenario_ok() { # scenario_ok FILE K: loads again, with that K
+    [ "$("$EXE" run -e 'print(math.abs(require("skipjet").load(arg[1]).vehicle.K - tonumber(arg[2])) < 1e-9)' "$1" "$2" 2>&1)" = true ]
 }
 check_file() { # check_file KIND PATH [K]
     local kind=$1 f=$2 want=${3:-}
@@ -209,9 +209,10 @@ cycle() {
     CYCLE=$((CYCLE + 1))
     local c=$CYCLE k
     # K for this cycle: 3.0 .. 3.4, then +0.1 and -0.1 nudges around it
-    k=$(awk -v c="$c" 'BEGIN { printf "%.1f", 3.0 + (c % 5) / 10 }')
+    # (as the editor shows it: %g, so 3 and not 3.0)
+    k=$(awk -v c="$c" 'BEGIN { printf "%g", 3.0 + (c % 5) / 10 }')
     act "K typed as $k" eval 'edit_K "$k" && k_is "$k"'
-    act "K nudged up" eval 'keys + && k_is "$(awk -v k="$k" "BEGIN { printf \"%.1f\", k + 0.1 }")"'
+    act "K nudged up" eval 'keys + && k_is "$(awk -v k="$k" "BEGIN { printf \"%g\", k + 0.1 }")"'
     act "K nudged down" eval 'keys - && k_is "$k"'
     act "K = 3,5 refused, K stays" eval 'edit_K "3,5" && wait_for "vehicle.K: one number expected" && k_is "$k"'
     act "K = -1 refused, K stays" eval 'edit_K "-1" && wait_for "vehicle.K: must be >= 0" && k_is "$k"'
@@ -236,7 +237,7 @@ cycle() {
     act "scenario saved" eval 'prompt_path C-s "save scenario as: " "$OUT/c$c.lua" && wait_for "saved .*c$c.lua" 20'
     check_file lua "$OUT/c$c.lua" "$k"
     act "resized to 80x24, whole" resize_to 80 24
-    act "K nudged at 80x24" eval 'goto_K && keys + && k_is "$(awk -v k="$k" "BEGIN { printf \"%.1f\", k + 0.1 }")"'
+    act "K nudged at 80x24" eval 'goto_K && keys + && k_is "$(awk -v k="$k" "BEGIN { printf \"%g\", k + 0.1 }")"'
     act "resized to 60x15, whole" resize_to 60 15
     act "Ctrl-L at 60x15, whole" eval 'keys C-l && wait_whole 60 15'
     act "resized to 120x40, whole" resize_to 120 40
