@@ -9,70 +9,17 @@
 #include "booster.h"
 #include "dynamics.h"
 #include "earth.h"
-#include "flight_models.h"
+#include "flight_internal.h"
 #include "integrate.h"
-
-/* Event functions of a flight (indices into SjEvents). */
-enum {
-    E_GROUND,   /* H = 0, falling: impact */
-    E_THETA0,   /* theta = 0: apogee (falling) / perigee (rising) */
-    E_VMIN,     /* V = V_min, falling */
-    E_THMAX,    /* theta = +theta_max, rising */
-    E_THMIN,    /* theta = -theta_max, falling */
-    E_FUEL,     /* m = fuel-out mass, falling */
-    E_GUIDE,    /* V = guide speed, rising: leaves the launch guide */
-    E_ENV_MLO, E_ENV_MHI, E_ENV_HLO, E_ENV_HHI, /* Isp table edges */
-    /* kinks of the right-hand side where steps end (cut events): the
-     * atmosphere's layer bases (the density's slope jumps there), and the
-     * bilinear table's inner grid lines */
-    E_KINK_AIR, E_KINK_M, E_KINK_H,
-    E_COUNT
-};
-
-/* Fuel is resolved to this: the fuel-out event's tolerance. Less fuel
- * than this, or less than a subtraction from the mass can see, is none. */
-#define FUEL_RESOLUTION_KG 1e-10
 
 static int no_fuel(double mass, double fuel)
 {
     return !(fuel > FUEL_RESOLUTION_KG) || mass - fuel == mass;
 }
 
-typedef enum { PH_BOOST, PH_COAST, PH_HYBRID, PH_BASIC, PH_DESCENT, PH_DONE } Phase;
-
 typedef struct Work {
     SjIspModel isp;
 } Work;
-
-typedef struct Flight {
-    const SjScenario *sc;
-    SjTrajectory *tr;
-    SjSummary *s;
-    SjDynamics dyn;
-    SjFlightModels mod;   /* the models beyond the paper's (components, columns) */
-    SjOde *ode;
-    SjEvents ev;
-    const SjIspModel *isp;
-    Phase phase;
-    int cruise;
-    double t_limit;       /* absolute t_max */
-    double t_burnout;     /* booster burn-out (absolute) */
-    double m_fuel_out;    /* mass at which the running ramjet's fuel is spent */
-    int bi;               /* skip: index of the next/current burn */
-    int engine_on;        /* ramjet on in the basic segment */
-    int after_boost;
-    double Q_basic;       /* Q at the basic segment's start */
-    double m_basic;
-    /* rows */
-    int rows;
-    double out_t0, out_dt;
-    long out_k;
-    /* envelope */
-    int env_out, env_entered;
-    double env_t, env_enter_t;
-    int error;
-    atomic_int *cancel;
-} Flight;
 
 /* {==== derived quantities and rows ====} */
 
@@ -105,7 +52,7 @@ static double engine_code(const Flight *F)
 
 /* The ramjet's envelope extremes take in every state it runs at, in the
  * hybrid boost too. */
-static void track_envelope(Flight *F, double M, double H)
+void sj_flight_track_envelope(Flight *F, double M, double H)
 {
     SjSummary *s = F->s;
     if (M < s->envelope_M_min) s->envelope_M_min = M;
@@ -118,7 +65,7 @@ static void track(Flight *F, double t, const double *y, const SjForces *f)
 {
     (void)t;
     SjSummary *s = F->s;
-    if (F->dyn.engine == SJ_ENG_RAMJET && F->isp->source != SJ_ISP_CONST) track_envelope(F, f->M, y[SJ_Y_H]);
+    if (F->dyn.engine == SJ_ENG_RAMJET && F->isp->source != SJ_ISP_CONST) sj_flight_track_envelope(F, f->M, y[SJ_Y_H]);
     if (!F->after_boost) return;
     if (y[SJ_Y_H] > s->H_max) s->H_max = y[SJ_Y_H];
     if (y[SJ_Y_V] > s->V_max) s->V_max = y[SJ_Y_V];
@@ -167,7 +114,7 @@ static void push_row(Flight *F, double t, const double *y)
     if (sj_traj_push_row(tr, r)) F->error = SJ_ENOMEM;
 }
 
-static void add_event(Flight *F, SjEventKind kind, double t, const double *y)
+void sj_flight_add_event(Flight *F, SjEventKind kind, double t, const double *y)
 {
     SjAtmos at;
     sj_atmosphere(y[SJ_Y_H], &at);
@@ -208,129 +155,9 @@ static int on_step(void *ud, double t0, const double *y0, const double *f0, doub
     return F->cancel && *F->cancel ? SJ_EINTR : 0;
 }
 
-/* {==== events ====} */
+/* {==== engine switches ====} */
 
-/* Mach number and altitude at y (fixed in a cruise); at a step's end from
- * the right-hand side's last call, elsewhere (dense output) from the air */
-static double mach_at(const Flight *F, const double *y, double *H)
-{
-    const SjDynamics *d = &F->dyn;
-    *H = F->cruise ? d->cruise_H : y[SJ_Y_H];
-    const SjForces *last = sj_dyn_cached(d, y);
-    if (last) return last->M;
-    double V = F->cruise ? d->cruise_V : y[SJ_Y_V];
-    SjAtmos at;
-    sj_atmosphere(*H, &at);
-    F->tr->cost.air_events++;
-    return V / at.a_mps;
-}
-
-/* A continuous function with a simple root at each of the n increasing
- * values x[i] and none elsewhere, alternating in sign between them:
- * +-(v - x[i-1]) (x[i] - v) in each gap. */
-static double kinks(const double *x, int n, double v)
-{
-    int i = 0;
-    while (i < n && v >= x[i]) i++;
-    double g = i == 0 ? x[0] - v : i == n ? v - x[n - 1] : (v - x[i - 1]) * (x[i] - v);
-    return i % 2 ? -g : g;
-}
-
-/* The geometric altitudes of the atmosphere's layer bases (its
- * geopotential 11, 20, 32, 47, 51 and 71 km, 86 km where the tables take
- * over). */
-static const double air_kinks[7] = {
-    6356766.0 * 11000 / (6356766.0 - 11000), 6356766.0 * 20000 / (6356766.0 - 20000),
-    6356766.0 * 32000 / (6356766.0 - 32000), 6356766.0 * 47000 / (6356766.0 - 47000),
-    6356766.0 * 51000 / (6356766.0 - 51000), 6356766.0 * 71000 / (6356766.0 - 71000), 86000.0,
-};
-
-static void ev_eval(double t, const double *y, double *g, void *ud)
-{
-    (void)t;
-    Flight *F = ud;
-    const SjScenario *sc = F->sc;
-    g[E_GROUND] = y[SJ_Y_H];
-    g[E_THETA0] = y[SJ_Y_TH];
-    g[E_VMIN] = y[SJ_Y_V] - sc->stop.V_min;
-    g[E_THMAX] = y[SJ_Y_TH] - sc->stop.theta_max;
-    g[E_THMIN] = y[SJ_Y_TH] + sc->stop.theta_max;
-    g[E_FUEL] = y[SJ_Y_M] - F->m_fuel_out;
-    g[E_GUIDE] = y[SJ_Y_V] - sc->boost.guide_speed;
-    g[E_KINK_AIR] = kinks(air_kinks, 7, F->cruise ? F->dyn.cruise_H : y[SJ_Y_H]);
-    g[E_KINK_M] = g[E_KINK_H] = 1;
-    if (F->ev.active[E_ENV_MLO]) {
-        const SjIspTable *tb = &F->isp->tab;
-        double H, M = mach_at(F, y, &H);
-        g[E_ENV_MLO] = M - tb->M[0];
-        g[E_ENV_MHI] = M - tb->M[tb->nM - 1];
-        g[E_ENV_HLO] = H - tb->H_m[0];
-        g[E_ENV_HHI] = H - tb->H_m[tb->nH - 1];
-        if (F->ev.active[E_KINK_M] && tb->nM > 2) g[E_KINK_M] = kinks(tb->M + 1, tb->nM - 2, M);
-        if (F->ev.active[E_KINK_H] && tb->nH > 2) g[E_KINK_H] = kinks(tb->H_m + 1, tb->nH - 2, H);
-    } else {
-        g[E_ENV_MLO] = g[E_ENV_MHI] = g[E_ENV_HLO] = g[E_ENV_HHI] = 1;
-    }
-}
-
-/* Is the state inside the Isp table? At the root of an edge's event
- * (edge >= 0: E_ENV_MLO + edge) the state is on that edge, so the
- * crossing's direction dir says which side it is going to; the other
- * edges are read from the state. An exit's state counts in the envelope's
- * extremes, so an exit always shows in them. */
-static int inside_at(Flight *F, const double *y, int running, int edge, int dir)
-{
-    const SjIspTable *tb = &F->isp->tab;
-    double H, M = mach_at(F, y, &H);
-    int beyond[4] = {M < tb->M[0], M > tb->M[tb->nM - 1], H < tb->H_m[0], H > tb->H_m[tb->nH - 1]};
-    if (edge >= 0) beyond[edge] = edge % 2 == 0 ? dir < 0 : dir > 0; /* out below a low edge, above a high one */
-    int in = !(beyond[0] || beyond[1] || beyond[2] || beyond[3]);
-    if (running && !in) track_envelope(F, M, H);
-    return in;
-}
-
-/* The ramjet's envelope state changed (or may have) at t. With the cutoff
- * policy the vehicle can chatter along an edge (thrust off outside, on
- * inside); a re-exit within ENV_MERGE_S of re-entering continues the same
- * excursion, so the report counts excursions, not chatter. */
-#define ENV_MERGE_S 1.0
-
-static void envelope_update(Flight *F, double t, const double *y, int running, int edge, int dir)
-{
-    int out = running && !inside_at(F, y, running, edge, dir);
-    SjTrajectory *tr = F->tr;
-    if (out && !F->env_out) {
-        if (F->env_entered && t - F->env_enter_t < ENV_MERGE_S) {
-            F->s->envelope_time -= F->env_enter_t - F->env_t;
-            if (tr->nev && tr->ev[tr->nev - 1].kind == SJ_EV_ENVELOPE_ENTER) tr->nev--;
-        } else {
-            F->s->envelope_exits++;
-            F->env_t = t;
-            add_event(F, SJ_EV_ENVELOPE_EXIT, t, y);
-        }
-        F->env_entered = 0;
-    } else if (!out && F->env_out) {
-        F->s->envelope_time += t - F->env_t;
-        F->env_enter_t = t;
-        F->env_entered = running;
-        if (running) add_event(F, SJ_EV_ENVELOPE_ENTER, t, y);
-    }
-    F->env_out = out;
-}
-
-static void ev_report(int k, double t, const double *y, int dir, void *ud)
-{
-    Flight *F = ud;
-    if (k == E_THETA0) {
-        SjEventKind kind = dir < 0 ? SJ_EV_APOGEE : SJ_EV_PERIGEE;
-        add_event(F, kind, t, y);
-        if (kind == SJ_EV_PERIGEE && y[SJ_Y_H] < F->s->H_min) F->s->H_min = y[SJ_Y_H];
-        if (kind == SJ_EV_APOGEE && y[SJ_Y_H] > F->s->H_max) F->s->H_max = y[SJ_Y_H];
-    } else if (k >= E_ENV_MLO && k <= E_ENV_HHI) {
-        envelope_update(F, t, y, 1, k - E_ENV_MLO, dir);
-    }
-}
-
+/* The engine runs in mode from t: the events that watch it follow. */
 static void set_engine(Flight *F, SjEngineMode mode, double t, const double *y)
 {
     int was = F->dyn.engine == SJ_ENG_RAMJET;
@@ -341,7 +168,7 @@ static void set_engine(Flight *F, SjEngineMode mode, double t, const double *y)
     for (int k = E_ENV_MLO; k <= E_ENV_HHI; k++) F->ev.active[k] = env;
     F->ev.active[E_KINK_M] = F->ev.active[E_KINK_H] =
         env && F->isp->source == SJ_ISP_TABLE && F->isp->interp == SJ_INTERP_LINEAR;
-    if (was != is && F->isp->source != SJ_ISP_CONST) envelope_update(F, t, y, is, -1, 0);
+    if (was != is && F->isp->source != SJ_ISP_CONST) sj_flight_envelope_update(F, t, y, is, -1, 0);
     model_changed(F);
 }
 
@@ -355,7 +182,7 @@ static void start_descent(Flight *F, double t, const double *y)
     F->s->t_descent = t;
     F->s->L_descent = y[SJ_Y_L];
     F->s->fuel_used = F->m_basic - y[SJ_Y_M];
-    add_event(F, SJ_EV_DESCENT, t, y);
+    sj_flight_add_event(F, SJ_EV_DESCENT, t, y);
 }
 
 /* burn F->bi starts, at its throttle */
@@ -365,14 +192,14 @@ static void skip_engine_on(Flight *F, double t, const double *y)
     F->s->burns++;
     F->dyn.throttle = sj_burn_throttle(&F->sc->schedule.burn[F->bi]);
     set_engine(F, SJ_ENG_RAMJET, t, y);
-    add_event(F, SJ_EV_ENGINE_ON, t, y);
+    sj_flight_add_event(F, SJ_EV_ENGINE_ON, t, y);
 }
 
 static void skip_engine_off(Flight *F, double t, const double *y)
 {
     F->engine_on = 0;
     set_engine(F, SJ_ENG_OFF, t, y);
-    add_event(F, SJ_EV_ENGINE_OFF, t, y);
+    sj_flight_add_event(F, SJ_EV_ENGINE_OFF, t, y);
     push_row(F, t, y);
 }
 
@@ -400,11 +227,11 @@ static void start_cruise(Flight *F, double t, double *y)
     F->engine_on = 1;
     s->burns = 1;
     set_engine(F, SJ_ENG_RAMJET, t, y);
-    add_event(F, SJ_EV_ENGINE_ON, t, y);
+    sj_flight_add_event(F, SJ_EV_ENGINE_ON, t, y);
     SjForces f;
     sj_cruise_forces(&F->dyn, y, &f);
     s->tau_max = f.tau;
-    if (f.tau > 1) add_event(F, SJ_EV_THRUST_SHORT, t, y);
+    if (f.tau > 1) sj_flight_add_event(F, SJ_EV_THRUST_SHORT, t, y);
     if (!isfinite(f.G)) {
         /* no Isp here (cutoff outside the table): no cruise at all */
         F->cruise = 0;
@@ -412,7 +239,7 @@ static void start_cruise(Flight *F, double t, double *y)
         F->engine_on = 0;
         s->burns = 0;
         set_engine(F, SJ_ENG_OFF, t, y);
-        add_event(F, SJ_EV_ENGINE_OFF, t, y);
+        sj_flight_add_event(F, SJ_EV_ENGINE_OFF, t, y);
         start_descent(F, t, y);
     }
 }
@@ -498,9 +325,9 @@ static void end_flight(Flight *F, SjEndReason why, double t, const double *y)
         F->Q_basic = y[SJ_Y_Q];
         sj_models_basic(&F->mod, y);
     }
-    if (F->env_out) envelope_update(F, t, y, 0, -1, 0);
+    if (F->env_out) sj_flight_envelope_update(F, t, y, 0, -1, 0);
     s->end_reason = why;
-    add_event(F, why == SJ_END_GROUND ? SJ_EV_IMPACT : SJ_EV_STOP, t, y);
+    sj_flight_add_event(F, why == SJ_END_GROUND ? SJ_EV_IMPACT : SJ_EV_STOP, t, y);
     push_row(F, t, y);
     F->phase = PH_DONE;
 }
@@ -516,7 +343,7 @@ static void end_boost(Flight *F, double t, double *y)
     s->boost_end.V = y[SJ_Y_V];
     s->boost_end.theta = y[SJ_Y_TH];
     s->boost_end.m = y[SJ_Y_M];
-    add_event(F, SJ_EV_BOOST_END, t, y);
+    sj_flight_add_event(F, SJ_EV_BOOST_END, t, y);
     start_basic(F, t, y);
     push_row(F, t, y);
 }
@@ -527,7 +354,7 @@ static void time_event(Flight *F, double t, double *y)
     switch (F->phase) {
     case PH_BOOST:
         y[SJ_Y_M] -= sc->boost.dry_mass;
-        add_event(F, SJ_EV_BOOSTER_OUT, t, y);
+        sj_flight_add_event(F, SJ_EV_BOOSTER_OUT, t, y);
         if (sc->boost.kind == SJ_BOOST_HYBRID) {
             F->phase = PH_COAST;
             set_engine(F, SJ_ENG_OFF, t, y);
@@ -541,15 +368,15 @@ static void time_event(Flight *F, double t, double *y)
         F->phase = PH_HYBRID;
         if (no_fuel(y[SJ_Y_M], sc->boost.ramjet_fuel)) {
             /* nothing to burn: the boost ends as the intake opens */
-            add_event(F, SJ_EV_INTAKE_OPEN, t, y);
-            add_event(F, SJ_EV_FUEL_OUT, t, y);
+            sj_flight_add_event(F, SJ_EV_INTAKE_OPEN, t, y);
+            sj_flight_add_event(F, SJ_EV_FUEL_OUT, t, y);
             end_boost(F, t, y);
             return;
         }
         F->m_fuel_out = y[SJ_Y_M] - sc->boost.ramjet_fuel;
         set_engine(F, SJ_ENG_RAMJET, t, y);
         F->dyn.throttle = 1;
-        add_event(F, SJ_EV_INTAKE_OPEN, t, y);
+        sj_flight_add_event(F, SJ_EV_INTAKE_OPEN, t, y);
         push_row(F, t, y);
         return;
     case PH_BASIC:
@@ -576,12 +403,12 @@ static void state_event(Flight *F, int k, int dir, double t, double *y)
     case E_GUIDE:
         F->dyn.hold_theta = 0;
         F->ev.active[E_GUIDE] = 0;
-        add_event(F, SJ_EV_GUIDE_CLEAR, t, y);
+        sj_flight_add_event(F, SJ_EV_GUIDE_CLEAR, t, y);
         model_changed(F);
         return;
     case E_FUEL:
         y[SJ_Y_M] = F->m_fuel_out; /* within gtol; removes the last rounding */
-        add_event(F, SJ_EV_FUEL_OUT, t, y);
+        sj_flight_add_event(F, SJ_EV_FUEL_OUT, t, y);
         if (F->phase == PH_HYBRID) {
             set_engine(F, SJ_ENG_OFF, t, y);
             end_boost(F, t, y);
@@ -594,7 +421,7 @@ static void state_event(Flight *F, int k, int dir, double t, double *y)
             y[SJ_Y_TH] = 0;
             F->engine_on = 0;
             set_engine(F, SJ_ENG_OFF, t, y);
-            add_event(F, SJ_EV_ENGINE_OFF, t, y);
+            sj_flight_add_event(F, SJ_EV_ENGINE_OFF, t, y);
             push_row(F, t, y);
             F->cruise = 0;
             use_rhs(F, sj_dyn_rhs);
@@ -609,7 +436,7 @@ static void state_event(Flight *F, int k, int dir, double t, double *y)
     default:
         /* an envelope edge with the cutoff policy: thrust switches */
         F->tr->cost.steps_envelope++;
-        envelope_update(F, t, y, 1, k - E_ENV_MLO, dir);
+        sj_flight_envelope_update(F, t, y, 1, k - E_ENV_MLO, dir);
         model_changed(F);
         push_row(F, t, y);
         return;
@@ -617,7 +444,6 @@ static void state_event(Flight *F, int k, int dir, double t, double *y)
 }
 
 /* {==== driver ====} */
-
 size_t sj_flight_work_size(void) { return sizeof(Work); }
 
 static const SjStepType *step_type(SjMethod m)
@@ -628,34 +454,6 @@ static const SjStepType *step_type(SjMethod m)
     case SJ_METHOD_DOP853: return &sj_step_dop853;
     default: return &sj_step_dopri5;
     }
-}
-
-/* The event table: which events stop the flight, in which direction, to
- * what tolerance. Only impact is active from the start. */
-static void setup_events(Flight *F)
-{
-    SjEvents *ev = &F->ev;
-    ev->n = E_COUNT;
-    ev->eval = ev_eval;
-    ev->report = ev_report;
-    ev->ud = F;
-    ev->direction[E_GROUND] = -1, ev->terminal[E_GROUND] = 1, ev->gtol[E_GROUND] = 1e-6;
-    ev->direction[E_THETA0] = 0;
-    ev->direction[E_VMIN] = -1, ev->terminal[E_VMIN] = 1, ev->gtol[E_VMIN] = 1e-6;
-    ev->direction[E_THMAX] = 1, ev->terminal[E_THMAX] = 1, ev->gtol[E_THMAX] = 1e-9;
-    ev->direction[E_THMIN] = -1, ev->terminal[E_THMIN] = 1, ev->gtol[E_THMIN] = 1e-9;
-    ev->direction[E_FUEL] = -1, ev->terminal[E_FUEL] = 1, ev->gtol[E_FUEL] = FUEL_RESOLUTION_KG;
-    ev->direction[E_GUIDE] = 1, ev->terminal[E_GUIDE] = 1, ev->gtol[E_GUIDE] = 1e-6;
-    /* the table's edges: where the cutoff policy stops the thrust, terminal;
-     * elsewhere kinks of the thrust (its slope jumps), cut */
-    int cutoff = F->sc->engine.envelope == SJ_ENV_CUTOFF;
-    for (int k = E_ENV_MLO; k <= E_ENV_HHI; k++) {
-        ev->terminal[k] = cutoff;
-        ev->cut[k] = !cutoff;
-        ev->gtol[k] = k <= E_ENV_MHI ? 1e-9 : 1e-6;
-    }
-    ev->cut[E_KINK_AIR] = ev->cut[E_KINK_M] = ev->cut[E_KINK_H] = 1;
-    ev->active[E_GROUND] = ev->active[E_KINK_AIR] = 1;
 }
 
 /* Prepares F to fly sc into tr: the Isp model in tr's work space, the
@@ -681,7 +479,7 @@ static int flight_open(Flight *F, const SjScenario *sc, atomic_int *cancel, SjTr
     F->dyn.throttle = 1;
     F->s->envelope_M_min = F->s->envelope_H_min = INFINITY;
     F->s->envelope_M_max = F->s->envelope_H_max = -INFINITY;
-    setup_events(F);
+    sj_flight_setup_events(F);
     sj_models_init(&F->mod, sc, &F->dyn);
     if (sj_traj_set_columns(tr, F->mod.cols)) return sj_err(err, SJ_ENOMEM, "out of memory");
     /* tolerances: component i is controlled to atol*scale[i] + rtol*|y_i| */
@@ -743,7 +541,7 @@ static void flight_start(Flight *F, double *t, double *y)
     F->out_dt = sc->output.dt;
     F->out_t0 = *t;
     F->out_k = 1;
-    add_event(F, SJ_EV_LAUNCH, *t, y);
+    sj_flight_add_event(F, SJ_EV_LAUNCH, *t, y);
     if (sc->boost.kind == SJ_BOOST_NONE) start_basic(F, *t, y);
     push_row(F, *t, y);
 }

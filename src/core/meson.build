@@ -22,6 +22,7 @@ core_sources = files(
   'summary_fields.c',
   'flight_models.c',
   'flight.c',
+  'flight_events.c',
 ) + optim_sources + batch_sources
 
 core_inc = include_directories('.', 'optim', 'batch')

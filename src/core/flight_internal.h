@@ -1,0 +1,87 @@
+/* Internal to the flight driver, not installed: the state of one flight
+ * (Flight), shared by the driver and its phases (flight.c) and the flight's
+ * event functions (flight_events.c), and what each of the two files offers
+ * the other. */
+#ifndef SJ_FLIGHT_INTERNAL_H
+#define SJ_FLIGHT_INTERNAL_H
+
+#include "dynamics.h"
+#include "flight_models.h"
+#include "integrate.h"
+#include "isp.h"
+#include "scenario.h"
+#include "trajectory.h"
+
+/* Event functions of a flight (indices into SjEvents). */
+enum {
+    E_GROUND,   /* H = 0, falling: impact */
+    E_THETA0,   /* theta = 0: apogee (falling) / perigee (rising) */
+    E_VMIN,     /* V = V_min, falling */
+    E_THMAX,    /* theta = +theta_max, rising */
+    E_THMIN,    /* theta = -theta_max, falling */
+    E_FUEL,     /* m = fuel-out mass, falling */
+    E_GUIDE,    /* V = guide speed, rising: leaves the launch guide */
+    E_ENV_MLO, E_ENV_MHI, E_ENV_HLO, E_ENV_HHI, /* Isp table edges */
+    /* kinks of the right-hand side where steps end (cut events): the
+     * atmosphere's layer bases (the density's slope jumps there), and the
+     * bilinear table's inner grid lines */
+    E_KINK_AIR, E_KINK_M, E_KINK_H,
+    E_COUNT
+};
+
+/* Fuel is resolved to this: the fuel-out event's tolerance. Less fuel
+ * than this, or less than a subtraction from the mass can see, is none. */
+#define FUEL_RESOLUTION_KG 1e-10
+
+typedef enum { PH_BOOST, PH_COAST, PH_HYBRID, PH_BASIC, PH_DESCENT, PH_DONE } Phase;
+
+typedef struct Flight {
+    const SjScenario *sc;
+    SjTrajectory *tr;
+    SjSummary *s;
+    SjDynamics dyn;
+    SjFlightModels mod;   /* the models beyond the paper's (components, columns) */
+    SjOde *ode;
+    SjEvents ev;
+    const SjIspModel *isp;
+    Phase phase;
+    int cruise;
+    double t_limit;       /* absolute t_max */
+    double t_burnout;     /* booster burn-out (absolute) */
+    double m_fuel_out;    /* mass at which the running ramjet's fuel is spent */
+    int bi;               /* skip: index of the next/current burn */
+    int engine_on;        /* ramjet on in the basic segment */
+    int after_boost;
+    double Q_basic;       /* Q at the basic segment's start */
+    double m_basic;
+    /* rows */
+    int rows;
+    double out_t0, out_dt;
+    long out_k;
+    /* envelope */
+    int env_out, env_entered;
+    double env_t, env_enter_t;
+    int error;
+    atomic_int *cancel;
+} Flight;
+
+/* {==== flight.c ====} */
+
+/* An event of kind at (t, y) into the trajectory's event list. */
+void sj_flight_add_event(Flight *F, SjEventKind kind, double t, const double *y);
+
+/* The ramjet's envelope extremes take in the state (M, H). */
+void sj_flight_track_envelope(Flight *F, double M, double H);
+
+/* {==== flight_events.c ====} */
+
+/* The event table of F (F->ev): evaluation, report, directions,
+ * tolerances; only impact and the air's kinks active. */
+void sj_flight_setup_events(Flight *F);
+
+/* The ramjet's envelope state at t after a change of the engine (running:
+ * the ramjet runs now) or at the root of an edge's event (edge >= 0:
+ * E_ENV_MLO + edge, crossed in direction dir; else edge = -1, dir = 0). */
+void sj_flight_envelope_update(Flight *F, double t, const double *y, int running, int edge, int dir);
+
+#endif
