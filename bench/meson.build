@@ -5,6 +5,16 @@
 bench_core = executable('bench_core', 'bench_core.c', dependencies : [core_dep])
 benchmark('core', bench_core, suite : 'core', timeout : 0)
 
+# The peer: the same flights on Boost.Odeint (header-only, libboost-dev),
+# built only where its headers are found.
+boost_dep = dependency('boost', required : false)
+if boost_dep.found() and add_languages('cpp', required : false, native : false)
+  if meson.get_compiler('cpp').has_header('boost/numeric/odeint.hpp', dependencies : boost_dep)
+    bench_peer = executable('bench_peer', 'bench_peer.cpp', 'peer_cases.c', dependencies : [core_dep, boost_dep])
+    benchmark('peer', bench_peer, suite : 'peer', timeout : 0)
+  endif
+endif
+
 benchmark('lua', skipjet_exe, args : ['run', src_root / 'scripts' / 'bench-lua.lua'],
   suite : 'lua', timeout : 0, workdir : src_root)
 

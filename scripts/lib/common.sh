@@ -13,13 +13,23 @@ SJ_PACKAGES=(meson ninja-build pkg-config gcc libc6-dev liblua5.4-dev lua5.4
              tmux python3 xvfb x11-apps x11-utils dpkg-dev parallel
              libopenmpi-dev openmpi-bin)
 
+# What scripts/bench needs besides (optional: a benchmark whose package is
+# missing and cannot be installed is skipped): the Boost.Odeint peer's
+# headers (libboost-dev, or the versioned package pagmo's headers bring)
+# and SciPy for the side-by-side line of `scripts/bench core`.
+SJ_BENCH_PACKAGES=("libboost-dev|libboost1.74-dev" python3-scipy python3-numpy)
+
 sj_installed() {
     dpkg-query -W -f='${Status}' "$1" 2>/dev/null | grep -q 'install ok installed'
 }
 
+# sj_missing_packages [ENTRY...]: the entries (default: SJ_PACKAGES) none
+# of whose alternatives is installed.
 sj_missing_packages() {
     local entry p have missing=()
-    for entry in "${SJ_PACKAGES[@]}"; do
+    local entries=("$@")
+    [ $# -eq 0 ] && entries=("${SJ_PACKAGES[@]}")
+    for entry in "${entries[@]}"; do
         have=0
         for p in ${entry//|/ }; do sj_installed "$p" && { have=1; break; }; done
         [ $have = 1 ] || missing+=("${entry%%|*}")
@@ -27,9 +37,11 @@ sj_missing_packages() {
     printf '%s\n' "${missing[@]}"
 }
 
+# sj_ensure_packages [ENTRY...]: installs the missing entries (default:
+# SJ_PACKAGES); 1 when some are missing and cannot be installed.
 sj_ensure_packages() {
     local missing
-    mapfile -t missing < <(sj_missing_packages | sed '/^$/d')
+    mapfile -t missing < <(sj_missing_packages "$@" | sed '/^$/d')
     [ ${#missing[@]} -eq 0 ] && return 0
     local cmd="apt-get install -y --no-install-recommends ${missing[*]}"
     if [ "$(id -u)" -ne 0 ]; then
