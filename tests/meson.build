@@ -87,6 +87,9 @@ test('build_paths', find_program('bash'),
   args : [src_root / 'tests/build/test_build_paths.sh', src_root, build_root,
           skipjet_exe.full_path(), skipjet_module.full_path()],
   depends : [skipjet_exe, skipjet_module], suite : ['skipjet', 'build'], protocol : 'tap')
+test('tui_headers', find_program('bash'),
+  args : [src_root / 'tests/build/test_tui_headers.sh', src_root],
+  suite : ['skipjet', 'build'], protocol : 'tap')
 if not curses.found()
   test('no_tui', find_program('bash'),
     args : [src_root / 'tests/build/test_no_tui.sh', skipjet_exe.full_path()],

@@ -607,6 +607,11 @@ LPlan *sjl_toplan(lua_State *L, int idx, const char *extra, size_t len)
     return lp;
 }
 
+const SjPlan *sjl_pushplan_from(lua_State *L, int idx)
+{
+    return &sjl_toplan(L, idx, NULL, 0)->p;
+}
+
 void sjl_open_plan_type(lua_State *L)
 {
     if (luaL_newmetatable(L, SJL_PLAN)) {

@@ -19,6 +19,7 @@
 #include <stdatomic.h>
 
 #include "flight.h"
+#include "plan.h"
 #include "scenario.h"
 #include "trajectory.h"
 
@@ -58,6 +59,14 @@ SjTrajectory *sjl_totrajectory(lua_State *L, int idx); /* NULL if not one */
 
 /* Pushes the summary of tr as a Lua table (SI units, angles in degrees). */
 void sjl_pushsummary(lua_State *L, const SjTrajectory *tr);
+
+/* Reads the batch plan table at idx (what a PLAN.lua returns, sj.batch's
+ * argument: share/doc/lua-api.md) and pushes the plan object made of it;
+ * returns the core's plan, for the batch engine (batch.h), valid while
+ * that object lives (keep it on the stack). Raises "plan: ..." naming the
+ * bad key or value. A plan whose run is a Lua function flies only through
+ * sj.batch: the returned plan's points cannot call it. */
+const SjPlan *sjl_pushplan_from(lua_State *L, int idx);
 
 /* The cancel flag the binding hands to long runs (set by the host's SIGINT
  * handler or the TUI's Esc); NULL when the host has none. */

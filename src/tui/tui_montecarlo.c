@@ -17,7 +17,6 @@
 #include <unistd.h>
 
 #include "batch.h"
-#include "lbatch.h"
 #include "lskipjet.h"
 #include "script.h"
 #include "sj_clock.h"
@@ -186,8 +185,7 @@ static int p_run(lua_State *L)
     lua_pushstring(L, m->text);
     lua_call(L, 1, 1);
     lua_call(L, 2, 1);
-    LPlan *lp = sjl_toplan(L, -1, NULL, 0);
-    fly(L, m, &lp->p);
+    fly(L, m, sjl_pushplan_from(L, -1));
     return 0;
 }
 
