@@ -98,12 +98,8 @@ static int top_rows(const Build *B)
 static void layout(Build *B)
 {
     int W = B->tg->w, H = B->tg->h, n = B->npan;
-    int cols = B->sp->layout_cols > 0 ? B->sp->layout_cols : n <= 3 ? 1 : 2;
-    if (cols > n) cols = n;
-    int rows = (n + cols - 1) / cols;
-    int shared = cols == 1 && n > 1;
-    for (int k = 1; k < n && shared; k++)
-        if (strcmp(B->pan[k].x.name, B->pan[0].x.name) != 0) shared = 0;
+    int rows, cols;
+    int shared = plot_grid(B, &rows, &cols);
     int top = top_rows(B);
     int box_h = (H - top - (shared ? 2 : 0)) / rows, box_w = W / cols;
     for (int k = 0; k < n; k++) {

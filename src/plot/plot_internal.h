@@ -146,6 +146,10 @@ void plot_data_range(const Build *B, int k, double *xlo, double *xhi, double *yl
 double plot_tic_step(double range, double count);
 /* The widest y tic label of panel k, in characters. */
 int plot_ytic_chars(const Build *B, int k);
+/* The grid of B's panels: *cols per row (layout_cols, else 1 for up to
+ * three panels and 2 for more), *rows; 1 when they share one x axis (one
+ * column of panels over the same x, as in the paper's Fig. 8). */
+int plot_grid(const Build *B, int *rows, int *cols);
 
 /* {==== Data files (plot_datafile.c) ====} */
 

@@ -140,18 +140,26 @@ static void multiplot_margins(Build *B, int rows, int cols, int shared, double m
     m[0] = lm, m[1] = rm, m[2] = bm, m[3] = tm, m[4] = hs, m[5] = vs;
 }
 
+int plot_grid(const Build *B, int *rows, int *cols)
+{
+    int n = B->npan;
+    int c = B->sp->layout_cols > 0 ? B->sp->layout_cols : n <= 3 ? 1 : 2;
+    if (c > n) c = n;
+    *cols = c;
+    *rows = (n + c - 1) / c;
+    int shared = c == 1 && n > 1;
+    for (int k = 1; k < n && shared; k++)
+        if (strcmp(B->pan[k].x.name, B->pan[0].x.name) != 0) shared = 0;
+    return shared;
+}
+
 static int multiplot(Build *B, SjErr *err)
 {
     PlotBuf *b = &B->p->cmds;
     int n = B->npan;
-    int cols = B->sp->layout_cols > 0 ? B->sp->layout_cols : n <= 3 ? 1 : 2;
-    if (cols > n) cols = n;
-    int rows = (n + cols - 1) / cols;
-    /* One column of panels over the same x: share the x axis (labels only
-     * under the last panel), as in the paper's Fig. 8. */
-    int shared = cols == 1 && n > 1;
-    for (int k = 1; k < n && shared; k++)
-        if (strcmp(B->pan[k].x.name, B->pan[0].x.name) != 0) shared = 0;
+    int rows, cols;
+    /* a shared x axis: its labels only under the last panel */
+    int shared = plot_grid(B, &rows, &cols);
     double m[6];
     multiplot_margins(B, rows, cols, shared, m);
     plot_buf_printf(b, "set multiplot layout %d,%d rowsfirst margins %.4f,%.4f,%.4f,%.4f "

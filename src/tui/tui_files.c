@@ -20,19 +20,9 @@ typedef struct {
     const char *path;
 } FileCall;
 
-static int p_open(lua_State *L)
-{
-    FileCall *c = lua_touserdata(L, 1);
-    lua_pushstring(L, c->path);
-    tui_lua_helper(L, c->t, "load", 1, 1);
-    tui_model_accept_top(L, c->t, ACCEPT_FILE);
-    return 0;
-}
-
 int tui_file_open(Tui *t, const char *path)
 {
-    FileCall c = {t, path};
-    if (tui_protect(t, p_open, &c, "open") != 0) return -1;
+    if (tui_model_load(t, path, ACCEPT_FILE, "open") != 0) return -1;
     snprintf(t->file, sizeof t->file, "%s", path);
     t->file_new = 0;
     tui_msg(t, 0, "opened %s", path);

@@ -86,7 +86,9 @@ static int l_write(lua_State *L)
 
 /* {==== the state ====} */
 
-static int p_open(lua_State *L)
+/* the console's print, io.write and stdin, and the model table with its
+ * helpers: a fresh state made the editor's */
+static int p_setup(lua_State *L)
 {
     Tui *t = lua_touserdata(L, 1);
     lua_pushlightuserdata(L, t);
@@ -141,7 +143,7 @@ int tui_lua_open(Tui *t, char *err, size_t n)
         return -1;
     }
     lua_State *L = t->L;
-    lua_pushcfunction(L, p_open);
+    lua_pushcfunction(L, p_setup);
     lua_pushlightuserdata(L, t);
     if (lua_pcall(L, 1, 0, 0) != LUA_OK) {
         snprintf(err, n, "%s", lua_tostring(L, -1) ? lua_tostring(L, -1) : "cannot load the editor's helpers");

@@ -403,11 +403,6 @@ int tui_model_take_schedule(Tui *t, const SjSchedule *s)
 
 typedef struct {
     Tui *t;
-    const char *path;
-} FileCall;
-
-typedef struct {
-    Tui *t;
     SjScenario *out;
 } Current;
 
@@ -445,19 +440,25 @@ int tui_model_check_options(Tui *t, const char *text)
     return tui_protect(t, p_check_options, &c, "optimise");
 }
 
-static int p_recover(lua_State *L)
+typedef struct {
+    Tui *t;
+    const char *path;
+    TuiAccept how;
+} Load;
+
+static int p_load(lua_State *L)
 {
-    FileCall *c = lua_touserdata(L, 1);
+    Load *c = lua_touserdata(L, 1);
     lua_pushstring(L, c->path);
     tui_lua_helper(L, c->t, "load", 1, 1);
-    tui_model_accept_top(L, c->t, ACCEPT_EDIT);
+    tui_model_accept_top(L, c->t, c->how);
     return 0;
 }
 
-int tui_model_recover(Tui *t, const char *path)
+int tui_model_load(Tui *t, const char *path, TuiAccept how, const char *what)
 {
-    FileCall c = {t, path};
-    return tui_protect(t, p_recover, &c, "recover");
+    Load c = {t, path, how};
+    return tui_protect(t, p_load, &c, what);
 }
 
 /* {==== setup ====} */

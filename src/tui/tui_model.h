@@ -44,19 +44,22 @@ int tui_model_can_optimize(Tui *t);
 int tui_model_take_schedule(Tui *t, const SjSchedule *s);
 /* The current scenario as the core's struct. */
 int tui_model_current(Tui *t, SjScenario *out);
-/* Takes the scenario of a recovery file as a change (undoable). */
-int tui_model_recover(Tui *t, const char *path);
-/* Checks the optimiser's options as typed (tui_options.lua). */
-int tui_model_check_options(Tui *t, const char *text);
-
-/* {==== inside protected work (tui_protect): these may raise ====} */
-
 typedef enum {
     ACCEPT_EDIT, /* a new change: the old scenario goes on the undo list, redo is emptied */
     ACCEPT_UNDO, /* the scenario back from the undo list: the old one goes on redo */
     ACCEPT_REDO, /* the scenario back from the redo list: the old one goes on undo */
     ACCEPT_FILE  /* opened from a file: undoable, and the new saved state */
 } TuiAccept;
+/* Loads the scenario file at path (sandboxed, as tui_model.lua's load
+ * reads it) and makes it current as how says: ACCEPT_FILE for a file
+ * opened, ACCEPT_EDIT for a recovery file taken as a change. what names
+ * the work in an error. 0, or -1 with the error shown. */
+int tui_model_load(Tui *t, const char *path, TuiAccept how, const char *what);
+/* Checks the optimiser's options as typed (tui_options.lua). */
+int tui_model_check_options(Tui *t, const char *text);
+
+/* {==== inside protected work (tui_protect): these may raise ====} */
+
 /* Validates the candidate at the top (popped) and makes it current: new
  * rows, name and simulation. Returns 0 when it equals the current one. */
 int tui_model_accept_top(lua_State *L, Tui *t, TuiAccept how);

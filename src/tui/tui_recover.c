@@ -122,7 +122,7 @@ void tui_recover_answer(Tui *t, int yes)
         tui_msg(t, 0, "recovery file removed");
         return;
     }
-    if (tui_model_recover(t, r->path) == 0)
+    if (tui_model_load(t, r->path, ACCEPT_EDIT, "recover") == 0)
         tui_msg(t, 0, "recovered the unsaved changes (u undoes them, Ctrl-S saves)");
 }
 
