@@ -54,6 +54,9 @@ conf.set10('SJ_HAVE_MPI', mpi_dep.found())
 # skipjet-uninstalled file below), so no build path is compiled in.
 prefix = get_option('prefix')
 datadir_sj = get_option('datadir') / 'skipjet'
+# the documents and the example scripts, where distributions keep a
+# package's: DATADIR/doc/skipjet and its examples/
+docdir_sj = get_option('datadir') / 'doc' / 'skipjet'
 # Lua modules (meson_options.txt): lua5.4.pc's INSTALL_LMOD under our
 # prefix; its INSTALL_CMOD for the .pc's own prefix (a distribution's lua
 # searches it), else Lua's own layout PREFIX/lib/lua/V, which lua searches
@@ -74,6 +77,7 @@ if lua_lmod_dir == ''
 endif
 conf.set_quoted('SKIPJET_DATADIR', prefix / datadir_sj)
 conf.set_quoted('SKIPJET_LUADIR', prefix / lua_lmod_dir)
+conf.set_quoted('SKIPJET_DOCDIR', prefix / docdir_sj)
 configure_file(output : 'config.h', configuration : conf)
 config_inc = include_directories('.')
 
@@ -98,3 +102,6 @@ subdir('tests')
 install_subdir('share/skipjet', install_dir : get_option('datadir'))
 install_subdir('lua/skipjet', install_dir : lua_lmod_dir)
 install_man('share/man/man1/skipjet.1')
+install_data('share/doc/batch.md', 'share/doc/lua-api.md', 'share/doc/model.md', 'share/doc/optimisers.md',
+  'share/doc/paper.md', 'share/doc/tui.md', install_dir : docdir_sj)
+install_subdir('scripts/examples', install_dir : docdir_sj)

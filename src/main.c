@@ -45,8 +45,11 @@ static void help(void)
     puts("Batch plans (skipjet sweep) are read in the scenario files' sandbox; they write");
     puts("points.csv, stats.csv, events.csv and a manifest into DIR, byte-identical whatever");
     puts("the threads, shards (--shard, or Slurm/Kubernetes/MPI variables) and resumes.\n");
-    puts("Documentation: man skipjet; share/doc/lua-api.md (the Lua API with examples);");
-    puts("share/doc/batch.md (plans, sweeps, shards, resume, statistics).");
+    printf("Documentation: man skipjet, and in %s:\n", SKIPJET_DOCDIR);
+    puts("  lua-api.md (the Lua API with examples), batch.md (plans, sweeps, shards,");
+    puts("  resume, statistics), tui.md (the terminal UI), model.md, optimisers.md, paper.md.");
+    printf("Example scripts: %s/examples/\n", SKIPJET_DOCDIR);
+    puts("(In the source tree: share/doc/ and scripts/examples/.)");
 }
 
 static int report(lua_State *L, int rc)

@@ -87,6 +87,11 @@ test('build_paths', find_program('bash'),
   args : [src_root / 'tests/build/test_build_paths.sh', src_root, build_root,
           skipjet_exe.full_path(), skipjet_module.full_path()],
   depends : [skipjet_exe, skipjet_module], suite : ['skipjet', 'build'], protocol : 'tap')
+# meson install into a scratch DESTDIR: the files where --help and the man page say
+test('install', find_program('bash'),
+  args : [src_root / 'tests/build/test_install.sh', find_program('meson').full_path(), build_root, src_root,
+          skipjet_exe.full_path()],
+  depends : [skipjet_exe, skipjet_module], suite : ['skipjet', 'build'], protocol : 'tap', timeout : 120)
 test('tui_headers', find_program('bash'),
   args : [src_root / 'tests/build/test_tui_headers.sh', src_root],
   suite : ['skipjet', 'build'], protocol : 'tap')
