@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # The Lua examples of the documentation run: every ```lua block of each
-# document, in order, as one mission script in a scratch folder.
+# document, in order, as one mission script in a scratch folder. A line
+# `print(...)  --> TEXT` must print TEXT, as Lua 5.4 prints it (12176.0 for
+# a float), the spaces between values standing for print's tabs.
 # usage: test_docs.sh SKIPJET SRCROOT
 . "$(dirname "$0")/../lib/tap.sh"
 exe=$1
@@ -11,10 +13,29 @@ for doc in README.md share/doc/lua-api.md; do
     script="$dir/$(basename "$doc" .md).lua"
     {
         echo 'local sj = require "skipjet"'
-        awk '/^```lua$/ { on = 1; next } /^```/ { on = 0; next } on' "$root/$doc"
+        cat <<'__SJ_LUA__'
+local function sj_doc_expect(line, want, ...)
+  local got = {}
+  for i = 1, select("#", ...) do got[i] = tostring((select(i, ...))) end
+  local text = table.concat(got, "\t")
+  print(text)
+  local function norm(s) return (s:gsub("%s+", " "):gsub("^ ", ""):gsub(" $", "")) end
+  if norm(text) ~= norm(want) then
+    error(("line %d prints %q; the document says %q"):format(line, text, want), 0)
+  end
+end
+__SJ_LUA__
+        awk '/^```lua$/ { on = 1; next } /^```/ { on = 0; next }
+             on && /^print\(.*\) *--> / {
+                 i = index($0, "-->"); code = substr($0, 1, i - 1); want = substr($0, i + 4)
+                 sub(/ +$/, "", code)
+                 printf "sj_doc_expect(%d, [==[%s]==], %s)\n", NR, want, substr(code, 7, length(code) - 7)
+                 next }
+             on' "$root/$doc"
     } > "$script"
+    checked=$(grep -c '^sj_doc_expect(' "$script")
     if (cd "$dir" && "$exe" run "$script" >"$dir/out" 2>"$dir/err"); then
-        ok 0 "the Lua examples of $doc run ($(grep -c '' "$script") lines)"
+        ok 0 "the Lua examples of $doc run ($(grep -c '' "$script") lines, $checked printed values as documented)"
     else
         ok 1 "the Lua examples of $doc run"
         diag "$(cat "$dir/err")"
