@@ -374,30 +374,59 @@ static void read_seed_design(lua_State *L, int t, const char *what, SjPlan *p, S
     p->kind = SJ_PLAN_DESIGN;
 }
 
+/* A Monte Carlo dispersion or a sample range of the entry at value for
+ * path; what names the table ("montecarlo.dispersions"). */
+typedef void (*EntryFn)(lua_State *L, const char *what, const char *path, int value, LPlan *lp);
+
+/* form[field] (a table by field path, at least one entry), entry by entry
+ * in path order: fn for each; form_name.field names it in errors */
+static void read_entries(lua_State *L, int form, const char *form_name, const char *field, LPlan *lp,
+                         EntryFn fn)
+{
+    char what[64];
+    snprintf(what, sizeof what, "%s.%s", form_name, field);
+    if (lua_getfield(L, form, field) != LUA_TTABLE) plan_error(L, "%s: a table required", what);
+    int tbl = lua_gettop(L);
+    push_sorted_keys(L, tbl, what);
+    int keys = lua_gettop(L);
+    if (lua_rawlen(L, keys) == 0) plan_error(L, "%s: none given", what);
+    for (lua_Integer a = 1; a <= (lua_Integer)lua_rawlen(L, keys); a++) {
+        lua_rawgeti(L, keys, a);
+        const char *path = lua_tostring(L, -1);
+        lua_pushvalue(L, -1);
+        lua_gettable(L, tbl);
+        fn(L, what, path, lua_gettop(L), lp);
+        lua_pop(L, 2);
+    }
+    lua_pop(L, 2);
+}
+
+static void add_dispersion(lua_State *L, const char *what, const char *path, int value, LPlan *lp)
+{
+    SjDist d;
+    read_dist(L, value, what, path, &d);
+    SjErr e = {0};
+    if (sj_plan_add_dispersion(&lp->p, path, &d, what, &e))
+        plan_error(L, "%s%s", strncmp(e.msg, "montecarlo", 10) ? "montecarlo.dispersions: " : "", e.msg);
+}
+
 static void read_montecarlo(lua_State *L, int mc, LPlan *lp)
 {
     static const char *const known[] = {"samples", "seed", "design", "dispersions", NULL};
     check_keys(L, mc, "montecarlo", known);
     lp->p.n = read_count(L, mc, "samples", "montecarlo");
     read_seed_design(L, mc, "montecarlo", &lp->p, SJ_DESIGN_RANDOM);
-    if (lua_getfield(L, mc, "dispersions") != LUA_TTABLE) plan_error(L, "montecarlo.dispersions: a table required");
-    int ds = lua_gettop(L);
-    push_sorted_keys(L, ds, "montecarlo.dispersions");
-    int keys = lua_gettop(L);
-    if (lua_rawlen(L, keys) == 0) plan_error(L, "montecarlo.dispersions: none given");
-    for (lua_Integer a = 1; a <= (lua_Integer)lua_rawlen(L, keys); a++) {
-        lua_rawgeti(L, keys, a);
-        const char *path = lua_tostring(L, -1);
-        lua_pushvalue(L, -1);
-        lua_gettable(L, ds);
-        SjDist d;
-        read_dist(L, lua_gettop(L), "montecarlo.dispersions", path, &d);
-        SjErr e = {0};
-        if (sj_plan_add_dispersion(&lp->p, path, &d, "montecarlo.dispersions", &e))
-            plan_error(L, "%s%s", strncmp(e.msg, "montecarlo", 10) ? "montecarlo.dispersions: " : "", e.msg);
-        lua_pop(L, 2);
-    }
-    lua_pop(L, 2);
+    read_entries(L, mc, "montecarlo", "dispersions", lp, add_dispersion);
+}
+
+static void add_range(lua_State *L, const char *what, const char *path, int value, LPlan *lp)
+{
+    char label[96];
+    snprintf(label, sizeof label, "%s[\"%s\"]", what, path);
+    if (!lua_istable(L, value) || lua_rawlen(L, value) != 2) plan_error(L, "%s: expected {lo, hi}", label);
+    SjDist d = {SJ_DIST_UNIFORM, 0, number_at(L, value, 1, label), number_at(L, value, 2, label), 0};
+    SjErr e = {0};
+    if (sj_plan_add_dispersion(&lp->p, path, &d, what, &e)) plan_error(L, "%s", e.msg);
 }
 
 static void read_sample(lua_State *L, int st, LPlan *lp)
@@ -406,25 +435,7 @@ static void read_sample(lua_State *L, int st, LPlan *lp)
     check_keys(L, st, "sample", known);
     lp->p.n = read_count(L, st, "n", "sample");
     read_seed_design(L, st, "sample", &lp->p, SJ_DESIGN_LHS);
-    if (lua_getfield(L, st, "ranges") != LUA_TTABLE) plan_error(L, "sample.ranges: a table required");
-    int rs = lua_gettop(L);
-    push_sorted_keys(L, rs, "sample.ranges");
-    int keys = lua_gettop(L);
-    if (lua_rawlen(L, keys) == 0) plan_error(L, "sample.ranges: none given");
-    for (lua_Integer a = 1; a <= (lua_Integer)lua_rawlen(L, keys); a++) {
-        lua_rawgeti(L, keys, a);
-        const char *path = lua_tostring(L, -1);
-        lua_pushvalue(L, -1);
-        lua_gettable(L, rs);
-        char label[96];
-        snprintf(label, sizeof label, "sample.ranges[\"%s\"]", path);
-        if (!lua_istable(L, -1) || lua_rawlen(L, -1) != 2) plan_error(L, "%s: expected {lo, hi}", label);
-        SjDist d = {SJ_DIST_UNIFORM, 0, number_at(L, -1, 1, label), number_at(L, -1, 2, label), 0};
-        SjErr e = {0};
-        if (sj_plan_add_dispersion(&lp->p, path, &d, "sample.ranges", &e)) plan_error(L, "%s", e.msg);
-        lua_pop(L, 2);
-    }
-    lua_pop(L, 2);
+    read_entries(L, st, "sample", "ranges", lp, add_range);
 }
 
 /* points = {inputs = {paths...}, values = {{...}, ...}} */
