@@ -215,7 +215,10 @@ static void parse_bounds(lua_State *L, int idx, SjParam *p)
     lua_pushnil(L);
     while (lua_next(L, idx)) {
         char label[48];
-        int from = 0, to = -1;
+        /* a group's members are not contiguous in the direct kinds (gap[1],
+         * dur[1], gap[2], ...): mark each one */
+        unsigned char member[SJ_PARAM_MAX_DIM] = {0};
+        int found = 0;
         if (lua_type(L, -2) == LUA_TSTRING) {
             const char *g = lua_tostring(L, -2);
             snprintf(label, sizeof label, "bounds.%s", g);
@@ -224,12 +227,9 @@ static void parse_bounds(lua_State *L, int idx, SjParam *p)
                 sj_param_name(p, i, name, sizeof name);
                 char *br = strchr(name, '[');
                 if (br) *br = 0;
-                if (!strcmp(name, g)) {
-                    if (to < 0) from = i;
-                    to = i;
-                }
+                if (!strcmp(name, g)) member[i] = 1, found = 1;
             }
-            if (to < 0)
+            if (!found)
                 luaL_error(L, "optimize: opts.%s: no such parameter group in the '%s' "
                            "parameterisation", label, sj_param_kind_name(p->kind));
         } else if (lua_isinteger(L, -2)) {
@@ -237,7 +237,7 @@ static void parse_bounds(lua_State *L, int idx, SjParam *p)
             snprintf(label, sizeof label, "bounds[%lld]", (long long)i);
             if (i < 1 || i > p->dim)
                 luaL_error(L, "optimize: opts.%s: only %d parameters", label, p->dim);
-            from = to = (int)i - 1;
+            member[i - 1] = 1;
         } else {
             luaL_error(L, "optimize: opts.bounds: keys must be group names or indices");
         }
@@ -248,7 +248,8 @@ static void parse_bounds(lua_State *L, int idx, SjParam *p)
         if (!lua_isnumber(L, -2) || !lua_isnumber(L, -1))
             luaL_error(L, "optimize: opts.%s: expected two numbers", label);
         double lo = lua_tonumber(L, -2), hi = lua_tonumber(L, -1);
-        for (int i = from; i <= to; i++) p->lower[i] = lo, p->upper[i] = hi;
+        for (int i = 0; i < p->dim; i++)
+            if (member[i]) p->lower[i] = lo, p->upper[i] = hi;
         lua_pop(L, 3);
     }
 }

@@ -37,6 +37,17 @@ T.ok(d.param == "direct" and d.dim == 30 and d.x_names[2] == "dur[1]", "direct: 
 local okb = true
 for i = 2, 30, 2 do okb = okb and d.x[i] >= 10 and d.x[i] <= 120 end
 T.ok(okb, "bounds by group keep every dur[i] in [10, 120]")
+-- a group's members are interleaved with the other group's (gap[1], dur[1],
+-- gap[2], ...): bounds for one group leave the other's alone
+local okg, g = pcall(sj.optimize, sc, { evals = 40, param = "direct", bounds = { gap = { 0, 900 } } })
+local gap_in = okg
+for i = 1, 30, 2 do gap_in = gap_in and g.x[i] >= 0 and g.x[i] <= 900 end
+T.ok(gap_in, "bounds.gap alone: every gap in [0, 900], the durations keep their box (" .. tostring(okg and "" or g) .. ")")
+local okd, dd = pcall(sj.optimize, sc, { evals = 40, param = "direct", bounds = { gap = { 0, 900 }, dur = { 1, 400 } } })
+local dur_in = okd
+for i = 2, 30, 2 do dur_in = dur_in and dd.x[i] >= 1 and dd.x[i] <= 400 end
+for i = 1, 30, 2 do dur_in = dur_in and dd.x[i] <= 900 end
+T.ok(dur_in, "bounds.gap and bounds.dur together, in any order (" .. tostring(okd and "" or dd) .. ")")
 local u = sj.optimize(sc, { evals = 40, param = "duty", burns = 8 })
 T.ok(u.burns == 8 and u.dim == 15 and u.summary.burns <= 8, "duty with 8 burns: 15 parameters")
 
