@@ -7,7 +7,7 @@ local P = require "paper"
 local out, quick = P.args(...)
 local args = { ... }
 
-local scripts = { "fig2_3", "fig4", "fig5", "fig6", "fig7", "fig9", "fig10", "burya", "sensitivity" }
+local scripts = { "fig2_3", "fig4", "fig5", "fig6", "fig7", "fig9", "fig10", "burya", "sensitivity", "throttle" }
 local results, failed = {}, {}
 for _, name in ipairs(scripts) do
   local t0 = os.clock()

@@ -104,4 +104,10 @@ return {
     ["Fig. 7 schedule optimised once: dopri5 rtol 1e-10"] = { golden = 6139.8738097637188 },
     ["one 30 s burn from t = 0: theta max in the first skip"] = { golden = 14.432516036693727 },
   },
+  ["Throttle"] = {
+    ["Fig. 7, 15 burns, direct from the best known (nlopt:LN_SBPLX)"] = { golden = 6191.9684193056573 },
+    ["Fig. 7, 15 burns, direct_throttle from the best known (nlopt:LN_SBPLX)"] = { golden = 6189.6048721636189 },
+    ["Fig. 7, 15 burns, direct from the best known (nlopt:LN_BOBYQA)"] = { golden = 6189.4967531788798 },
+    ["Fig. 7, 15 burns, direct_throttle from the best known (nlopt:LN_BOBYQA)"] = { golden = 6187.0989286200547 },
+  },
 }
