@@ -46,7 +46,7 @@ static int run(double out_dt, SjPlotter *p, const char *dir)
     SjTrajectory tr;
     sj_traj_init(&tr);
     SjErr e = {0};
-    if (sj_simulate(&sc, NULL, &tr, &e) < 0) {
+    if (sj_simulate(&sc, NULL, &tr, &e) < 0 || sj_traj_rows(&tr, &e)) {
         fprintf(stderr, "bench_plot: simulate: %s\n", e.msg);
         sj_traj_free(&tr);
         return 1;

@@ -4,6 +4,10 @@
 # optim, plot, tui, sweep). Each suite is the part's name.
 bench_core = executable('bench_core', 'bench_core.c', dependencies : [core_dep])
 benchmark('core', bench_core, suite : 'core', timeout : 0)
+# rows on demand: flights without and with their rows, the time to make
+# 43 000 rows, bytes per trajectory
+bench_rows = executable('bench_rows', 'bench_rows.c', dependencies : [core_dep])
+benchmark('rows', bench_rows, suite : 'core', timeout : 0)
 
 # The peer: the same flights on Boost.Odeint (header-only, libboost-dev),
 # built only where its headers are found.

@@ -33,6 +33,9 @@ test('lua_scenario_input', skipjet_exe, args : ['run', src_root / 'tests/lua/tes
   suite : ['skipjet', 'lua'], protocol : 'tap', timeout : 300, workdir : src_root)
 test('lua_models', skipjet_exe, args : ['run', src_root / 'tests/lua/test_models.lua'],
   suite : ['skipjet', 'lua'], protocol : 'tap', timeout : 300, workdir : src_root)
+# rows made on demand against the rows the flight recorded as it flew
+test('lua_rows', skipjet_exe, args : ['run', src_root / 'tests/lua/test_rows.lua'],
+  suite : ['skipjet', 'lua'], protocol : 'tap', timeout : 300, workdir : src_root)
 # the scenario table of lua-api.md is the schema's (tools/doc_fields.lua --write remakes it)
 test('doc_fields', skipjet_exe, args : ['run', src_root / 'tools/doc_fields.lua', '--check'],
   suite : ['skipjet', 'lua'], protocol : 'tap', timeout : 60, workdir : src_root)

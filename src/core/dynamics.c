@@ -57,6 +57,12 @@ static double forces(const SjDynamics *d, const double *y, SjForces *f)
 
 void sj_dyn_forces(const SjDynamics *d, const double *y, SjForces *f) { forces(d, y, f); }
 
+void sj_dyn_condition_at(const SjDynamics *d, int cruise, const double *y, SjForces *f)
+{
+    if (cruise) condition(d->cruise_H, d->cruise_V, f);
+    else condition(y[SJ_Y_H], y[SJ_Y_V], f);
+}
+
 
 SjDynCache *sj_dyn_cache_new(void) { return calloc(1, sizeof(SjDynCache)); }
 

@@ -62,6 +62,10 @@ void sj_dyn_forget(SjDynamics *d);
  * the right-hand side's last call when that was at y. */
 void sj_dyn_forces_at(const SjDynamics *d, int cruise, const double *y, SjForces *f);
 
+/* The flight condition alone at y (cruise: at the cruise's H, V): rho, M,
+ * q, g and heat_rate as the forces have them; the rest of f is not set. */
+void sj_dyn_condition_at(const SjDynamics *d, int cruise, const double *y, SjForces *f);
+
 void sj_dyn_forces(const SjDynamics *d, const double *y, SjForces *f);
 int sj_dyn_rhs(double t, const double *y, double *dydt, void *ud);
 

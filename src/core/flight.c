@@ -11,6 +11,7 @@
 #include "earth.h"
 #include "flight_internal.h"
 #include "integrate.h"
+#include "row_store.h"
 
 static int no_fuel(double mass, double fuel)
 {
@@ -45,11 +46,6 @@ static void model_changed(Flight *F)
     sj_dyn_forget(&F->dyn);
 }
 
-static double engine_code(const Flight *F)
-{
-    return F->dyn.engine == SJ_ENG_RAMJET ? 1.0 : F->dyn.engine == SJ_ENG_BOOSTER ? 2.0 : 0.0;
-}
-
 /* The ramjet's envelope extremes take in every state it runs at, in the
  * hybrid boost too. */
 void sj_flight_track_envelope(Flight *F, double M, double H)
@@ -80,38 +76,40 @@ static void track(Flight *F, double t, const double *y, const SjForces *f)
     sj_models_track(&F->mod, F->cruise ? F->dyn.cruise_V : y[SJ_Y_V], f, s);
 }
 
+/* what the forces of a row depend on now */
+static SjRowModel row_model(const Flight *F)
+{
+    const SjDynamics *d = &F->dyn;
+    return (SjRowModel){d->engine, d->lift_on, F->cruise, d->throttle, d->cruise_H, d->cruise_V,
+                        d->booster_thrust_N, d->booster_flow_kgs};
+}
+
+/* A row at (t, y) (the start, a switch, the end): the summary's extremes
+ * take it in, and with rows the knot it is made from is kept. */
 static void push_row(Flight *F, double t, const double *y)
 {
     SjForces f;
     forces(F, y, &f);
     track(F, t, y, &f);
     if (!F->rows) return;
-    double r[SJ_NCOLS];
-    r[SJ_COL_T] = t;
-    r[SJ_COL_L] = y[SJ_Y_L];
-    r[SJ_COL_H] = F->cruise ? F->dyn.cruise_H : y[SJ_Y_H];
-    r[SJ_COL_V] = F->cruise ? F->dyn.cruise_V : y[SJ_Y_V];
-    r[SJ_COL_THETA] = y[SJ_Y_TH];
-    r[SJ_COL_M] = y[SJ_Y_M];
-    r[SJ_COL_MACH] = f.M;
-    r[SJ_COL_QDYN] = f.q;
-    r[SJ_COL_RHO] = f.rho;
-    r[SJ_COL_P] = f.P;
-    r[SJ_COL_X] = f.X;
-    r[SJ_COL_Y] = f.Y;
-    r[SJ_COL_G] = f.G;
-    r[SJ_COL_HEAT] = f.heat_rate;
-    r[SJ_COL_Q] = y[SJ_Y_Q];
-    r[SJ_COL_ENGINE] = engine_code(F);
-    sj_models_row(&F->mod, y, r[SJ_COL_V], &f, r);
-    SjTrajectory *tr = F->tr;
-    if (tr->n > 0 && tr->col[SJ_COL_T][tr->n - 1] == t) {
-        /* a second row at one instant (a switch): keep the state after it */
-        for (int i = 0; i < SJ_NCOLS; i++)
-            if (sj_traj_has(tr, i)) tr->col[i][tr->n - 1] = r[i];
-        return;
+    SjRowModel m = row_model(F);
+    if (sj_rows_knot(F->st, SJ_KNOT_ROW, t, y, NULL, &m)) F->error = SJ_ENOMEM;
+}
+
+/* A row instant inside a step: the summary's extremes take in its state
+ * (they read only the flight condition there); its row is made later. */
+static void track_row(Flight *F, double t, const double *y)
+{
+    SjForces f;
+    const SjForces *c = sj_dyn_cached(&F->dyn, y);
+    if (c) {
+        f = *c;
+    } else {
+        F->tr->cost.forces_rows++;
+        sj_dyn_condition_at(&F->dyn, F->cruise, y, &f);
     }
-    if (sj_traj_push_row(tr, r)) F->error = SJ_ENOMEM;
+    track(F, t, y, &f);
+    F->st->out_rows++;
 }
 
 void sj_flight_add_event(Flight *F, SjEventKind kind, double t, const double *y)
@@ -124,8 +122,9 @@ void sj_flight_add_event(Flight *F, SjEventKind kind, double t, const double *y)
     if (sj_traj_push_event(F->tr, &e)) F->error = SJ_ENOMEM;
 }
 
-/* Step hook: rows at multiples of output.dt by the step's dense output,
- * extremes at the step's end, cruise throttle book-keeping. */
+/* Step hook: the step kept for rows and the extremes at its rows'
+ * instants (multiples of output.dt, by the step's dense output), extremes
+ * at the step's end, cruise throttle book-keeping. */
 static int on_step(void *ud, double t0, const double *y0, const double *f0, double t1,
                    const double *y1, const double *f1)
 {
@@ -139,10 +138,12 @@ static int on_step(void *ud, double t0, const double *y0, const double *f0, doub
             if (to > t0) {
                 double y[SJ_ODE_MAXDIM];
                 sj_hermite(F->mod.ny, t0, y0, f0, t1, y1, f1, to, y);
-                push_row(F, to, y);
+                track_row(F, to, y);
             }
             F->out_k++;
         }
+        SjRowModel m = row_model(F);
+        if (sj_rows_step(F->st, t0, y0, f0, t1, y1, f1, &m)) F->error = SJ_ENOMEM;
     }
     SjForces f;
     forces(F, y1, &f);
@@ -468,20 +469,16 @@ static int flight_open(Flight *F, const SjScenario *sc, atomic_int *cancel, SjTr
     F->cancel = cancel;
     if (!tr->work && !(tr->work = malloc(sizeof(Work)))) return sj_err(err, SJ_ENOMEM, "out of memory");
     Work *w = tr->work;
-    int rc = sj_isp_init(&w->isp, sc->engine.has_table ? &sc->engine.table : NULL, sc->engine.isp,
-                         sc->engine.interp, sc->engine.envelope, sc->engine.isp_const, err);
+    int rc = sj_flight_dynamics(sc, &w->isp, &F->dyn, err);
     if (rc) return rc;
     F->isp = &w->isp;
-    double S = sj_midsection_area(sc->vehicle.diameter);
-    F->dyn.aero = (SjAero){S, sc->vehicle.cx, sc->vehicle.K};
-    F->dyn.ramjet = sj_ramjet_make(&w->isp, sc->engine.capture > 0 ? sc->engine.capture : S,
-                                   sc->engine.alpha, sc->engine.L0);
     F->dyn.throttle = 1;
     F->s->envelope_M_min = F->s->envelope_H_min = INFINITY;
     F->s->envelope_M_max = F->s->envelope_H_max = -INFINITY;
     sj_flight_setup_events(F);
     sj_models_init(&F->mod, sc, &F->dyn);
-    if (sj_traj_set_columns(tr, F->mod.cols)) return sj_err(err, SJ_ENOMEM, "out of memory");
+    if (sj_traj_set_columns(tr, F->mod.cols) || !(F->st = sj_rows_begin(tr, sc, F->mod.ny)))
+        return sj_err(err, SJ_ENOMEM, "out of memory");
     /* tolerances: component i is controlled to atol*scale[i] + rtol*|y_i| */
     double scale[SJ_ODE_MAXDIM] = {1e4, 1e3, 1e2, 1.0, 1e2, 1e8};
     sj_models_scale(&F->mod, scale);

@@ -54,8 +54,9 @@ typedef struct Flight {
     int after_boost;
     double Q_basic;       /* Q at the basic segment's start */
     double m_basic;
-    /* rows */
+    /* rows: the knots they are made from (row_store.h) */
     int rows;
+    struct SjRowStore *st;
     double out_t0, out_dt;
     long out_k;
     /* envelope */

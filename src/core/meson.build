@@ -21,6 +21,8 @@ core_sources = files(
   'trajectory.c',
   'summary_fields.c',
   'flight_models.c',
+  'row_store.c',
+  'flight_rows.c',
   'flight.c',
   'flight_events.c',
 ) + optim_sources + batch_sources

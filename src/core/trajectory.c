@@ -3,6 +3,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "row_store.h"
 #include "sj_error.h"
 
 const SjColumnInfo sj_columns[SJ_NCOLS] = {
@@ -58,6 +59,7 @@ void sj_traj_free(SjTrajectory *tr)
     for (int i = 0; i < SJ_NCOLS; i++) free(tr->col[i]);
     free(tr->ev);
     free(tr->work);
+    sj_rows_free(tr->store);
     sj_traj_init(tr); /* empty, as new: the paper's columns with no rows */
 }
 
@@ -65,6 +67,8 @@ void sj_traj_clear(SjTrajectory *tr)
 {
     tr->n = 0;
     tr->nev = 0;
+    tr->lazy = 0;
+    if (tr->store) tr->store->nk = tr->store->nm = tr->store->last_state = 0;
     memset(&tr->sum, 0, sizeof tr->sum);
     memset(&tr->cost, 0, sizeof tr->cost);
 }
@@ -81,6 +85,11 @@ static int reserve(SjTrajectory *tr, size_t cap)
     }
     tr->cap = cap;
     return SJ_OK;
+}
+
+int sj_traj_reserve(SjTrajectory *tr, size_t cap)
+{
+    return cap <= tr->cap && tr->cap ? SJ_OK : reserve(tr, cap ? cap : 1);
 }
 
 int sj_traj_set_columns(SjTrajectory *tr, unsigned cols)
@@ -114,4 +123,15 @@ int sj_traj_push_event(SjTrajectory *tr, const SjEvent *e)
     }
     tr->ev[tr->nev++] = *e;
     return SJ_OK;
+}
+
+size_t sj_traj_bytes(const SjTrajectory *tr)
+{
+    size_t b = sizeof *tr + tr->evcap * sizeof *tr->ev;
+    b += tr->cap * sizeof(double) * (size_t)__builtin_popcount(tr->cols);
+    const SjRowStore *st = tr->store;
+    if (st)
+        b += sizeof *st + st->kcap * ((size_t)st->stride * sizeof(double) + sizeof *st->meta) +
+             st->mcap * sizeof *st->model;
+    return b;
 }

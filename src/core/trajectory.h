@@ -1,13 +1,25 @@
 /* A flight's result: rows of state and derived quantities stored column by
  * column (SI units; theta in radians), the list of events, and the
  * summary. Owned by the caller; sj_traj_clear() keeps the buffers so one
- * trajectory can be reused across many runs (the optimiser does). */
+ * trajectory can be reused across many runs (the optimiser does).
+ *
+ * Rows on demand: a flight keeps its accepted steps (t, y and y' at each
+ * end, the cubic Hermite dense output), not rows; sj_traj_rows() makes the
+ * rows from them when they are first asked for (flight_rows.c), with the
+ * same values a row recorder in the flight would have (the same
+ * interpolant at the same instants, the same force functions). Until then
+ * n is 0 and col[] hold nothing. Memory: O(steps) until the rows are made.
+ *
+ * Threads: a trajectory is not shared. Making its rows writes to it, so
+ * one trajectory is read or materialised by one thread at a time (the
+ * optimiser's and the batch engine's workers each fly their own). */
 #ifndef SJ_TRAJECTORY_H
 #define SJ_TRAJECTORY_H
 
 #include <stddef.h>
 
 #include "integrate.h"
+#include "sj_error.h"
 
 typedef enum {
     SJ_COL_T, SJ_COL_L, SJ_COL_H, SJ_COL_V, SJ_COL_THETA, SJ_COL_M, SJ_COL_MACH, SJ_COL_QDYN,
@@ -182,8 +194,10 @@ typedef struct SjFlightWork {
     long air_events;     /* atmosphere evaluations for events and event records */
 } SjFlightWork;
 
+struct SjRowStore; /* the steps and knots rows are made from (row_store.h) */
+
 typedef struct SjTrajectory {
-    size_t n, cap;
+    size_t n, cap;         /* rows made (0 until sj_traj_rows while lazy) */
     unsigned cols;         /* the columns held (SJ_COLS_*); the others are NULL or stale */
     double *col[SJ_NCOLS];
     size_t nev, evcap;
@@ -191,6 +205,8 @@ typedef struct SjTrajectory {
     SjSummary sum;
     SjFlightWork cost;
     void *work; /* reusable work space of the flight driver */
+    struct SjRowStore *store; /* what the rows are made from; NULL: none */
+    int lazy;                 /* 1: the rows are still in the store (sj_traj_rows makes them) */
 } SjTrajectory;
 
 void sj_traj_init(SjTrajectory *tr);
@@ -209,5 +225,15 @@ static inline int sj_traj_has(const SjTrajectory *tr, int c)
  * or an event; return SJ_ENOMEM on failure. */
 int sj_traj_push_row(SjTrajectory *tr, const double *row);
 int sj_traj_push_event(SjTrajectory *tr, const SjEvent *e);
+
+/* Makes the rows of a flown trajectory from its steps, once (then n and
+ * col[] hold them); SJ_OK at once when they are made already or tr has no
+ * store. SJ_EINVAL when they would be more than the flight's
+ * output.max_rows, SJ_ENOMEM when their buffers cannot be had (err names
+ * the count); tr keeps its summary and events either way. */
+int sj_traj_rows(SjTrajectory *tr, SjErr *err);
+
+/* The bytes tr holds: rows, events, the step store (for benchmarks). */
+size_t sj_traj_bytes(const SjTrajectory *tr);
 
 #endif

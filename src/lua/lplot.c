@@ -131,6 +131,7 @@ static void add_trajectory(Data *d, int idx, SjTrajectory *tr)
 {
     lua_State *L = d->L;
     if (d->ns >= MAX_SERIES) luaL_error(L, "plot: at most %d series", MAX_SERIES);
+    sjl_rows(L, idx); /* made now if not yet */
     SjPlotColumn *c = tmp(d, SJ_NCOLS * sizeof *c);
     int nc = 0; /* the columns the trajectory holds */
     for (int k = 0; k < SJ_NCOLS; k++)

@@ -56,6 +56,8 @@ void sjl_pushtrajectory(lua_State *L, SjTrajectory *tr, const SjScenario *sc, in
 /* The trajectory object at idx (raises if it is not one). */
 SjTrajectory *sjl_checktrajectory(lua_State *L, int idx);
 SjTrajectory *sjl_totrajectory(lua_State *L, int idx); /* NULL if not one */
+/* The trajectory at idx with its rows made; a Lua error when they cannot be. */
+SjTrajectory *sjl_rows(lua_State *L, int idx);
 
 /* Pushes the summary of tr as a Lua table (SI units, angles in degrees). */
 void sjl_pushsummary(lua_State *L, const SjTrajectory *tr);

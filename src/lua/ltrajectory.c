@@ -28,6 +28,22 @@ typedef struct LColumn {
     double scale;
 } LColumn;
 
+/* The trajectory at idx with its rows made (they are made on the first
+ * access that needs them: trajectory.h). */
+static LTraj *check_rows(lua_State *L, int idx)
+{
+    LTraj *t = luaL_checkudata(L, idx, SJL_TRAJECTORY);
+    if (!t->tr.lazy) return t;
+    SjErr err = {0};
+    if (sj_traj_rows(&t->tr, &err)) luaL_error(L, "trajectory rows: %s", err.msg);
+    return t;
+}
+
+SjTrajectory *sjl_rows(lua_State *L, int idx)
+{
+    return &check_rows(L, idx)->tr;
+}
+
 static size_t col_n(const LColumn *c)
 {
     return c->t->tr.col[c->col] ? c->t->tr.n : 0;
@@ -162,6 +178,8 @@ static int col_index_of(lua_State *L, const SjTrajectory *tr, int arg)
 static int tr_column(lua_State *L)
 {
     LTraj *t = luaL_checkudata(L, 1, SJL_TRAJECTORY);
+    col_index_of(L, &t->tr, 2); /* a bad name is an error before any rows are made */
+    check_rows(L, 1);
     int c = col_index_of(L, &t->tr, 2);
     LColumn *col = lua_newuserdatauv(L, sizeof *col, 1);
     col->t = t;
@@ -196,7 +214,7 @@ static int rows_iter(lua_State *L)
 
 static int tr_rows(lua_State *L)
 {
-    luaL_checkudata(L, 1, SJL_TRAJECTORY);
+    check_rows(L, 1);
     lua_pushvalue(L, 1);
     lua_pushinteger(L, 0);
     lua_pushcclosure(L, rows_iter, 2);
@@ -232,7 +250,7 @@ static void csv_put(CsvOut *o, const char *s, size_t n)
 
 static int tr_csv(lua_State *L)
 {
-    LTraj *t = luaL_checkudata(L, 1, SJL_TRAJECTORY);
+    LTraj *t = check_rows(L, 1);
     const char *path = luaL_checkstring(L, 2);
     CsvOut *o = malloc(sizeof *o);
     if (!o) return luaL_error(L, "csv: out of memory");
@@ -274,6 +292,7 @@ static int tr_index(lua_State *L)
     LTraj *t = luaL_checkudata(L, 1, SJL_TRAJECTORY);
     if (lua_type(L, 2) == LUA_TNUMBER) {
         lua_Integer i = lua_tointeger(L, 2);
+        check_rows(L, 1);
         if (i < 1 || (size_t)i > t->tr.n) return 0;
         push_row(L, t, (size_t)i - 1);
         return 1;
@@ -302,6 +321,7 @@ static int tr_index(lua_State *L)
         return 1;
     }
     if (!strcmp(k, "n")) {
+        check_rows(L, 1);
         lua_pushinteger(L, (lua_Integer)t->tr.n);
         return 1;
     }
@@ -312,7 +332,7 @@ static int tr_index(lua_State *L)
 
 static int tr_len(lua_State *L)
 {
-    LTraj *t = luaL_checkudata(L, 1, SJL_TRAJECTORY);
+    LTraj *t = check_rows(L, 1);
     lua_pushinteger(L, (lua_Integer)t->tr.n);
     return 1;
 }
@@ -326,7 +346,7 @@ static int tr_gc(lua_State *L)
 
 static int tr_tostring(lua_State *L)
 {
-    LTraj *t = luaL_checkudata(L, 1, SJL_TRAJECTORY);
+    LTraj *t = check_rows(L, 1);
     lua_pushfstring(L, "skipjet.Trajectory(%s: %d rows, range %f km, end %s)", t->name, (int)t->tr.n,
                     t->tr.sum.range / 1e3, sj_end_names[t->tr.sum.end_reason]);
     return 1;

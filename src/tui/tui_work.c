@@ -40,6 +40,12 @@ TuiRun *tui_run_simulate(const SjScenario *sc, atomic_int *cancel)
     SjErr err = {0};
     double t0 = sj_monotonic_s();
     r->rc = sj_simulate(&r->sc, cancel, &r->tr, &err);
+    /* the rows here, on the worker, before the run is shared (a
+     * trajectory makes its rows on first use and is not shared while it
+     * does) */
+    SjErr rows_err = {0};
+    int rows_rc = sj_traj_rows(&r->tr, &rows_err);
+    if (rows_rc && r->rc >= 0) r->rc = rows_rc, err = rows_err;
     r->ms = 1e3 * (sj_monotonic_s() - t0);
     if (r->rc < 0) snprintf(r->err, sizeof r->err, "%s", err.msg);
     snprintf(r->label, sizeof r->label, "%s", sc->name[0] ? sc->name : "scenario");

@@ -178,8 +178,9 @@ static unsigned long address_space(void)
     return pages * 4096UL;
 }
 
-/* Address space for some 200 MB of rows: the row loop must stop at the
- * first failed allocation instead of going on through the flight. */
+/* Address space for some 200 MB: the flight keeps its steps, not its
+ * rows, so it flies; making its 4.3e7 rows (5 GB) then fails at once with
+ * a clear error, and the trajectory keeps its summary. */
 static void rows_stop_at_enomem(void)
 {
     if (getenv("SKIPJET_SANITIZED")) {
@@ -193,13 +194,16 @@ static void rows_stop_at_enomem(void)
     setrlimit(RLIMIT_AS, &lim);
     SjScenario sc;
     dense_rows(&sc);
+    sc.output.dt = 1e-4;
     SjTrajectory big;
     sj_traj_init(&big);
     SjErr err = {0};
     int rc = sj_simulate(&sc, NULL, &big, &err);
+    int rrc = rc ? rc : sj_traj_rows(&big, &err);
     setrlimit(RLIMIT_AS, &old);
-    tap_ok(rc == SJ_ENOMEM && big.sum.end_reason == SJ_END_ERROR && big.sum.t_end < 1000,
-           "out of memory for rows ends the run at once (t = %.0f s, %zu rows): %s", big.sum.t_end, big.n, err.msg);
+    tap_ok(rc == SJ_OK && rrc == SJ_ENOMEM && big.sum.end_reason == SJ_END_GROUND && big.n == 0 &&
+               strstr(err.msg, "out of memory making 4"),
+           "out of memory for rows fails at once, the flight kept (%zu rows): %s", big.n, err.msg);
     sj_traj_free(&big);
 }
 

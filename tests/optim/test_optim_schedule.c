@@ -82,7 +82,8 @@ static void test_run(const SjScenario *sc)
     tap_ok(sj_schedule_check(&r.schedule, "schedule", &err) == SJ_OK && r.best.schedule.n == r.schedule.n &&
                memcmp(&r.best.schedule, &r.schedule, sizeof r.schedule) == 0,
            "best scenario carries the best schedule (%d burns), valid", r.schedule.n);
-    tap_ok(r.trajectory.n > 1000, "the best flight has output rows (%zu)", r.trajectory.n);
+    tap_ok(r.trajectory.n == 0 && sj_traj_rows(&r.trajectory, &err) == SJ_OK && r.trajectory.n > 1000,
+           "the best flight's output rows are made when asked for (%zu)", r.trajectory.n);
     int hist_ok = r.opt.n_history >= 1 && r.opt.history[0].eval == 1;
     for (long i = 1; i < r.opt.n_history; i++)
         if (!(r.opt.history[i].value < r.opt.history[i - 1].value)) hist_ok = 0;
