@@ -2,7 +2,7 @@
 test_inc = include_directories('.')
 
 core_tests = [
-  'atmosphere', 'isp', 'integrate', 'physics', 'flight', 'flight_limits', 'validate', 'schema', 'heating', 'throttle',
+  'atmosphere', 'isp', 'integrate', 'physics', 'flight', 'flight_limits', 'validate', 'schema', 'heating', 'throttle', 'earth',
 ]
 foreach t : core_tests
   exe = executable('test_' + t, 'core/test_' + t + '.c',
@@ -35,6 +35,8 @@ test('lua_models', skipjet_exe, args : ['run', src_root / 'tests/lua/test_models
   suite : ['skipjet', 'lua'], protocol : 'tap', timeout : 300, workdir : src_root)
 # rows made on demand against the rows the flight recorded as it flew
 test('lua_rows', skipjet_exe, args : ['run', src_root / 'tests/lua/test_rows.lua'],
+  suite : ['skipjet', 'lua'], protocol : 'tap', timeout : 300, workdir : src_root)
+test('lua_earth', skipjet_exe, args : ['run', src_root / 'tests/lua/test_earth.lua'],
   suite : ['skipjet', 'lua'], protocol : 'tap', timeout : 300, workdir : src_root)
 # the scenario table of lua-api.md is the schema's (tools/doc_fields.lua --write remakes it)
 test('doc_fields', skipjet_exe, args : ['run', src_root / 'tools/doc_fields.lua', '--check'],

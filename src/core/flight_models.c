@@ -3,11 +3,24 @@
 #include <math.h>
 #include <string.h>
 
+#include "earth.h"
 #include "heating.h"
 
 unsigned sj_models_of(const SjScenario *sc)
 {
-    return sc->vehicle.nose_radius > 0 ? SJ_MODEL_NOSE : 0;
+    int earth = sc->earth.track || sc->earth.rotation || sc->vehicle.bank != 0;
+    return (sc->vehicle.nose_radius > 0 ? SJ_MODEL_NOSE : 0) | (earth ? SJ_MODEL_EARTH : 0);
+}
+
+static void earth_init(SjFlightModels *m, const SjScenario *sc, SjDynamics *dyn)
+{
+    m->models |= SJ_MODEL_EARTH;
+    m->cols |= SJ_COLS_EARTH;
+    m->rot = (SjRotating){.dyn = dyn, .omega = sc->earth.rotation ? SJ_OMEGA_EARTH : 0,
+                          .cos_bank = cos(sc->vehicle.bank), .sin_bank = sin(sc->vehicle.bank), .iu = m->ny};
+    m->ny += 6;
+    m->coupled = sc->earth.rotation || sc->vehicle.bank != 0;
+    m->lat0 = sc->earth.lat0, m->lon0 = sc->earth.lon0, m->azimuth = sc->earth.azimuth;
 }
 
 void sj_models_init(SjFlightModels *m, const SjScenario *sc, SjDynamics *dyn)
@@ -24,11 +37,17 @@ void sj_models_init(SjFlightModels *m, const SjScenario *sc, SjDynamics *dyn)
         m->nose_factor = sj_nose_factor(sc->vehicle.nose_radius);
         m->emissivity = sc->vehicle.emissivity;
     }
+    m->rot.iu = -1;
+    if (sj_models_of(sc) & SJ_MODEL_EARTH) earth_init(m, sc, dyn);
 }
 
 void sj_models_scale(const SjFlightModels *m, double *scale)
 {
     if (m->i_qn >= 0) scale[m->i_qn] = INFINITY; /* rides along: never shapes a step */
+    /* coupled: the position to L's 10 km over the radius, the heading to
+     * theta's 1 rad; else they ride along */
+    for (int i = 0; m->rot.iu >= 0 && i < 6; i++)
+        scale[m->rot.iu + i] = !m->coupled ? INFINITY : i < 3 ? 1e4 / SJ_R_EARTH : 1.0;
 }
 
 static int cruising(const SjFlightModels *m) { return m->inner == sj_cruise_rhs; }
@@ -42,8 +61,10 @@ static double speed(const SjFlightModels *m, const double *y)
 static int models_rhs(double t, const double *y, double *dy, void *ud)
 {
     SjFlightModels *m = ud;
-    int rc = m->inner(t, y, dy, m->dyn);
+    int earth = m->rot.iu >= 0, cruise = cruising(m);
+    int rc = earth && !cruise ? sj_rot_rhs(t, y, dy, &m->rot) : m->inner(t, y, dy, m->dyn);
     if (rc) return rc;
+    if (earth && cruise) sj_rot_great_circle(&m->rot, y, m->dyn->cruise_V, m->dyn->cruise_H, dy);
     const SjForces *f = sj_dyn_cached(m->dyn, y);
     SjForces local;
     if (!f) {
@@ -68,11 +89,13 @@ SjRhs sj_models_rhs(SjFlightModels *m, SjRhs inner, void **ud)
 void sj_models_start(const SjFlightModels *m, double *y)
 {
     if (m->i_qn >= 0) y[m->i_qn] = 0;
+    if (m->rot.iu >= 0) sj_rot_place(m->lat0, m->lon0, m->azimuth, y + m->rot.iu, y + m->rot.iu + 3);
 }
 
 void sj_models_basic(SjFlightModels *m, const double *y)
 {
     if (m->i_qn >= 0) m->qn_basic = y[m->i_qn];
+    if (m->rot.iu >= 0) memcpy(m->u_basic, y + m->rot.iu, sizeof m->u_basic);
 }
 
 void sj_models_row(const SjFlightModels *m, const double *y, double V, const SjForces *f, double *row)
@@ -83,6 +106,8 @@ void sj_models_row(const SjFlightModels *m, const double *y, double V, const SjF
         row[SJ_COL_QN] = y[m->i_qn];
         row[SJ_COL_T_WALL] = sj_wall_temperature(q, m->emissivity);
     }
+    if (m->rot.iu >= 0)
+        sj_rot_ground(y + m->rot.iu, y + m->rot.iu + 3, &row[SJ_COL_LAT], &row[SJ_COL_LON], &row[SJ_COL_HEADING]);
 }
 
 void sj_models_track(const SjFlightModels *m, double V, const SjForces *f, SjSummary *s)
@@ -99,5 +124,10 @@ void sj_models_finish(const SjFlightModels *m, const double *y, SjSummary *s)
     if (m->i_qn >= 0) {
         s->Q_nose = y[m->i_qn] - m->qn_basic;
         s->T_wall_max = sj_wall_temperature(s->q_nose_max, m->emissivity); /* T_w grows with q */
+    }
+    if (m->rot.iu >= 0) {
+        const double *u = y + m->rot.iu;
+        s->downrange = SJ_R_EARTH * sj_rot_angle(m->u_basic, u);
+        sj_rot_ground(u, u + 3, &s->lat_end, &s->lon_end, &s->heading_end);
     }
 }

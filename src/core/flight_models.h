@@ -9,11 +9,19 @@
  *   as one more component. It rides along: its error scale is infinite, so
  *   it never shapes a step and the flight's other numbers are those
  *   without it, bit for bit; the steps the flight takes integrate it to
- *   their order. */
+ *   their order.
+ *
+ *   3-DOF over the sphere (earth.track, earth.rotation, vehicle.bank != 0;
+ *   dynamics_rotating.h): the position's and the velocity's directions as
+ *   six more components, the rotating model's right-hand side in free flight
+ *   (a cruise flies its great circle). Without rotation and bank they do
+ *   not act back on the planar six and ride along like the nose load; with
+ *   either they do, and shape the steps. */
 #ifndef SJ_FLIGHT_MODELS_H
 #define SJ_FLIGHT_MODELS_H
 
 #include "dynamics.h"
+#include "dynamics_rotating.h"
 #include "integrate.h"
 #include "scenario.h"
 #include "trajectory.h"
@@ -27,6 +35,11 @@ typedef struct SjFlightModels {
     double nose_factor; /* k / sqrt(R_n) */
     double emissivity;
     double qn_basic;    /* the heat load at the basic segment's start */
+    /* 3-DOF over the sphere: rot.iu = -1 without it */
+    SjRotating rot;
+    int coupled;        /* rotation or bank: the directions act on the flight */
+    double lat0, lon0, azimuth;
+    double u_basic[3];  /* where the basic segment starts */
     /* the dynamics' right-hand side this one wraps */
     SjRhs inner;
     SjDynamics *dyn;

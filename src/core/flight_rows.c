@@ -146,6 +146,7 @@ int sj_traj_rows(SjTrajectory *tr, SjErr *err)
         memset(sc, 0, sizeof *sc);
         sc->vehicle = st->vehicle;
         sc->engine = st->engine;
+        sc->earth = st->earth;
         rc = sj_flight_dynamics(sc, isp, &k.dyn, err);
     }
     if (!rc && !(k.dyn.cache = sj_dyn_cache_new())) rc = sj_err(err, SJ_ENOMEM, "out of memory making rows");

@@ -21,7 +21,7 @@
 
 #include "sj_error.h"
 
-#define SJ_ODE_MAXDIM 8
+#define SJ_ODE_MAXDIM 16
 #define SJ_ODE_MAXEV 24
 
 typedef int (*SjRhs)(double t, const double *y, double *dydt, void *ud);

@@ -12,6 +12,7 @@ core_sources = files(
   'isp.c',
   'booster.c',
   'dynamics.c',
+  'dynamics_rotating.c',
   'integrate.c',
   'steppers.c',
   'dop853.c',

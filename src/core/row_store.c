@@ -13,6 +13,7 @@ SjRowStore *sj_rows_begin(SjTrajectory *tr, const SjScenario *sc, int ny)
     }
     st->vehicle = sc->vehicle;
     st->engine = sc->engine;
+    st->earth = sc->earth;
     st->max_rows = sc->output.max_rows;
     st->ny = ny;
     st->stride = 1 + 2 * ny;

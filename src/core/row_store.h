@@ -34,6 +34,7 @@ typedef struct SjRowStore {
      * the models' columns) */
     __typeof__(((SjScenario *)0)->vehicle) vehicle;
     __typeof__(((SjScenario *)0)->engine) engine;
+    __typeof__(((SjScenario *)0)->earth) earth; /* the 3-DOF model's settings (its columns) */
     long max_rows;
     int ny, stride;        /* state components; doubles a knot: t, y[ny], y'[ny] */
     double out_t0, out_dt; /* rows at out_t0 + k out_dt (k >= 1) inside steps; out_dt 0: none */

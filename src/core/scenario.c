@@ -58,6 +58,13 @@ static int check_rules(const SjScenario *sc, SjErr *err)
     if (rc) return rc;
     if (sc->boost.kind == SJ_BOOST_NONE && !(sc->start.V > 0))
         return sj_err(err, SJ_EINVAL, "start.V: must be > 0 (got %g)", sc->start.V);
+    if (sc->mode == SJ_MODE_CRUISE && sc->earth.rotation)
+        return sj_err(err, SJ_EINVAL,
+                      "earth.rotation: a cruise holds lift = weight on a great circle without rotation; fly skip "
+                      "or glide over a rotating Earth (earth.track = true gives a cruise its ground track)");
+    if (sc->mode == SJ_MODE_CRUISE && sc->vehicle.bank != 0)
+        return sj_err(err, SJ_EINVAL, "vehicle.bank: a cruise flies wings level (got %g deg)",
+                      sj_printable(sc->vehicle.bank / SJ_DEG));
     int adaptive = sc->integrator.method == SJ_METHOD_DOPRI5 || sc->integrator.method == SJ_METHOD_DOP853;
     if (!adaptive && !(sc->integrator.dt > 0))
         return sj_err(err, SJ_EINVAL, "integrator.dt: must be > 0 (got %g)", sc->integrator.dt);

@@ -24,6 +24,7 @@ typedef struct SjScenario {
         double K;        /* lift-to-drag ratio */
         double nose_radius; /* m, of the nose-heating model; 0: no such model */
         double emissivity;  /* of the nose, for its radiative-equilibrium temperature */
+        double bank;        /* rad, constant bank angle (positive: lift to the right) */
     } vehicle;
     struct {
         SjIspSource isp;      /* table | fit | constant */
@@ -51,6 +52,11 @@ typedef struct SjScenario {
     struct {
         double H, V, theta, L, t; /* m, m/s, rad, m, s */
     } start;
+    struct {
+        int track;      /* 1: three degrees of freedom over the sphere, with a ground track */
+        int rotation;   /* 1: the sphere turns (Coriolis and centrifugal terms) */
+        double lat0, lon0, azimuth; /* rad, where the flight starts and its heading (from north) */
+    } earth;
     SjMode mode;
     SjSchedule schedule; /* skip mode: engine on intervals from the basic segment's start */
     struct {

@@ -71,6 +71,9 @@ const SjField sj_fields[] = {
         "`Q_nose`, `T_wall`"),
     NUM("vehicle.emissivity", vehicle.emissivity, 0.8, 0, 1, SJ_FF_MIN_OPEN | SJ_FF_INTERVAL, "-", NULL,
         "emissivity of the nose, for its radiative-equilibrium temperature `T_wall`"),
+    DEG("vehicle.bank", vehicle.bank, 0, -90, 90, 0,
+        "constant bank angle: the lift tilted out of the vertical plane, positive to the right (turns the "
+        "flight right); not 0 flies the 3-DOF model over the sphere (`earth`), with or without rotation"),
 
     {.path = "engine.isp", .type = SJ_FT_ISP, MEMBER(engine.isp), .aux = offsetof(SjScenario, engine.isp_const),
      .def = 10000, .sdef = "table", .min = SJ_ISP_MIN, .max = SJ_ISP_MAX, .scale = 1,
@@ -112,6 +115,16 @@ const SjField sj_fields[] = {
     DEG("start.theta", start.theta, 0, -90, 90, SJ_FF_MIN_OPEN | SJ_FF_MAX_OPEN, "flight-path angle"),
     NUM("start.L", start.L, 0, -1e9, 1e9, 0, "m", NULL, "range at the start"),
     NUM("start.t", start.t, 0, -1e7, 1e7, 0, "s", NULL, "time at the start"),
+
+    BOOL("earth.track", earth.track, 0,
+         "fly three degrees of freedom over the sphere from `lat0`, `lon0` along `azimuth`, with the columns "
+         "`lat`, `lon`, `heading` (on by itself with `rotation` or a `vehicle.bank`)"),
+    BOOL("earth.rotation", earth.rotation, 0,
+         "the Earth turns at 7.292115e-5 rad/s: Coriolis and centrifugal terms (skip and glide flights)"),
+    DEG("earth.lat0", earth.lat0, 0, -90, 90, 0, "latitude at the start (3-DOF model)"),
+    DEG("earth.lon0", earth.lon0, 0, -180, 180, 0, "longitude at the start (3-DOF model)"),
+    DEG("earth.azimuth", earth.azimuth, 90, 0, 360, 0,
+        "heading at the start, clockwise from north (90: due east, 270: due west)"),
 
     {.path = "schedule", .type = SJ_FT_SCHEDULE, MEMBER(schedule), .scale = 1, .unit = "s",
      .doc = "engine-on intervals `{ {on, off}, {on, off, throttle = 0.6}, ... }` from the start of the basic "

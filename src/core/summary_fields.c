@@ -31,6 +31,7 @@ _Static_assert(sizeof(SjEndReason) == sizeof(int) && sizeof(SjSegment) == sizeof
 #define MAIN SJ_SUMF_MAIN
 #define BOOST SJ_SUMF_BOOST
 #define NOSE SJ_SUMF_NOSE
+#define EARTH SJ_SUMF_EARTH
 
 const SjSummaryField sj_summary_fields[] = {
     REAL("range", NULL, range, "m", 1000, MAIN,
@@ -60,6 +61,12 @@ const SjSummaryField sj_summary_fields[] = {
          "the highest radiative-equilibrium nose temperature after the boost (with `vehicle.nose_radius`)"),
     REAL("Q_nose", NULL, Q_nose, "J/m^2", 1, NOSE,
          "stagnation-point heat load after the boost: the integral of `q_nose` (with `vehicle.nose_radius`)"),
+    REAL("downrange", NULL, downrange, "m", 1000, EARTH,
+         "great-circle distance from the basic segment's start to the end (3-DOF model; `range` is along the "
+         "track)"),
+    ANGLE("lat_end", NULL, lat_end, EARTH, "latitude at the end (3-DOF model)"),
+    ANGLE("lon_end", NULL, lon_end, EARTH, "longitude at the end, in (-180, 180] (3-DOF model)"),
+    ANGLE("heading_end", NULL, heading_end, EARTH, "heading at the end, clockwise from north (3-DOF model)"),
     NAMES("end_reason", end_reason, MAIN,
           "why the flight ended: `ground`, `t_max`, `V_min`, `theta_max`, `max_steps`, `interrupted`, `error`",
           sj_end_names),
@@ -133,12 +140,14 @@ double sj_summary_value(const SjSummary *s, int q)
 unsigned sj_summary_model(int q)
 {
     if (q < 0 || q >= sj_summary_nfields) return 0;
-    return sj_summary_fields[q].flags & SJ_SUMF_NOSE ? SJ_MODEL_NOSE : 0;
+    unsigned fl = sj_summary_fields[q].flags;
+    return (fl & SJ_SUMF_NOSE ? SJ_MODEL_NOSE : 0) | (fl & SJ_SUMF_EARTH ? SJ_MODEL_EARTH : 0);
 }
 
 const char *sj_summary_needs(int q)
 {
-    return sj_summary_model(q) & SJ_MODEL_NOSE ? "vehicle.nose_radius > 0" : NULL;
+    unsigned m = sj_summary_model(q);
+    return m & SJ_MODEL_NOSE ? "vehicle.nose_radius > 0" : m & SJ_MODEL_EARTH ? SJ_EARTH_NEEDS : NULL;
 }
 
 int sj_summary_present(const SjSummary *s, int q)

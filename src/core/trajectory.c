@@ -26,6 +26,9 @@ const SjColumnInfo sj_columns[SJ_NCOLS] = {
     {"q_nose", "W/m^2", "stagnation-point heat flux (Sutton-Graves)", 0, "vehicle.nose_radius > 0"},
     {"Q_nose", "J/m^2", "stagnation-point heat load (integral of q_nose)", 0, "vehicle.nose_radius > 0"},
     {"T_wall", "K", "radiative-equilibrium nose temperature", 0, "vehicle.nose_radius > 0"},
+    {"lat", "deg", "latitude", 1, SJ_EARTH_NEEDS},
+    {"lon", "deg", "longitude (-180, 180]", 1, SJ_EARTH_NEEDS},
+    {"heading", "deg", "heading of the velocity, clockwise from north [0, 360)", 1, SJ_EARTH_NEEDS},
 };
 
 int sj_column_find(const char *name)

@@ -26,6 +26,8 @@ typedef enum {
     SJ_COL_RHO, SJ_COL_P, SJ_COL_X, SJ_COL_Y, SJ_COL_G, SJ_COL_HEAT, SJ_COL_Q, SJ_COL_ENGINE,
     /* with a nose-heating model (vehicle.nose_radius > 0) */
     SJ_COL_Q_NOSE, SJ_COL_QN, SJ_COL_T_WALL,
+    /* with the 3-DOF model over the sphere (earth.track, earth.rotation, vehicle.bank) */
+    SJ_COL_LAT, SJ_COL_LON, SJ_COL_HEADING,
     SJ_NCOLS
 } SjColumn;
 
@@ -33,6 +35,10 @@ typedef enum {
  * has the first sixteen; a model that asks for more adds its own. */
 #define SJ_COLS_PAPER ((1u << (SJ_COL_ENGINE + 1)) - 1)
 #define SJ_COLS_NOSE ((1u << SJ_COL_Q_NOSE) | (1u << SJ_COL_QN) | (1u << SJ_COL_T_WALL))
+#define SJ_COLS_EARTH ((1u << SJ_COL_LAT) | (1u << SJ_COL_LON) | (1u << SJ_COL_HEADING))
+
+/* what brings the 3-DOF model's columns and quantities, as messages say it */
+#define SJ_EARTH_NEEDS "earth.track, earth.rotation or vehicle.bank"
 
 typedef struct SjColumnInfo {
     const char *name;  /* "t", "L", ... (the Lua and CSV names) */
@@ -80,7 +86,8 @@ typedef enum { SJ_SEG_BOOST, SJ_SEG_BASIC, SJ_SEG_DESCENT, SJ_NSEGS } SjSegment;
 extern const char *const sj_segment_names[SJ_NSEGS];
 
 enum { /* SjSummary.models */
-    SJ_MODEL_NOSE = 1 << 0 /* nose heating: vehicle.nose_radius > 0 */
+    SJ_MODEL_NOSE = 1 << 0, /* nose heating: vehicle.nose_radius > 0 */
+    SJ_MODEL_EARTH = 1 << 1 /* 3-DOF over the sphere: earth.track, earth.rotation or vehicle.bank */
 };
 
 typedef struct SjSummary {
@@ -106,6 +113,9 @@ typedef struct SjSummary {
     double q_nose_max;    /* W/m^2, stagnation-point heat flux */
     double T_wall_max;    /* K, radiative-equilibrium nose temperature */
     double Q_nose;        /* J/m^2, stagnation-point heat load */
+    /* 3-DOF over the sphere (SJ_MODEL_EARTH): range is along the track */
+    double downrange;     /* m, great-circle distance from the basic segment's start to the end */
+    double lat_end, lon_end, heading_end; /* rad, at the end */
     SjEndReason end_reason;
     SjSegment end_segment; /* the segment the flight ended in */
     /* The state at the boost's end; has_boost = 0 when there was no boost
@@ -147,7 +157,8 @@ enum { /* SjSummaryField.flags */
     SJ_SUMF_ANGLE = 1 << 0, /* rad in the core, deg at the user interface */
     SJ_SUMF_BOOST = 1 << 1, /* only when the flight got past a boost (has_boost) */
     SJ_SUMF_MAIN = 1 << 2,  /* in sweeps' CSV files by default */
-    SJ_SUMF_NOSE = 1 << 3   /* only with a nose-heating model (SJ_MODEL_NOSE) */
+    SJ_SUMF_NOSE = 1 << 3,  /* only with a nose-heating model (SJ_MODEL_NOSE) */
+    SJ_SUMF_EARTH = 1 << 4  /* only with the 3-DOF model over the sphere (SJ_MODEL_EARTH) */
 };
 
 typedef struct SjSummaryField {

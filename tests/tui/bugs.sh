@@ -33,7 +33,7 @@ start; ready
 edit_K '3,5'
 DESC="vehicle.K = 3,5 is refused with the decimal separator named, K stays 3.5"
 check eval "wait_for 'vehicle.K: one number expected \(got \"3,5\"; the decimal separator is .\..\)' && screen | grep -Eq '^ *K +3.5'"
-keys g '}' '}' '}' '}' '}' '}' j; wait_for 'h/l on/off'
+keys g '}' '}' '}' '}' '}' '}' '}' j; wait_for 'h/l on/off'
 keys Enter; wait_for 'schedule\[1\] on \(s\) = '; keys C-u; lit '150, 200'; keys Enter
 DESC="a burn takes \"150, 200\" as its on and off times"
 check wait_for 'schedule\[1\] = 150 - 200 s'

@@ -222,7 +222,7 @@ cycle() {
     if [ "$OPT" = 1 ]; then
         if [ $((c % 2)) = 1 ]; then
             act "short optimiser run, accepted and undone" eval 'keys o && wait_for "optimise \(Enter starts\)" && keys C-u && lit "burns=3, evals=200, seed=$c" && keys Enter &&
-                wait_for "optimised: " 60 && keys a && wait_for "optimised schedule accepted" 20 && keys u && wait_for "schedule +15 burns" 20'
+                wait_for "optimised: " 60 && keys a && wait_for "optimised schedule accepted" 20 && keys u && wait_for "undone" 20 && keys g "}" "}" "}" "}" "}" "}" "}" && wait_for "schedule +15 burns" 20'
         else
             act "optimiser run stopped with Esc, discarded" eval 'keys o && wait_for "optimise \(Enter starts\)" && keys C-u && lit "burns=15, evals=100000, seed=$c" && keys Enter &&
                 wait_for "optimising: [0-9]+ evaluations" 30 && keys Escape && wait_for "optimised: " 30 && keys d && wait_for "optimiser result discarded" 20'

@@ -140,7 +140,7 @@ stop
 start -- "$WORK/saved.lua"
 DESC="skipjet FILE.lua opens the file"
 check eval 'ready && wait_for "saved.lua" && screen | grep -Eq "^ *K +2.5"'
-keys g '}' '}' '}' '}' '}' '}' j
+keys g '}' '}' '}' '}' '}' '}' '}' j
 wait_for 'h/l on/off'
 keys l +
 DESC="schedule rows: l selects the off time, + moves it by 1 s"
