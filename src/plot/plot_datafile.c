@@ -115,3 +115,57 @@ long plot_write_engine(const char *path, const SjPlotColumn *cx, const SjPlotCol
     plot_buf_free(&b);
     return rc < 0 ? rc : nint;
 }
+
+/* {==== Ground tracks ====} */
+
+/* the longitude jumps between two rows: the date line, or a pole crossed
+ * (180 deg at once); a line across the map there would be no track */
+#define TRACK_JUMP_DEG 90.0
+
+static void add_break(PlotBuf *b) { add_point(b, NAN, NAN); }
+
+/* row i of a burn: on, or the row of its switch-off (the burn's end) */
+static int burn_row(const SjPlotColumn *ce, size_t i)
+{
+    return engine_on(ce->v[i]) || (i > 0 && engine_on(ce->v[i - 1]));
+}
+
+long plot_write_track(const char *path, const SjPlotColumn *cx, const SjPlotColumn *cy,
+                      const SjPlotColumn *ce, double sx, double sy, size_t n, long max_points,
+                      SjErr *err)
+{
+    size_t keep = n, *idx = NULL;
+    if (!ce && max_points > 0 && n > (size_t)max_points) {
+        if (!(idx = malloc((size_t)max_points * sizeof *idx))) return sj_err(err, SJ_ENOMEM, "plot: out of memory");
+        keep = sj_plot_decimate(cx->v, cy->v, n, (size_t)max_points, idx);
+    }
+    PlotBuf b = {0};
+    long pairs = 0;
+    int open = 0; /* the last pair written is a point, not a break */
+    double last_x = NAN;
+    for (size_t k = 0; k < keep; k++) {
+        size_t i = idx ? idx[k] : k;
+        if (ce && !burn_row(ce, i)) {
+            if (open) add_break(&b), open = 0;
+            continue;
+        }
+        double x = cx->v[i] * sx, y = cy->v[i] * sy;
+        if (open && fabs(x - last_x) > TRACK_JUMP_DEG) add_break(&b);
+        add_point(&b, x, y);
+        last_x = x, open = 1, pairs++;
+    }
+    free(idx);
+    long rc = b.oom ? sj_err(err, SJ_ENOMEM, "plot: out of memory")
+          : pairs ? write_doubles(path, (const double *)(const void *)b.s, b.len / sizeof(double), err)
+                  : SJ_OK;
+    plot_buf_free(&b);
+    return rc < 0 ? rc : pairs;
+}
+
+long plot_write_point(const char *path, const SjPlotColumn *cx, const SjPlotColumn *cy, double sx,
+                      double sy, size_t i, SjErr *err)
+{
+    double pt[2] = {cx->v[i] * sx, cy->v[i] * sy};
+    int rc = write_doubles(path, pt, 2, err);
+    return rc < 0 ? rc : 1;
+}

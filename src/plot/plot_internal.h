@@ -15,6 +15,7 @@
 #ifndef SJ_PLOT_INTERNAL_H
 #define SJ_PLOT_INTERNAL_H
 
+#include <string.h>
 #include <sys/types.h>
 
 #include "atomic_file.h"
@@ -162,6 +163,23 @@ long plot_write_xy(const char *path, const SjPlotColumn *cx, const SjPlotColumn 
  * code. */
 long plot_write_engine(const char *path, const SjPlotColumn *cx, const SjPlotColumn *ce,
                        double sx, size_t n, double lo, double hi, SjErr *err);
+
+/* A ground track (x longitude, y latitude, display units): the (x, y)
+ * pairs with a break (a NaN pair) where the longitude jumps (the date
+ * line, a pole); with an engine column ce, only the burns' stretches, each
+ * ended by a break. The number of pairs written (0: none, no file), or a
+ * negative code. */
+long plot_write_track(const char *path, const SjPlotColumn *cx, const SjPlotColumn *cy,
+                      const SjPlotColumn *ce, double sx, double sy, size_t n, long max_points,
+                      SjErr *err);
+/* Row i of a series as one (x, y) pair: 1, or a negative code. */
+long plot_write_point(const char *path, const SjPlotColumn *cx, const SjPlotColumn *cy, double sx,
+                      double sy, size_t i, SjErr *err);
+/* Is panel pa a ground track (lon:lat)? */
+static inline int plot_is_track(const Panel *pa)
+{
+    return !strcmp(pa->x.name, "lon") && !strcmp(pa->y.name, "lat");
+}
 
 /* {==== Commands (plot_panel.c, plot_layout.c) ====} */
 

@@ -164,8 +164,9 @@ static int emit_series(Build *B, int k, int full_key, Clauses *c, SjErr *err)
             return sj_err(err, SJ_EINVAL, "plot: column '%s' of series %d has no data",
                           cx->v ? cy->name : cx->name, i + 1);
         snprintf(path, sizeof path, "%s/d%d_%d.bin", B->p->tmp.dir, i, k);
-        long nw = plot_write_xy(path, cx, cy, cx->scale ? cx->scale : pa->x.scale,
-                                cy->scale ? cy->scale : pa->y.scale, s->n, B->max_points, err);
+        double sx = cx->scale ? cx->scale : pa->x.scale, sy = cy->scale ? cy->scale : pa->y.scale;
+        long nw = plot_is_track(pa) ? plot_write_track(path, cx, cy, NULL, sx, sy, s->n, B->max_points, err)
+                                    : plot_write_xy(path, cx, cy, sx, sy, s->n, B->max_points, err);
         if (nw < 0) return (int)nw;
         c->any_data = 1;
         add_clause(B, k, c, SJ_PLOT_CELL_SERIES + i % SJ_PLOT_CELL_NSERIES);
@@ -177,6 +178,56 @@ static int emit_series(Build *B, int k, int full_key, Clauses *c, SjErr *err)
             c->nkey++;
         } else {
             plot_buf_puts(&c->cl, " notitle");
+        }
+    }
+    return SJ_OK;
+}
+
+/* One clause of a ground track's marks: the file of series i, drawn
+ * `with`, with a legend entry `title` on the first series of the first
+ * panel. */
+static void track_clause(Build *B, int k, Clauses *c, const char *path, int sem, const char *with,
+                         const char *title, int keyed)
+{
+    add_clause(B, k, c, sem);
+    plot_buf_quote(&c->cl, path);
+    plot_buf_printf(&c->cl, " binary format='%%2double' using 1:2 with %s", with);
+    if (keyed && !B->sp->no_key) {
+        add_title(&c->cl, title);
+        c->nkey++;
+    } else {
+        plot_buf_puts(&c->cl, " notitle");
+    }
+}
+
+/* A ground track's marks over its line: the burns in the engine's colour
+ * (unless the engine is off the plot), the start and the end. */
+static int emit_track_marks(Build *B, int k, int full_key, Clauses *c, SjErr *err)
+{
+    const Panel *pa = &B->pan[k];
+    int text = B->tg->chars, burns_keyed = 0;
+    char path[1100], with[160];
+    for (int i = 0; i < B->ns; i++) {
+        const SjPlotSeries *s = &B->s[i];
+        const SjPlotColumn *cx = plot_find_col(s, pa->x.name), *cy = plot_find_col(s, pa->y.name);
+        const SjPlotColumn *ce = plot_find_col(s, "engine");
+        if (!cx || !cy || !cx->v || !cy->v || !s->n) continue;
+        double sx = cx->scale ? cx->scale : pa->x.scale, sy = cy->scale ? cy->scale : pa->y.scale;
+        if (ce && ce->v && !B->sp->no_engine) {
+            snprintf(path, sizeof path, "%s/b%d_%d.bin", B->p->tmp.dir, i, k);
+            long nb = plot_write_track(path, cx, cy, ce, sx, sy, s->n, 0, err);
+            if (nb < 0) return (int)nb;
+            snprintf(with, sizeof with, "lines lc rgb '%s' lw %s", ENGINE_COLOR, text ? "1" : "5");
+            if (nb > 0) track_clause(B, k, c, path, SJ_PLOT_CELL_ENGINE, with, "burns", full_key && !burns_keyed++);
+        }
+        static const char *const what[2] = {"start", "end"};
+        for (int e = 0; e < 2; e++) {
+            snprintf(path, sizeof path, "%s/%c%d_%d.bin", B->p->tmp.dir, what[e][0], i, k);
+            long np = plot_write_point(path, cx, cy, sx, sy, e ? s->n - 1 : 0, err);
+            if (np < 0) return (int)np;
+            snprintf(with, sizeof with, "points pt %d ps %s lc rgb '%s'", e ? 5 : 7, text ? "1" : "2",
+                     e ? REF_COLOR : plot_palette[i % PLOT_PALETTE_N]);
+            track_clause(B, k, c, path, SJ_PLOT_CELL_REF, with, what[e], full_key && i == 0);
         }
     }
     return SJ_OK;
@@ -307,8 +358,11 @@ int plot_emit_panel(Build *B, int k, int full_key, int show_xlabel, SjErr *err)
     PlotBuf *b = &B->p->cmds;
     Clauses c = {0};
     emit_axis_labels(B, &B->pan[k], show_xlabel);
-    int rc = B->sp->no_engine ? SJ_OK : emit_engine(B, k, full_key, &c, err);
+    /* a ground track marks its burns along it: no bands over longitude */
+    int track = plot_is_track(&B->pan[k]);
+    int rc = B->sp->no_engine || track ? SJ_OK : emit_engine(B, k, full_key, &c, err);
     if (rc == SJ_OK) rc = emit_series(B, k, full_key, &c, err);
+    if (rc == SJ_OK && track && c.any_data) rc = emit_track_marks(B, k, full_key, &c, err);
     if (rc < 0) goto out;
     if (c.ekey.len && c.n) plot_buf_add(&c.cl, c.ekey.s, c.ekey.len);
     emit_refs(B, k, &c);

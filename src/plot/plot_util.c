@@ -36,6 +36,9 @@ static const ColInfo col_info[] = {
     {"heat_rate", 1e-6, "heat rate ρV³/2 [MW/m²]", "heat rate [MW/m^2]"},
     {"Q", 1e-9, "heat load Q [GJ/m²]", "Q [GJ/m^2]"},
     {"engine", 1, "engine on", "engine"},
+    {"lat", RAD_TO_DEG, "latitude [deg]", "lat [deg]"},
+    {"lon", RAD_TO_DEG, "longitude [deg]", "lon [deg]"},
+    {"heading", RAD_TO_DEG, "heading from north [deg]", "heading [deg]"},
     /* summary fields (sweep tables) */
     {"range", 1e-3, "range [km]", "range [km]"},
     {"range_basic", 1e-3, "range of the basic segment [km]", "basic range [km]"},

@@ -31,7 +31,7 @@ const TuiKey tui_keys[] = {
     {TUI_CTX_MAIN, {'/'}, ACT_SEARCH, "/", "search the fields (name, path or group; case does not matter)"},
     {TUI_CTX_MAIN, {'n'}, ACT_SEARCH_NEXT, "n", "next field matching the search"},
     {TUI_CTX_MAIN, {'N'}, ACT_SEARCH_PREV, "N", "previous field matching the search"},
-    {TUI_CTX_MAIN, {'v', ']'}, ACT_VIEW_NEXT, "v, ]", "next plot view: H-L, V-t, theta-t, m-t, Q-t, Fig. 8 (H, V, theta against t)"},
+    {TUI_CTX_MAIN, {'v', ']'}, ACT_VIEW_NEXT, "v, ]", "next plot view: H-L, V-t, theta-t, m-t, Q-t, Fig. 8 (H, V, theta against t), ground track (lon-lat: start, end, burns)"},
     {TUI_CTX_MAIN, {'V', '['}, ACT_VIEW_PREV, "V, [", "previous plot view"},
     {TUI_CTX_MAIN, {'p'}, ACT_PIN, "p", "pin the current trajectory: later runs are drawn against it (p again unpins)"},
     {TUI_CTX_MAIN, {'b'}, ACT_BARS, "b", "engine-on bars in the plot (and in its exports) on/off"},

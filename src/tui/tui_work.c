@@ -13,8 +13,9 @@
 #include "sj_clock.h"
 #include "sj_plot.h"
 
-const char *const tui_view_names[TUI_NVIEWS] = {"H-L", "V-t", "theta-t", "m-t", "Q-t", "Fig. 8"};
-const char *const tui_view_files[TUI_NVIEWS] = {"HL", "Vt", "thetat", "mt", "Qt", "fig8"};
+const char *const tui_view_names[TUI_NVIEWS] = {"H-L", "V-t", "theta-t", "m-t", "Q-t", "Fig. 8",
+                                                 "ground track"};
+const char *const tui_view_files[TUI_NVIEWS] = {"HL", "Vt", "thetat", "mt", "Qt", "fig8", "track"};
 
 TuiRun *tui_run_ref(TuiRun *r)
 {
@@ -204,7 +205,7 @@ static int fill_series(const TuiPlotReq *rq, SjPlotSeries *s, SjPlotColumn c[][S
     for (int i = 0; i < 2; i++) {
         const TuiRun *r = runs[i];
         if (!r || r->tr.n < 2) continue;
-        int bars = rq->bars && i == 1;
+        int bars = (rq->bars || rq->view == TUI_VIEW_TRACK) && i == 1;
         int nc = fill_cols(c[ns], r, bars);
         s[ns].label = i == 0 ? rq->pin_label : r->label;
         s[ns].n = r->tr.n;
@@ -218,12 +219,12 @@ static int fill_series(const TuiPlotReq *rq, SjPlotSeries *s, SjPlotColumn c[][S
 static void plot_spec(const TuiPlotReq *rq, int ns, SjPlotSpec *sp, char *title, size_t n)
 {
     static const char *const pan[TUI_NVIEWS][3] = {
-        {"L:H"}, {"t:V"}, {"t:theta"}, {"t:m"}, {"t:Q"}, {"t:H", "t:V", "t:theta"},
+        {"L:H"}, {"t:V"}, {"t:theta"}, {"t:m"}, {"t:Q"}, {"t:H", "t:V", "t:theta"}, {"lon:lat"},
     };
     memset(sp, 0, sizeof *sp);
     sp->npanels = rq->view == TUI_VIEW_FIG8 ? 3 : 1;
     sp->panels = pan[rq->view];
-    sp->no_engine = !rq->bars;
+    sp->no_engine = !rq->bars && rq->view != TUI_VIEW_TRACK; /* a track marks its burns */
     sp->no_key = ns < 2 && rq->kind == TUI_PLOT_PANE;
     if (rq->kind != TUI_PLOT_PANE) {
         sp->term = rq->kind == TUI_PLOT_WINDOW ? SJ_PLOT_WINDOW : rq->term;
@@ -279,6 +280,12 @@ static TuiPlotOut *do_plot(SjPlotter *pl, const TuiPlotReq *rq)
     if (!ns) {
         o->rc = SJ_EINVAL;
         snprintf(o->msg, sizeof o->msg, "no trajectory to plot");
+        return o;
+    }
+    const TuiRun *last = rq->run ? rq->run : rq->pin;
+    if (rq->view == TUI_VIEW_TRACK && last && !sj_traj_has(&last->tr, SJ_COL_LAT)) {
+        o->rc = SJ_EINVAL;
+        snprintf(o->msg, sizeof o->msg, "ground track: this run has no lat, lon (set %s)", SJ_EARTH_NEEDS);
         return o;
     }
     SjPlotSpec sp;

@@ -28,7 +28,7 @@ void tui_run_unref(TuiRun *r);
 TuiRun *tui_run_simulate(const SjScenario *sc, atomic_int *cancel);
 
 /* The views of the plot pane. */
-enum { TUI_VIEW_HL, TUI_VIEW_VT, TUI_VIEW_THT, TUI_VIEW_MT, TUI_VIEW_QT, TUI_VIEW_FIG8, TUI_NVIEWS };
+enum { TUI_VIEW_HL, TUI_VIEW_VT, TUI_VIEW_THT, TUI_VIEW_MT, TUI_VIEW_QT, TUI_VIEW_FIG8, TUI_VIEW_TRACK, TUI_NVIEWS };
 extern const char *const tui_view_names[TUI_NVIEWS]; /* "H-L", ... */
 extern const char *const tui_view_files[TUI_NVIEWS]; /* "HL", ... for file names */
 

@@ -1,6 +1,6 @@
 # plot tests: the pure helpers, then the ones that drive a real gnuplot
 # (they skip when there is none).
-plot_tests = ['util', 'text', 'braille', 'sixel', 'files', 'errors', 'inject']
+plot_tests = ['util', 'text', 'braille', 'sixel', 'files', 'errors', 'inject', 'track']
 foreach t : plot_tests
   test('plot_' + t,
     executable('test_plot_' + t, 'test_plot_' + t + '.c',

@@ -61,7 +61,7 @@ else
     DESC="${W}x${H}: Fig. 8 says it does not fit and which key shows another view"
     check wait_for 'Fig. 8 needs 21 rows: v shows'
 fi
-keys v
+keys v v # the ground track, then back to H-L
 tmux -L "$S" resize-window -t "$S" -x 100 -y 30
 DESC="${W}x${H}: resized to 100x30 and back, the screen is redrawn whole"
 check eval 'wait_for "L \[km\]" && tmux -L "$S" resize-window -t "$S" -x "$W" -y "$H" && wait_for "range +[0-9.]+ km" && wait_whole'

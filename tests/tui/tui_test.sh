@@ -81,6 +81,19 @@ check eval 'wait_for "view V-t" && wait_for "V \[m/s\]"'
 keys v v v v z
 DESC="the Fig. 8 view draws H, V and theta panels (zoomed at 80x24)"
 check eval 'wait_for "view Fig. 8" && wait_for "(theta|θ) \[deg\]" && wait_for "H \[km\]"'
+# the ground track: a message without the 3-DOF model, the track with it
+keys v
+DESC="the ground-track view of a planar run says what brings lat and lon"
+check wait_for 'ground track: this run has no lat, lon \(set earth.track'
+stop
+"$EXE" run -e 'print(tostring(require("skipjet").preset("fig7"):with { earth = { rotation = true, lat0 = 30, azimuth = 45 } }))' >"$WORK/earth.lua"
+start -- "$WORK/earth.lua"; ready
+keys V
+DESC="V from H-L shows the ground track of a rotating-Earth run (lon-lat axes)"
+check eval 'wait_for "view ground track" && wait_for "lat(itude)? \[deg\]" && wait_for "lon(gitude)? \[deg\]"'
+keys g '}' '}' '}' '}' '}' '}' j j j j j
+DESC="the editor shows the earth fields"
+check eval 'wait_for "rotation +true" && wait_for "lat0 +30 deg" && wait_for "azimuth +45 deg"'
 stop
 
 # 16 PNG export
