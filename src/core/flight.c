@@ -132,13 +132,16 @@ static int on_step(void *ud, double t0, const double *y0, const double *f0, doub
     if (F->rows) {
         /* a step may hold many rows: stop at an allocation error or a
          * cancel, and return it to stop the integrator */
+        int look = sj_flight_step_may_track(F, t0, y0, f0, t1, y1, f1);
         while (!F->error && !(F->cancel && *F->cancel)) {
             double to = F->out_t0 + (double)F->out_k * F->out_dt;
             if (to > t1) break;
-            if (to > t0) {
+            if (to > t0 && look) {
                 double y[SJ_ODE_MAXDIM];
                 sj_hermite(F->mod.ny, t0, y0, f0, t1, y1, f1, to, y);
                 track_row(F, to, y);
+            } else if (to > t0) {
+                F->st->out_rows++;
             }
             F->out_k++;
         }

@@ -74,6 +74,13 @@ void sj_flight_add_event(Flight *F, SjEventKind kind, double t, const double *y)
 /* The ramjet's envelope extremes take in the state (M, H). */
 void sj_flight_track_envelope(Flight *F, double M, double H);
 
+/* {==== flight_track.c ====} */
+
+/* Could a row instant inside the step change an extreme of the summary?
+ * 0 only when it cannot. */
+int sj_flight_step_may_track(const Flight *F, double t0, const double *y0, const double *f0, double t1,
+                             const double *y1, const double *f1);
+
 /* {==== flight_events.c ====} */
 
 /* The event table of F (F->ev): evaluation, report, directions,

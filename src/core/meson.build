@@ -24,6 +24,7 @@ core_sources = files(
   'flight_models.c',
   'row_store.c',
   'flight_rows.c',
+  'flight_track.c',
   'flight.c',
   'flight_events.c',
 ) + optim_sources + batch_sources
