@@ -10,7 +10,7 @@ SJ_ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
 # xvfb, x11-apps (xwd) and x11-utils (xwininfo) run the window test.
 SJ_PACKAGES=(meson ninja-build pkg-config gcc libc6-dev liblua5.4-dev lua5.4
              libncurses-dev "gnuplot-x11|gnuplot-nox|gnuplot-qt" libnlopt-dev libpagmo-dev g++
-             tmux python3 xvfb x11-apps x11-utils dpkg-dev parallel
+             tmux python3 xvfb x11-apps x11-utils xdotool dpkg-dev parallel
              libopenmpi-dev openmpi-bin)
 
 # What scripts/bench needs besides (optional: a benchmark whose package is

@@ -17,6 +17,7 @@ plot_sources = files(
   'plot_textframe.c',
   'plot_tmpfiles.c',
   'plot_util.c',
+  'plot_zoom.c',
 )
 plot_inc = include_directories('.')
 plot_lib = static_library('sjplot', plot_sources,

@@ -143,6 +143,7 @@ static void fill_result(const SjPlotter *p, SjPlotTerm term, SjPlotResult *res)
     res->path = p->path;
     res->output = term == SJ_PLOT_SIXEL && p->gp.out.len ? p->gp.out.s : "";
     res->log = p->gp.log.len ? p->gp.log.s : "";
+    if (term == SJ_PLOT_WINDOW) plot_zoom_take(p->gp.out.len ? p->gp.out.s : "", res);
 }
 
 int plot_draw(SjPlotter *p, const SjPlotSeries *s, int ns, const SjPlotSpec *spec,

@@ -152,6 +152,16 @@ int plot_ytic_chars(const Build *B, int k);
  * column of panels over the same x, as in the paper's Fig. 8). */
 int plot_grid(const Build *B, int *rows, int *cols);
 
+/* {==== A window's zoom (plot_zoom.c) ====} */
+
+/* The batch's parts that keep a mouse zoom: at the start (after the page
+ * setup), before the panel's plot command, after the plot. */
+void plot_zoom_begin(Build *B);
+void plot_zoom_apply(Build *B);
+void plot_zoom_end(Build *B);
+/* The zoom state the batch printed, into res->zoomed and res->range. */
+void plot_zoom_take(const char *out, SjPlotResult *res);
+
 /* {==== Data files (plot_datafile.c) ====} */
 
 /* (x, y) pairs of one series in display units, decimated to max_points when

@@ -179,5 +179,8 @@ static int multiplot(Build *B, SjErr *err)
 int plot_build(Build *B, SjErr *err)
 {
     emit_page_setup(B);
-    return B->npan == 1 ? single_panel(B, err) : multiplot(B, err);
+    plot_zoom_begin(B);
+    int rc = B->npan == 1 ? single_panel(B, err) : multiplot(B, err);
+    if (rc == SJ_OK) plot_zoom_end(B);
+    return rc;
 }

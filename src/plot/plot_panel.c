@@ -374,6 +374,7 @@ int plot_emit_panel(Build *B, int k, int full_key, int show_xlabel, SjErr *err)
     int nkey = c.nkey + c.nref_key;
     int top = emit_key(B, full_key, nkey);
     emit_ranges(B, k, nkey, top, c.bottom_room);
+    plot_zoom_apply(B);
     if (c.cl.oom || c.ekey.oom) {
         rc = sj_err(err, SJ_ENOMEM, "plot: out of memory");
         goto out;

@@ -218,6 +218,8 @@ typedef struct SjPlotResult {
                                  the image's bytes (ESC P ... ESC \\) */
     const char *path;         /* files: the file written */
     const char *log;          /* gnuplot's warnings (stderr), "" when none */
+    int zoomed;               /* window: the user's zoom was kept (one panel) */
+    double range[4];          /* window: x min, x max, y min, y max shown */
 } SjPlotResult;
 
 /* {==== The plotter ====} */

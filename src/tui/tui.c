@@ -89,8 +89,15 @@ static void take_window(Tui *t, const TuiPlotOut *p)
         else tui_msg(t, 1, "window: this gnuplot has no window terminal (install gnuplot-qt or gnuplot-x11)");
     } else if (t->window == 1) {
         t->window = 2;
+        t->window_zoomed = 0;
         tui_msg(t, 0, "gnuplot window open: it follows every edit (w stops that; it stays open)");
     }
+    if (p->rc < 0 || p->term != SJ_PLOT_WINDOW || p->zoomed == t->window_zoomed) return;
+    t->window_zoomed = p->zoomed;
+    if (p->zoomed)
+        tui_msg(t, 0, "window: zoom kept at x %.6g to %.6g, y %.6g to %.6g (u in the window shows the whole plot)",
+                p->range[0], p->range[1], p->range[2], p->range[3]);
+    else tui_msg(t, 0, "window: the whole plot again");
 }
 
 static void take_plot(Tui *t, TuiPlotOut *p)

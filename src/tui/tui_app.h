@@ -140,6 +140,7 @@ typedef struct Tui {
     int view, bars, zoom;
     int braille;            /* the plot pane in braille dots (t toggles; off: gnuplot's text) */
     int window;             /* gnuplot's window follows the runs: 1 asked for, 2 open */
+    int window_zoomed;      /* its last replot kept the user's zoom */
     TuiPlotOut *plot;       /* last text plot */
 
     TuiConsole con;

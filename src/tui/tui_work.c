@@ -304,6 +304,7 @@ static TuiPlotOut *do_plot(SjPlotter *pl, const TuiPlotReq *rq)
     if (o->rc < 0) snprintf(o->msg, sizeof o->msg, "%s%s", strncmp(err.msg, "plot:", 5) ? "plot: " : "", err.msg);
     else if (rq->kind == TUI_PLOT_FILE) snprintf(o->path, sizeof o->path, "%s", res.path ? res.path : rq->file);
     else if (rq->kind == TUI_PLOT_PANE) copy_lines(o, &res);
+    else if (rq->kind == TUI_PLOT_WINDOW) o->zoomed = res.zoomed, memcpy(o->range, res.range, sizeof o->range);
     return o;
 }
 

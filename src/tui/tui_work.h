@@ -77,6 +77,8 @@ typedef struct TuiPlotOut {
     int no_sixel;          /* sixel asked for but gnuplot has no sixelgd: braille */
     unsigned long run_gen; /* gen of the run drawn */
     int nseries;           /* 2: pinned ('*') and current ('#') */
+    int zoomed;            /* window: the user's zoom kept, at range (x, y min and max) */
+    double range[4];
 } TuiPlotOut;
 /* A finished plot (caller frees with tui_plot_out_free), or NULL. */
 TuiPlotOut *tui_plot_take(TuiWork *w);

@@ -117,5 +117,63 @@ if [ -n "${wid2:-}" ]; then
     xwd -id "$wid2" -silent > "$dir/shot2.xwd"
     ok $(cmp -s "$dir/shot1.xwd" "$dir/shot2.xwd" && echo 1 || echo 0) "and it shows the new plot (the picture changed)"
 fi
+
+# The user's zoom survives a replot. A zoom in the window is gnuplot
+# setting the ranges and replotting (what its mouse does, here through
+# sj.gnuplot, which talks to the window's gnuplot); the next sj.plot keeps
+# those ranges, and goes back to autoscaling when the view covers the whole
+# x range again (gnuplot's `u` and `a`) or the plot has other axes.
+cat > "$dir/zoom.lua" <<'LUA'
+local sj = require "skipjet"
+local function ranges()
+  local out = sj.gnuplot("print sprintf('%.17g %.17g %.17g %.17g', GPVAL_X_MIN, GPVAL_X_MAX, GPVAL_Y_MIN, GPVAL_Y_MAX)")
+  local r = {}
+  for v in out:gmatch("%S+") do r[#r + 1] = tonumber(v) end
+  return r
+end
+local function same(a, b)
+  for i = 1, 4 do if math.abs(a[i] - b[i]) > 1e-9 * math.max(1, math.abs(b[i])) then return false end end
+  return true
+end
+local function show(r) return string.format("[%g:%g] [%g:%g]", r[1], r[2], r[3], r[4]) end
+local tr = sj.simulate(sj.preset("fig7"))
+local tr2 = sj.simulate(sj.preset("fig7"):with { vehicle = { K = 3.0 } })
+local spec = { window = true, size = { 800, 500 } }
+sj.plot(tr, spec)
+local whole = ranges()
+sj.plot(tr2, spec)
+local whole2 = ranges()
+print("autoscaled", same(whole, whole2) == false, show(whole), show(whole2))
+sj.gnuplot("set xrange [1500:3000]; set yrange [20:60]; replot")
+sj.plot(tr, spec)
+local z = ranges()
+print("zoom kept", same(z, { 1500, 3000, 20, 60 }), show(z))
+sj.plot(tr2, spec)
+z = ranges()
+print("zoom kept again", same(z, { 1500, 3000, 20, 60 }), show(z))
+-- gnuplot's unzoom: back to the whole view it showed before the zoom
+sj.gnuplot(string.format("set xrange [%.17g:%.17g]; set yrange [%.17g:%.17g]; replot", whole[1], whole[2], whole[3], whole[4]))
+sj.plot(tr2, spec)
+z = ranges()
+print("unzoomed", same(z, whole2), show(z))
+-- zoomed, then another view: its own ranges
+sj.gnuplot("set xrange [1500:3000]; set yrange [20:60]; replot")
+sj.plot(tr, spec)
+sj.plot(tr, { window = true, size = { 800, 500 }, panels = { "t:V" } })
+z = ranges()
+print("other axes", z[1] <= 0 and z[2] > 3000, show(z))
+LUA
+"$exe" run "$dir/zoom.lua" > "$dir/zoom.out" 2>&1
+zline() { grep "^$1"$'\t' "$dir/zoom.out" | head -1; }
+for what in "autoscaled:a new plot without a zoom is autoscaled to its own data" \
+            "zoom kept:after a zoom in the window, the replot keeps its ranges" \
+            "zoom kept again:and the next replot too" \
+            "unzoomed:a view that covers the whole x range again (gnuplot's unzoom) autoscales the next replot" \
+            "other axes:a plot of other axes is not zoomed"; do
+    key=${what%%:*}
+    line=$(zline "$key")
+    ok $([ "$(echo "$line" | cut -f2)" = true ] && echo 0 || echo 1) "${what#*:} (${line:-$(tail -2 "$dir/zoom.out" | tr '\n' ' ')})"
+done
+
 # the gnuplot that keeps the window ends with the display
 tap_done

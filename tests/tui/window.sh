@@ -51,6 +51,30 @@ case " $terms " in
     edit_K 2.5; wait_for 'K +2.5'
     DESC="an edit redraws the window (the picture changes)"
     check eval 'for ((i = 0; i < 50 * SLOW; i++)); do sleep 0.2; shot "$wid" "$WORK/shot2.xwd"; cmp -s "$WORK/shot1.xwd" "$WORK/shot2.xwd" || break; done; [ -s "$WORK/shot2.xwd" ] && ! cmp -s "$WORK/shot1.xwd" "$WORK/shot2.xwd"'
+    # a zoom with the mouse (gnuplot's right-click box, by xdotool): the
+    # next replot keeps it, the one after too; u in the window goes back
+    if command -v xdotool >/dev/null 2>&1 && [ -n "$wid" ]; then
+        xdo() { DISPLAY=":$disp" xdotool "$@" >/dev/null 2>&1; }
+        for xy in "300 200" "600 420"; do xdo mousemove --window "$wid" $xy click 3; sleep 0.5; done
+        edit_K 2.7
+        DESC="after a mouse zoom in the window, an edit replots it keeping the zoom"
+        check eval 'wait_for "K +2.7" && wait_for "window: zoom kept at x" 20'
+        # the ranges it kept, in full in the message log: inside the data's
+        keys M; wait_for 'skipjet messages'
+        zoomed=$(screen | grep -o 'zoom kept at x [-0-9.e+]* to [-0-9.e+]*, y [-0-9.e+]* to [-0-9.e+]*' | tail -1)
+        keys Escape
+        DESC="the kept ranges are a part of the plot's (${zoomed:-none})"
+        check eval 'echo "$zoomed" | awk "{ exit !(\$5 > 0 && \$7 + 0 > \$5 && \$9 >= 0 && \$11 + 0 > \$9) }"'
+        edit_K 2.8
+        DESC="the next edit keeps it too (no new message, the zoom stays)"
+        check eval 'wait_for "K +2.8" && ! wait_for "whole plot again" 3'
+        xdo mousemove --window "$wid" 400 300; xdo key --window "$wid" u; sleep 1
+        edit_K 2.9
+        DESC="u in the window (gnuplot's unzoom), then an edit: the whole plot again"
+        check eval 'wait_for "K +2.9" && wait_for "window: the whole plot again" 20'
+    else
+        skip "a mouse zoom kept across replots" "no xdotool (Debian xdotool) or no window"
+    fi
     keys w
     DESC="w again: the window no longer follows"
     check wait_for 'no longer follows the edits'
