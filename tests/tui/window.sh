@@ -2,7 +2,8 @@
 # `w`: the plot in a real gnuplot window that follows the edits. Without a
 # display it says so; with one (Xvfb) but a gnuplot without a window
 # terminal it says which package has one; with gnuplot-x11 or -qt the
-# window opens, shows the plot, is redrawn after an edit and stays open
+# window opens, shows the plot, is redrawn after an edit (keeping a zoom
+# made with the mouse, by xdotool, until u in the window) and stays open
 # after the TUI quits. The parts that need Xvfb, xwd, xwininfo or a window
 # terminal are skipped, saying why, where they are missing. TAP.
 # Usage: window.sh SKIPJET_EXE
