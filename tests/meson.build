@@ -16,6 +16,11 @@ test('cancel', executable('test_cancel', 'core/test_cancel.c',
     include_directories : test_inc, dependencies : [core_dep, threads]),
   suite : ['skipjet', 'core', 'threads'], protocol : 'tap', timeout : 300)
 
+# the rows of a flight cancelled inside a step (the TUI's edits)
+test('cancel_rows', executable('test_cancel_rows', 'core/test_cancel_rows.c',
+    include_directories : test_inc, dependencies : [core_dep, threads]),
+  suite : ['skipjet', 'core', 'threads'], protocol : 'tap', timeout : 300)
+
 test('atomic_file', executable('test_atomic_file', 'util/test_atomic_file.c',
     include_directories : test_inc, dependencies : [util_dep]),
   suite : ['skipjet', 'util'], protocol : 'tap', timeout : 60)

@@ -28,6 +28,7 @@ int sj_flight_dynamics(const SjScenario *sc, SjIspModel *isp, SjDynamics *dyn, S
 typedef struct Maker {
     SjTrajectory *tr;
     const SjRowStore *st;
+    long out_made;       /* rows at output.dt made so far: at most st->out_rows */
     SjDynamics dyn;
     SjFlightModels mod;
     const SjRowModel *m; /* the model dyn is set to */
@@ -74,13 +75,17 @@ static void make_row(Maker *k, double t, const double *y)
     r[SJ_COL_ENGINE] = k->m->engine == SJ_ENG_RAMJET ? 1.0 : k->m->engine == SJ_ENG_BOOSTER ? 2.0 : 0.0;
     sj_models_row(&k->mod, y, r[SJ_COL_V], &f, r);
     SjTrajectory *tr = k->tr;
-    size_t i = tr->n > 0 && k->col[SJ_COL_T][tr->n - 1] == t ? tr->n - 1 : tr->n++;
+    size_t i = tr->n > 0 && k->col[SJ_COL_T][tr->n - 1] == t ? tr->n - 1 : tr->n;
+    if (i >= tr->cap) return; /* never past what row_count reserved */
+    if (i == tr->n) tr->n++;
     for (int c = 0; c < SJ_NCOLS; c++)
         if (k->col[c]) k->col[c][i] = r[c];
 }
 
 /* The rows at output.dt in the step from knot a to knot b (out_k: the
- * next output instant's index, as the flight counted them). */
+ * next output instant's index, as the flight counted them). A flight
+ * cancelled inside a step stored the whole step but passed only some of
+ * its instants: the rows stop where the flight's count (out_rows) does. */
 static void step_rows(Maker *k, const double *a, const double *b, long *out_k)
 {
     const SjRowStore *st = k->st;
@@ -88,8 +93,9 @@ static void step_rows(Maker *k, const double *a, const double *b, long *out_k)
     double t0 = a[0], t1 = b[0];
     for (;;) {
         double to = st->out_t0 + (double)*out_k * st->out_dt;
-        if (to > t1) break;
+        if (to > t1 || k->out_made >= st->out_rows) break;
         if (to > t0) {
+            k->out_made++;
             double y[SJ_ODE_MAXDIM];
             sj_hermite(ny, t0, a + 1, a + 1 + ny, t1, b + 1, b + 1 + ny, to, y);
             make_row(k, to, y);
