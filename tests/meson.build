@@ -64,6 +64,8 @@ test('lua_files', skipjet_exe, args : ['run', src_root / 'tests/lua/test_files.l
   suite : ['skipjet', 'lua'], protocol : 'tap', timeout : 120, workdir : src_root)
 test('lua_userdata', skipjet_exe, args : ['run', src_root / 'tests/lua/test_userdata.lua'],
   suite : ['skipjet', 'lua'], protocol : 'tap', timeout : 120, workdir : src_root)
+test('lua_memory', skipjet_exe, args : ['run', src_root / 'tests/lua/test_memory.lua'],
+  suite : ['skipjet', 'lua'], protocol : 'tap', timeout : 120, workdir : src_root)
 test('lua_sigint', find_program('bash'), args : [src_root / 'tests/lua/test_sigint.sh', skipjet_exe.full_path()],
   depends : skipjet_exe, suite : ['skipjet', 'lua'], protocol : 'tap', timeout : 120, workdir : src_root)
 foreach ex : ['glide_k', 'cruise_table', 'skip_schedule', 'optimise_schedule', 'montecarlo_fig7',
