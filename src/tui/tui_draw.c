@@ -346,10 +346,15 @@ static int wrapped_rows(const char *s, int w)
     return c <= w ? 1 : (c + w - 1) / w;
 }
 
-/* the output, newest at the bottom, wrapped lines in pieces */
+/* the output, newest at the bottom, wrapped lines in pieces; scrolled
+ * back at most until the oldest line kept is at the top */
 static void draw_console_output(Tui *t, TuiBox b)
 {
-    const TuiConsole *c = &t->con;
+    TuiConsole *c = &t->con;
+    int rows = 0, room = b.h - 2;
+    for (int i = 0; i < c->n && c->scroll > 0; i++)
+        rows += wrapped_rows(c->line[(c->first + i) % TUI_CON_KEEP].text, b.w);
+    if (c->scroll > rows - room) c->scroll = rows - room > 0 ? rows - room : 0;
     int y = b.y + b.h - 2, skip = c->scroll;
     for (int i = c->n - 1; i >= 0 && y > b.y; i--) {
         const TuiConLine *l = &c->line[(c->first + i) % TUI_CON_KEEP];

@@ -8,6 +8,8 @@
 #include <string.h>
 #include <sys/stat.h>
 
+#include "atomic_file.h"
+
 #define HISTORY_KEEP 1000
 
 static int is_cont(unsigned char c) { return (c & 0xC0) == 0x80; }
@@ -97,8 +99,14 @@ static void mkdirs(char *path)
     }
 }
 
+/* one more line, the oldest dropped beyond HISTORY_KEEP */
 static void push(TuiHistory *h, const char *s)
 {
+    if (h->n >= HISTORY_KEEP) {
+        free(h->item[0]);
+        memmove(h->item, h->item + 1, (size_t)(h->n - 1) * sizeof *h->item);
+        h->n--;
+    }
     if (h->n == h->cap) {
         int cap = h->cap ? 2 * h->cap : 64;
         char **it = realloc(h->item, (size_t)cap * sizeof *it);
@@ -108,6 +116,19 @@ static void push(TuiHistory *h, const char *s)
     }
     char *d = strdup(s);
     if (d) h->item[h->n++] = d;
+}
+
+/* The file trimmed to the lines kept (it grows by appends in a session),
+ * whole or not at all; on a failure it stays as it was. */
+static void rewrite(const TuiHistory *h)
+{
+    size_t len = 0;
+    for (int i = 0; i < h->n; i++) len += strlen(h->item[i]) + 1;
+    char *buf = malloc(len + 1), *p = buf;
+    if (!buf) return;
+    for (int i = 0; i < h->n; i++) p += sprintf(p, "%s\n", h->item[i]);
+    sj_write_file(h->path, buf, len, NULL);
+    free(buf);
 }
 
 void tui_history_load(TuiHistory *h)
@@ -121,20 +142,16 @@ void tui_history_load(TuiHistory *h)
     if (h->path[0]) {
         mkdirs(h->path);
         FILE *f = fopen(h->path, "r");
+        int lines = 0;
         if (f) {
             char line[TUI_LINE_MAX];
             while (fgets(line, sizeof line, f)) {
                 line[strcspn(line, "\n")] = 0;
-                if (line[0]) push(h, line);
+                if (line[0]) push(h, line), lines++;
             }
             fclose(f);
         }
-    }
-    if (h->n > HISTORY_KEEP) {
-        int drop = h->n - HISTORY_KEEP;
-        for (int i = 0; i < drop; i++) free(h->item[i]);
-        memmove(h->item, h->item + drop, (size_t)HISTORY_KEEP * sizeof *h->item);
-        h->n = HISTORY_KEEP;
+        if (lines > h->n) rewrite(h);
     }
     h->pos = h->n;
 }

@@ -141,11 +141,19 @@ void tui_model_simulate(Tui *t) { tui_protect(t, p_simulate, t, ""); }
 
 /* {==== accepting a new scenario ====} */
 
+/* the current scenario onto the undo (or redo) list, the oldest dropped
+ * beyond TUI_UNDO_KEEP */
 static void list_push(lua_State *L, Tui *t, const char *list)
 {
     tui_lua_get(L, t, list);
     tui_model_push(L, t);
-    lua_rawseti(L, -2, (lua_Integer)lua_rawlen(L, -2) + 1);
+    lua_Integer n = (lua_Integer)lua_rawlen(L, -2) + 1;
+    lua_rawseti(L, -2, n);
+    for (; n > TUI_UNDO_KEEP; n--) {
+        for (lua_Integer i = 1; i < n; i++) lua_rawgeti(L, -1, i + 1), lua_rawseti(L, -2, i);
+        lua_pushnil(L);
+        lua_rawseti(L, -2, n);
+    }
     lua_pop(L, 1);
 }
 

@@ -25,6 +25,10 @@ typedef struct TuiOp {
 } TuiOp;
 /* A note on what else changed goes to t->op_note. */
 int tui_model_op(Tui *t, const TuiOp *op);
+/* The undo list keeps the last TUI_UNDO_KEEP changes (each holds a whole
+ * scenario, about 9 kB), the oldest dropped first; redo holds at most as
+ * many, being filled from undo. */
+#define TUI_UNDO_KEEP 100
 int tui_model_undo(Tui *t);
 int tui_model_redo(Tui *t);
 /* The text an edit prompt starts with ("" when there is none). */
