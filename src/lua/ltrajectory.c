@@ -28,6 +28,19 @@ typedef struct LColumn {
     double scale;
 } LColumn;
 
+/* The collector counts only what Lua allocates, and a trajectory's rows
+ * (their steps, and the rows once made: a megabyte for a full flight) are
+ * not: each new trajectory, and its rows when they are made, add their
+ * bytes to its debt, so that dropped ones are collected as fast as new ones
+ * come. Without it a loop of 300 simulations of a preset held 80 MB of dropped
+ * rows behind a Lua heap of 200 kB. Not while the collector is stopped
+ * (a sandbox stops it; a step would restart it). */
+static void count_external(lua_State *L, size_t bytes)
+{
+    size_t kb = bytes >> 10;
+    if (kb && lua_gc(L, LUA_GCISRUNNING)) lua_gc(L, LUA_GCSTEP, kb > INT_MAX ? INT_MAX : (int)kb);
+}
+
 /* The trajectory at idx with its rows made (they are made on the first
  * access that needs them: trajectory.h). */
 static LTraj *check_rows(lua_State *L, int idx)
@@ -35,7 +48,10 @@ static LTraj *check_rows(lua_State *L, int idx)
     LTraj *t = luaL_checkudata(L, idx, SJL_TRAJECTORY);
     if (!t->tr.lazy) return t;
     SjErr err = {0};
+    size_t before = sj_traj_bytes(&t->tr);
     if (sj_traj_rows(&t->tr, &err)) luaL_error(L, "trajectory rows: %s", err.msg);
+    size_t after = sj_traj_bytes(&t->tr);
+    if (after > before) count_external(L, after - before);
     return t;
 }
 
@@ -62,28 +78,6 @@ SjTrajectory *sjl_checktrajectory(lua_State *L, int idx)
     return &((LTraj *)luaL_checkudata(L, idx, SJL_TRAJECTORY))->tr;
 }
 
-/* The bytes a trajectory holds outside Lua's heap (its columns' and
- * events' buffers, as allocated). */
-static size_t external_bytes(const SjTrajectory *tr)
-{
-    size_t b = tr->evcap * sizeof *tr->ev;
-    for (int i = 0; i < SJ_NCOLS; i++)
-        if (tr->col[i]) b += tr->cap * sizeof *tr->col[i];
-    return b;
-}
-
-/* The collector counts only what Lua allocates, and a trajectory's rows
- * (a megabyte for a full flight) are not: each new trajectory adds them to
- * its debt, so that dropped ones are collected as fast as new ones come.
- * Without it a loop of 300 simulations of a preset held 80 MB of dropped
- * rows behind a Lua heap of 200 kB. Not while the collector is stopped
- * (a sandbox stops it; a step would restart it). */
-static void count_external(lua_State *L, const SjTrajectory *tr)
-{
-    size_t kb = external_bytes(tr) >> 10;
-    if (kb && lua_gc(L, LUA_GCISRUNNING)) lua_gc(L, LUA_GCSTEP, kb > INT_MAX ? INT_MAX : (int)kb);
-}
-
 void sjl_pushtrajectory(lua_State *L, SjTrajectory *tr, const SjScenario *sc, int scenario_idx)
 {
     if (scenario_idx) scenario_idx = lua_absindex(L, scenario_idx);
@@ -96,7 +90,7 @@ void sjl_pushtrajectory(lua_State *L, SjTrajectory *tr, const SjScenario *sc, in
     if (scenario_idx) lua_pushvalue(L, scenario_idx);
     else sjl_pushscenario(L, sc);
     lua_setiuservalue(L, -2, UV_SCENARIO);
-    count_external(L, &t->tr);
+    count_external(L, sj_traj_bytes(&t->tr));
 }
 
 static int setnum(lua_State *L, const char *k, double v)
