@@ -2,7 +2,7 @@
 test_inc = include_directories('.')
 
 core_tests = [
-  'atmosphere', 'isp', 'integrate', 'physics', 'flight', 'flight_limits', 'validate', 'schema', 'heating', 'throttle', 'earth',
+  'atmosphere', 'isp', 'integrate', 'physics', 'flight', 'flight_limits', 'validate', 'schema', 'heating', 'throttle', 'earth', 'table_grid',
 ]
 foreach t : core_tests
   exe = executable('test_' + t, 'core/test_' + t + '.c',
@@ -35,6 +35,9 @@ lua_interp = find_program('lua5.4', required : false)
 test('lua_api', skipjet_exe, args : ['run', src_root / 'tests/lua/test_api.lua'],
   suite : ['skipjet', 'lua'], protocol : 'tap', timeout : 300, workdir : src_root)
 test('lua_scenario_input', skipjet_exe, args : ['run', src_root / 'tests/lua/test_scenario_input.lua'],
+  suite : ['skipjet', 'lua'], protocol : 'tap', timeout : 300, workdir : src_root)
+# table files: where they are found, malformed ones, Table 1 from its CSV
+test('lua_tables', skipjet_exe, args : ['run', src_root / 'tests/lua/test_tables.lua'],
   suite : ['skipjet', 'lua'], protocol : 'tap', timeout : 300, workdir : src_root)
 test('lua_models', skipjet_exe, args : ['run', src_root / 'tests/lua/test_models.lua'],
   suite : ['skipjet', 'lua'], protocol : 'tap', timeout : 300, workdir : src_root)

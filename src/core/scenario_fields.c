@@ -91,7 +91,8 @@ const SjField sj_fields[] = {
         "intake capture area; 0 means the mid-section area S"),
     {.path = "engine.isp_table", .type = SJ_FT_ISP_TABLE, MEMBER(engine.table),
      .aux = offsetof(SjScenario, engine.has_table), .scale = 1, .unit = "",
-     .doc = "your own table: `{M = {...}, H = {...} (m), isp = {{...}, ...} (one row per M)}`; absent: Table 1"},
+     .doc = "your own table: `{M = {...}, H = {...} (m), isp = {{...}, ...} (one row per M)}` or a CSV file's name "
+            "(see Table files); absent: Table 1"},
 
     ENUM("boost.kind", boost.kind, boost_names, "none", SJ_FF_SWITCH,
          "no `boost` table: start at `start`; a table adds a boost from the ground, `\"solid\"` (the "

@@ -33,6 +33,7 @@
 #include <time.h>
 #include <unistd.h>
 
+#include "lscenario.h"
 #include "lskipjet.h"
 
 #define HOOK_STEP 1000 /* instructions between two count hooks */
@@ -405,12 +406,29 @@ static void run_text(lua_State *L, const char *chunkname, const char *label, con
         luaL_error(L, "%s: a scenario file must return a table (got %s)", label, luaL_typename(L, -1));
 }
 
-static void validate_and_push(lua_State *L, const char *label)
+static int validate(lua_State *L)
 {
-    if (sjl_toscenario_msg(L, -1, &(SjScenario){0}))
-        luaL_error(L, "%s: %s", label, lua_tostring(L, -1));
-    sjl_pushscenario_from(L, -1);
-    lua_remove(L, -2);
+    if (sjl_toscenario_msg(L, 1, &(SjScenario){0})) return lua_error(L);
+    sjl_pushscenario_from(L, 1);
+    return 1;
+}
+
+/* The table at the top -> a scenario object in its place; the tables it
+ * names as files are found from the folder of `file` (NULL: the current
+ * directory), sandboxed. */
+static void validate_and_push(lua_State *L, const char *label, const char *file)
+{
+    luaL_checkstack(L, 6, "scenario");
+    int t = lua_gettop(L);
+    sjl_table_dir_save(L);
+    sjl_table_dir_set(L, file, 1);
+    lua_pushcfunction(L, validate);
+    lua_pushvalue(L, t);
+    int rc = lua_pcall(L, 1, 1, 0);
+    sjl_table_dir_restore(L, t + 1);
+    if (rc != LUA_OK) luaL_error(L, "%s: %s", label, lua_tostring(L, -1));
+    lua_replace(L, t);
+    lua_settop(L, t);
 }
 
 int sjl_load_scenario_file(lua_State *L, const char *path, const char *label, const SjlBudgets *b)
@@ -429,7 +447,7 @@ int sjl_load_scenario_file(lua_State *L, const char *path, const char *label, co
         stem(L, path);
         lua_setfield(L, -2, "name");
     }
-    validate_and_push(L, label);
+    validate_and_push(L, label, path);
     return 1;
 }
 
@@ -439,7 +457,7 @@ int sjl_load_source(lua_State *L, const char *src, size_t len, const char *label
     lua_pushlstring(L, src, len);
     run_text(L, chunkname, label, b);
     lua_remove(L, -2);
-    validate_and_push(L, label);
+    validate_and_push(L, label, NULL);
     return 1;
 }
 

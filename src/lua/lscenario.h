@@ -9,6 +9,7 @@
 #define SJ_LSCENARIO_H
 
 #include "lskipjet.h"
+#include "table_grid.h"
 
 /* Deepest nesting a scenario value may have (a schedule is 2, an Isp table
  * 3); deeper tables are refused wherever a scenario is read or written. */
@@ -38,6 +39,26 @@ void sjl_push_field(lua_State *L, const SjField *f, const SjScenario *sc);
 /* Pushes a copy of the value at idx, tables copied deeply (raw). Only for
  * values the validation has accepted: raises beyond SJL_MAX_DEPTH. */
 void sjl_deep_copy(lua_State *L, int idx);
+
+/* Is f a table that may be given as a file name (its value then the
+ * table read, not the name)? */
+int sjl_is_table_field(const SjField *f);
+
+/* {==== table files (ltable_file.c) ====} */
+
+/* Reads the CSV file named by the string at idx for field (a table of
+ * M or of M and H) into g: found as the state's table folder says (see
+ * sjl_table_dir_set). Returns 0, or -1 with the message pushed (naming the
+ * field and the file). */
+int sjl_table_file(lua_State *L, const char *field, int idx, SjGrid *g);
+
+/* While a scenario file is validated its tables are found from its folder
+ * (the folder of `file`; NULL: the current directory), and, sandboxed,
+ * only there and below. save pushes the state's folder (two values) and
+ * restore (given the index of the first) puts it back. */
+void sjl_table_dir_save(lua_State *L);
+void sjl_table_dir_restore(lua_State *L, int saved);
+void sjl_table_dir_set(lua_State *L, const char *file, int sandboxed);
 
 /* tostring(sc) */
 int sjl_scenario_source(lua_State *L);

@@ -39,6 +39,8 @@ const SjField *sjl_group_switch(const char *group, size_t len)
     return NULL;
 }
 
+int sjl_is_table_field(const SjField *f) { return f->type == SJ_FT_ISP_TABLE; }
+
 static void push_isp_table(lua_State *L, const SjIspTable *t)
 {
     lua_createtable(L, 0, 3);
@@ -179,12 +181,16 @@ static int push_given(lua_State *L, int U, const SjField *f, const SjScenario *s
 {
     if (U && lua_istable(L, U)) {
         lua_pushstring(L, sj_field_key(f));
-        if (lua_rawget(L, U) != LUA_TNIL) {
+        int t = lua_rawget(L, U);
+        if (t == LUA_TSTRING && sjl_is_table_field(f)) {
+            lua_pop(L, 1); /* a table file: the scenario holds what was read */
+        } else if (t != LUA_TNIL) {
             sjl_deep_copy(L, -1);
             lua_remove(L, -2);
             return 1;
+        } else {
+            lua_pop(L, 1);
         }
-        lua_pop(L, 1);
     }
     sjl_push_field(L, f, sc);
     if (!lua_isnil(L, -1)) return 1;

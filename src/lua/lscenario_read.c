@@ -186,7 +186,7 @@ static int isp_values(lua_State *L, int idx, SjIspTable *t)
 
 static int parse_isp_table(lua_State *L, int idx, SjIspTable *t)
 {
-    if (!lua_istable(L, idx)) return sjl_type_error(L, "engine.isp_table", "a table {M=, H=, isp=}", idx);
+    if (!lua_istable(L, idx)) return sjl_type_error(L, "engine.isp_table", "a table {M=, H=, isp=} or a file name", idx);
     lua_pushnil(L);
     while (lua_next(L, idx)) {
         lua_pop(L, 1);
@@ -200,6 +200,39 @@ static int parse_isp_table(lua_State *L, int idx, SjIspTable *t)
     memset(t, 0, sizeof *t);
     if (isp_axis(L, idx, "M", t->M, &t->nM) || isp_axis(L, idx, "H", t->H_m, &t->nH)) return -1;
     return isp_values(L, idx, t);
+}
+
+/* engine.isp_table = "file.csv": a grid of M and H of at most
+ * SJ_ISP_MAXN nodes per axis, checked here so that the message names the
+ * file */
+static int isp_table_file(lua_State *L, int idx, SjIspTable *t)
+{
+    SjGrid g;
+    if (sjl_table_file(L, "engine.isp_table", idx, &g)) return -1;
+    size_t len;
+    const char *path = lua_tolstring(L, idx, &len);
+    char shown[64];
+    sjl_printable(path, len, shown, sizeof shown);
+    if (g.nH == 0) {
+        lua_pushfstring(L, "engine.isp_table: \"%s\": expected a grid of M and H (header \"M \\ H_km,...\")", shown);
+        return -1;
+    }
+    if (g.nM > SJ_ISP_MAXN || g.nH > SJ_ISP_MAXN) {
+        lua_pushfstring(L, "engine.isp_table: \"%s\": needs 2 to %d Mach numbers and altitudes (got %d x %d)", shown,
+                        SJ_ISP_MAXN, g.nM, g.nH);
+        return -1;
+    }
+    memset(t, 0, sizeof *t);
+    t->nM = g.nM, t->nH = g.nH;
+    memcpy(t->M, g.M, sizeof t->M);
+    memcpy(t->H_m, g.H_m, sizeof t->H_m);
+    for (int i = 0; i < g.nM; i++) memcpy(t->isp[i], g.v[i], sizeof t->isp[i]);
+    SjErr err;
+    if (sj_isp_table_check(t, &err)) {
+        lua_pushfstring(L, "%s (in \"%s\")", err.msg, shown);
+        return -1;
+    }
+    return 0;
 }
 
 /* the keys of burn b: 1, 2 and optionally "throttle" */
@@ -354,7 +387,7 @@ static int set_field(lua_State *L, const SjField *f, int idx, SjScenario *sc)
     case SJ_FT_ENUM: return parse_enum(L, f, idx, p);
     case SJ_FT_ISP: return set_isp(L, f, idx, sc);
     case SJ_FT_ISP_TABLE:
-        if (parse_isp_table(L, idx, p)) return -1;
+        if (lua_type(L, idx) == LUA_TSTRING ? isp_table_file(L, idx, p) : parse_isp_table(L, idx, p)) return -1;
         *(int *)((char *)sc + f->aux) = 1;
         return 0;
     case SJ_FT_SCHEDULE: return parse_schedule(L, idx, p);

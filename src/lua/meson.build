@@ -1,7 +1,7 @@
 # The Lua binding: one set of sources, built into the program (sjlua_dep)
 # and as the C module skipjet.so for a stock lua5.4.
 sjlua_sources = files('lskipjet.c', 'lpaths.c', 'lsandbox.c', 'lfiles.c',
-  'lscenario.c', 'lscenario_read.c', 'lscenario_push.c', 'lscenario_source.c', 'ltrajectory.c',
+  'lscenario.c', 'lscenario_read.c', 'lscenario_push.c', 'lscenario_source.c', 'ltable_file.c', 'ltrajectory.c',
   'lplot.c', 'lplot_spec.c',
   'loptimize.c', 'loptimize_opts.c', 'loptimize_run.c', 'loptimize_result.c', 'loptimize_front.c',
   'lbatch_plan.c', 'lbatch_run.c', 'lprogress.c')
