@@ -21,6 +21,11 @@ test('cancel_rows', executable('test_cancel_rows', 'core/test_cancel_rows.c',
     include_directories : test_inc, dependencies : [core_dep, threads]),
   suite : ['skipjet', 'core', 'threads'], protocol : 'tap', timeout : 300)
 
+# the Isp patches built once per table and the table cell, from several threads
+test('isp_threads', executable('test_isp_threads', 'core/test_isp_threads.c',
+    include_directories : test_inc, dependencies : [core_dep, threads]),
+  suite : ['skipjet', 'core', 'threads'], protocol : 'tap', timeout : 300)
+
 test('atomic_file', executable('test_atomic_file', 'util/test_atomic_file.c',
     include_directories : test_inc, dependencies : [util_dep]),
   suite : ['skipjet', 'util'], protocol : 'tap', timeout : 60)

@@ -1,4 +1,5 @@
 #include "isp.h"
+#include "isp_patches.h"
 
 #include <math.h>
 #include <string.h>
@@ -40,66 +41,6 @@ int sj_isp_table_check(const SjIspTable *t, SjErr *err)
                 return sj_err(err, SJ_EINVAL, "engine.isp_table.isp[%d][%d]: must be in [%g, %g] m/s (got %g)",
                               i + 1, j + 1, SJ_ISP_MIN, SJ_ISP_MAX, sj_printable(t->isp[i][j]));
     return SJ_OK;
-}
-
-/* Derivative at node i of the parabola through nodes i-1, i, i+1 (one-sided
- * three-point at the ends): shared by both cells that meet at a node, so the
- * bicubic surface is C1. */
-static double node_slope(const double *x, const double *f, int n, int stride, int i)
-{
-#define F(k) f[(k) * stride]
-    if (n == 2) return (F(1) - F(0)) / (x[1] - x[0]);
-    if (i == 0) {
-        double h0 = x[1] - x[0], h1 = x[2] - x[1];
-        return -(2 * h0 + h1) / (h0 * (h0 + h1)) * F(0) + (h0 + h1) / (h0 * h1) * F(1)
-               - h0 / (h1 * (h0 + h1)) * F(2);
-    }
-    if (i == n - 1) {
-        double h0 = x[n - 2] - x[n - 3], h1 = x[n - 1] - x[n - 2];
-        return h1 / (h0 * (h0 + h1)) * F(n - 3) - (h0 + h1) / (h0 * h1) * F(n - 2)
-               + (2 * h1 + h0) / (h1 * (h0 + h1)) * F(n - 1);
-    }
-    double hl = x[i] - x[i - 1], hr = x[i + 1] - x[i];
-    return (hl * hl * (F(i + 1) - F(i)) + hr * hr * (F(i) - F(i - 1))) / (hl * hr * (hl + hr));
-#undef F
-}
-
-static void build_patches(SjIspModel *m)
-{
-    const SjIspTable *t = &m->tab;
-    double fx[SJ_ISP_MAXN][SJ_ISP_MAXN], fy[SJ_ISP_MAXN][SJ_ISP_MAXN], fxy[SJ_ISP_MAXN][SJ_ISP_MAXN];
-    for (int i = 0; i < t->nM; i++)
-        for (int j = 0; j < t->nH; j++) {
-            fx[i][j] = node_slope(t->M, &t->isp[0][j], t->nM, SJ_ISP_MAXN, i);
-            fy[i][j] = node_slope(t->H_m, &t->isp[i][0], t->nH, 1, j);
-        }
-    for (int i = 0; i < t->nM; i++)
-        for (int j = 0; j < t->nH; j++) fxy[i][j] = node_slope(t->H_m, &fx[i][0], t->nH, 1, j);
-
-    static const double H[4][4] = {{1, 0, 0, 0}, {0, 0, 1, 0}, {-3, 3, -2, -1}, {2, -2, 1, 1}};
-    for (int i = 0; i + 1 < t->nM; i++)
-        for (int j = 0; j + 1 < t->nH; j++) {
-            double hu = t->M[i + 1] - t->M[i], hv = t->H_m[j + 1] - t->H_m[j];
-            double F[4][4];
-            for (int a = 0; a < 2; a++)
-                for (int b = 0; b < 2; b++) {
-                    F[a][b] = t->isp[i + a][j + b];
-                    F[a][b + 2] = fy[i + a][j + b] * hv;
-                    F[a + 2][b] = fx[i + a][j + b] * hu;
-                    F[a + 2][b + 2] = fxy[i + a][j + b] * hu * hv;
-                }
-            double T[4][4] = {{0}};
-            for (int a = 0; a < 4; a++)
-                for (int b = 0; b < 4; b++)
-                    for (int k = 0; k < 4; k++) T[a][b] += H[a][k] * F[k][b];
-            double *c = m->patch[i][j];
-            for (int a = 0; a < 4; a++)
-                for (int b = 0; b < 4; b++) {
-                    double s = 0;
-                    for (int k = 0; k < 4; k++) s += T[a][k] * H[b][k];
-                    c[a * 4 + b] = s;
-                }
-        }
 }
 
 /* The cell [x_i, x_i+1) that holds v (the first or the last one beyond
@@ -201,7 +142,7 @@ static int build_fit(SjIspModel *m)
 int sj_isp_init(SjIspModel *m, const SjIspTable *tab, SjIspSource src, SjInterp interp,
                 SjEnvelope env, double isp_const, SjErr *err)
 {
-    /* no memset: the patches are written by build_patches, the fit by build_fit */
+    /* no memset: the patches are written by sj_isp_patches, the fit by build_fit */
     m->source = src;
     m->interp = interp;
     m->envelope = env;
@@ -213,7 +154,7 @@ int sj_isp_init(SjIspModel *m, const SjIspTable *tab, SjIspSource src, SjInterp 
     if (rc) return rc;
     for (int i = 0; i + 1 < m->tab.nM; i++) m->inv_dM[i] = 1.0 / (m->tab.M[i + 1] - m->tab.M[i]);
     for (int j = 0; j + 1 < m->tab.nH; j++) m->inv_dH[j] = 1.0 / (m->tab.H_m[j + 1] - m->tab.H_m[j]);
-    if (src == SJ_ISP_TABLE) build_patches(m);
+    if (src == SJ_ISP_TABLE) sj_isp_patches(m);
     m->fit_max_rel_err = NAN;
     if (src == SJ_ISP_FIT && build_fit(m))
         return sj_err(err, SJ_EINVAL, "engine.isp_table: the polynomial fit is singular");
@@ -250,7 +191,7 @@ double sj_isp_eval(const SjIspModel *m, double M, double H_m, int *outside)
     return sj_isp_eval_near(m, M, H_m, outside, &c);
 }
 
-double sj_isp_eval_near(const SjIspModel *m, double M, double H_m, int *outside, SjIspCell *cell)
+double sj_isp_eval_far(const SjIspModel *m, double M, double H_m, int *outside, SjIspCell *cell)
 {
     if (m->source == SJ_ISP_CONST) {
         if (outside) *outside = 0;

@@ -71,10 +71,38 @@ typedef struct SjIspCell {
     int i, j;
 } SjIspCell;
 
-/* sj_isp_eval starting from *cell, which it updates; the same value. */
-double sj_isp_eval_near(const SjIspModel *m, double M, double H_m, int *outside, SjIspCell *cell);
+/* sj_isp_eval starting from *cell, which it updates; the same value.
+ * Inline where (M, H) lies inside that cell of a table (the right-hand
+ * side's usual case, spared the call, the envelope test and the cell
+ * search), the rest out of line in sj_isp_eval_far; the same arithmetic
+ * either way (tests/core/test_isp.c). */
+static inline double sj_isp_eval_near(const SjIspModel *m, double M, double H_m, int *outside,
+                                      SjIspCell *cell);
+double sj_isp_eval_far(const SjIspModel *m, double M, double H_m, int *outside, SjIspCell *cell);
 
 /* Is (M, H) inside the table's rectangle? */
 int sj_isp_inside(const SjIspModel *m, double M, double H_m);
+
+static inline double sj_isp_eval_near(const SjIspModel *m, double M, double H_m, int *outside,
+                                      SjIspCell *cell)
+{
+    const SjIspTable *t = &m->tab;
+    int i = cell->i, j = cell->j;
+    /* the cell's half-open interior (its upper edges and NaN go the long way) */
+    if (m->source != SJ_ISP_TABLE || (unsigned)i >= (unsigned)(t->nM - 1) || (unsigned)j >= (unsigned)(t->nH - 1)
+        || !(M >= t->M[i] && M < t->M[i + 1] && H_m >= t->H_m[j] && H_m < t->H_m[j + 1]))
+        return sj_isp_eval_far(m, M, H_m, outside, cell);
+    if (outside) *outside = 0;
+    double u = (M - t->M[i]) * m->inv_dM[i];
+    double v = (H_m - t->H_m[j]) * m->inv_dH[j];
+    if (m->interp == SJ_INTERP_LINEAR) {
+        return (1 - u) * (1 - v) * t->isp[i][j] + u * (1 - v) * t->isp[i + 1][j]
+               + (1 - u) * v * t->isp[i][j + 1] + u * v * t->isp[i + 1][j + 1];
+    }
+    const double *c = m->patch[i][j];
+    double r[4];
+    for (int a = 0; a < 4; a++) r[a] = c[a * 4] + v * (c[a * 4 + 1] + v * (c[a * 4 + 2] + v * c[a * 4 + 3]));
+    return r[0] + u * (r[1] + u * (r[2] + u * r[3]));
+}
 
 #endif

@@ -10,6 +10,7 @@ core_sources = files(
   'atmosphere.c',
   'aero.c',
   'isp.c',
+  'isp_patches.c',
   'table_grid.c',
   'booster.c',
   'dynamics.c',

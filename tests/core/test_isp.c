@@ -1,5 +1,6 @@
 /* Isp(M, H): interpolation through the table's nodes, smoothness, the fit's
  * error, the envelope policies, and the shipped CSV equal to the table. */
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -109,6 +110,32 @@ int main(void)
                     }
                 }
         tap_ok(same, "from any starting cell the same value (%ld evaluations)", n);
+    }
+
+    /* the inline path (inside the last call's cell) against the out-of-line
+     * one, which searches the cell every time: walks that cross every cell
+     * edge, stop on the nodes themselves and leave the table */
+    {
+        const SjIspModel *models[] = {&lin, &cub, &clamp, &cut};
+        int same = 1;
+        long n = 0, moves = 0;
+        for (int k = 0; k < 4; k++) {
+            SjIspCell near = {0, 0}, far = {0, 0};
+            for (int s = 0; s < 20000; s++) {
+                /* a Lissajous walk over M 2.5-6.5, H 0-42 km, every 50th on a node */
+                double M = 4.5 + 2.0 * sin(0.0123 * s), H = 21000 + 21000 * sin(0.0071 * s + 1);
+                if (s % 50 == 0) M = t->M[(s / 50) % t->nM], H = t->H_m[(s / 350) % t->nH];
+                SjIspCell was = near;
+                int o0, o1;
+                double v1 = sj_isp_eval_near(models[k], M, H, &o1, &near);
+                double v0 = sj_isp_eval_far(models[k], M, H, &o0, &far);
+                same &= v1 == v0 && o1 == o0 && near.i == far.i && near.j == far.j;
+                moves += was.i != near.i || was.j != near.j;
+                n++;
+            }
+        }
+        tap_ok(same && moves > 1000, "inside the cell of the last call, the same value, flag and cell as a full "
+               "search (%ld evaluations, %ld cell changes)", n, moves);
     }
 
     /* the shipped CSV holds the same numbers */
