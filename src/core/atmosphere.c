@@ -22,29 +22,20 @@ static const double Lb[7] = {-0.0065, 0.0, 0.001, 0.0028, 0.0, -0.0028, -0.002};
  * (R* Tb)) or one exp and one log (gradient: p = pb (T/Tb)^-k with
  * k = g0 M0 / (R* L), so rho = exp(Ab - (k + 1) ln T)) instead of a pow and
  * a division. Built under pthread_once (the optimiser's threads fly
- * concurrently); `ready` spares the call once built. */
+ * concurrently); `sj_air_ready` spares the call once built. */
 static double Tb[8], Pb[8], Rhob[8], Kb[7], Ab[7];
 /* above 86 km: ln of the ratio of consecutive nodes */
 #define NUP 12
 static double lnp_up[NUP - 1], lnr_up[NUP - 1];
 static pthread_once_t layers_once = PTHREAD_ONCE_INIT;
-static atomic_int ready;
+atomic_int sj_air_ready;
 
-/* The flight model's air (sj_air): on pieces of AIR_DZ of geometric
- * altitude from AIR_Z0, the density and 1/a as cubics in d = z - (the
- * piece's start) with the formulae's values and slopes at its ends
- * (Hermite). A layer base splits its piece in two, each with its own
- * cubic (the upper one in air_upper). Geometric pieces spare the call the
- * geopotential's division. The error, max |d4 f/dz4| dz^4 / 384, is at
- * most 2e-11 relative for the density and 1e-13 for 1/a
- * (tests/core/test_atmosphere.c). */
-#define AIR_Z0 (-5000.0)
-#define AIR_DZ 50.0
-#define AIR_N 1818 /* to 85 900 m, below the last layer's top */
-static double air_piece[AIR_N][8]; /* rho c0..c3, 1/a c0..c3 */
-static double air_split[AIR_N];    /* z of a layer base inside piece k, else +inf */
-static unsigned char air_upper_of[AIR_N];
-static double air_upper[7][8];     /* the pieces above the layer bases */
+/* The flight model's air (sj_air, atmosphere.h): the cubics have the
+ * formulae's values and slopes at their pieces' ends (Hermite). Geometric
+ * pieces spare the call the geopotential's division. The error,
+ * max |d4 f/dz4| dz^4 / 384, is at most 2e-11 relative for the density and
+ * 1e-13 for 1/a (tests/core/test_atmosphere.c). */
+SjAirPieces sj_air_pieces;
 
 /* Above 86 km the standard is no longer a closed form in p and rho; skipjet
  * follows its published values (NOAA-S/T 76-1562, Table I) exponentially
@@ -86,7 +77,7 @@ static void init_layers(void)
         lnr_up[k] = log(rup[k + 1] / rup[k]);
     }
     init_air();
-    atomic_store_explicit(&ready, 1, memory_order_release);
+    atomic_store_explicit(&sj_air_ready, 1, memory_order_release);
 }
 
 /* c0..c3 of the cubic in d in [0, h] with values fa, fb and slopes ga, gb
@@ -130,21 +121,39 @@ static int layer_at(double z)
 static void init_air(void)
 {
     int nu = 0;
-    for (int k = 0; k < AIR_N; k++) {
-        double za = AIR_Z0 + k * AIR_DZ, zb = za + AIR_DZ;
+    for (int k = 0; k < SJ_AIR_N; k++) {
+        double za = SJ_AIR_Z0 + k * SJ_AIR_DZ, zb = za + SJ_AIR_DZ;
         int i = layer_at(za), j = layer_at(zb);
-        air_split[k] = INFINITY;
+        sj_air_pieces.split[k] = INFINITY;
         if (j == i) {
-            fit_piece(i, za, zb, air_piece[k]);
+            fit_piece(i, za, zb, sj_air_pieces.piece[k]);
             continue;
         }
         /* a layer base inside: z of H = Hb[j] */
         double zs = R0 * Hb[j] / (R0 - Hb[j]);
-        fit_piece(i, za, zs, air_piece[k]);
-        fit_piece(j, zs, zb, air_upper[nu]);
-        air_split[k] = zs;
-        air_upper_of[k] = (unsigned char)nu++;
+        fit_piece(i, za, zs, sj_air_pieces.piece[k]);
+        fit_piece(j, zs, zb, sj_air_pieces.upper[nu]);
+        sj_air_pieces.split[k] = zs;
+        sj_air_pieces.upper_of[k] = (unsigned char)nu++;
     }
+}
+
+/* The layer of the last call, checked first (a flight's calls stay in a
+ * layer for many steps). Shared by all threads: relaxed, since any start
+ * finds the same layer, and written only when it changes. */
+static atomic_int last_layer;
+
+/* The layer of geopotential H: the first one whose top is above H (the
+ * first layer below the ground, the seventh above its top, NaN in the
+ * first). */
+static int layer_of(double H)
+{
+    int i = atomic_load_explicit(&last_layer, memory_order_relaxed);
+    if ((i == 0 || H >= Hb[i]) && (i == 6 || H < Hb[i + 1])) return i;
+    i = 0;
+    while (i < 6 && H >= Hb[i + 1]) i++;
+    atomic_store_explicit(&last_layer, i, memory_order_relaxed);
+    return i;
 }
 
 double sj_geopotential(double z_m)
@@ -174,12 +183,11 @@ static double upper_T(double z)
 
 void sj_atmosphere(double z_m, SjAtmos *out)
 {
-    if (!atomic_load_explicit(&ready, memory_order_acquire)) pthread_once(&layers_once, init_layers);
+    if (!atomic_load_explicit(&sj_air_ready, memory_order_acquire)) pthread_once(&layers_once, init_layers);
     double T, p, rho, a;
     if (z_m <= 86000.0) {
         double H = sj_geopotential(z_m);
-        int i = 0;
-        while (i < 6 && H >= Hb[i + 1]) i++;
+        int i = layer_of(H);
         double TM = Tb[i] + Lb[i] * (H - Hb[i]);
         rho = layer_rho(i, H, TM);
         p = rho * RAIR * TM;
@@ -207,24 +215,16 @@ void sj_atmosphere(double z_m, SjAtmos *out)
     out->a_mps = a;
 }
 
-void sj_air(double z_m, double *rho, double *inv_a)
+void sj_air_slow(double z_m, double *rho, double *inv_a)
 {
-    if (!atomic_load_explicit(&ready, memory_order_acquire)) pthread_once(&layers_once, init_layers);
-    double x = (z_m - AIR_Z0) * (1 / AIR_DZ);
-    if (!(x >= 0 && x < AIR_N)) {
-        SjAtmos at;
-        sj_atmosphere(z_m, &at);
-        *rho = at.rho_kgm3;
-        *inv_a = 1 / at.a_mps;
+    if (!atomic_load_explicit(&sj_air_ready, memory_order_acquire)) pthread_once(&layers_once, init_layers);
+    double x = (z_m - SJ_AIR_Z0) * (1 / SJ_AIR_DZ);
+    if (x >= 0 && x < SJ_AIR_N) {
+        sj_air(z_m, rho, inv_a);
         return;
     }
-    int k = (int)x;
-    const double *c = air_piece[k];
-    double d = z_m - (AIR_Z0 + k * AIR_DZ);
-    if (z_m >= air_split[k]) {
-        c = air_upper[air_upper_of[k]];
-        d = z_m - air_split[k];
-    }
-    *rho = c[0] + d * (c[1] + d * (c[2] + d * c[3]));
-    *inv_a = c[4] + d * (c[5] + d * (c[6] + d * c[7]));
+    SjAtmos at;
+    sj_atmosphere(z_m, &at);
+    *rho = at.rho_kgm3;
+    *inv_a = 1 / at.a_mps;
 }

@@ -18,7 +18,7 @@ struct SjDynCache {
 /* The flight condition at (H, V): air, Mach, dynamic pressure, gravity
  * (inverse-square: g0 (R / r)^2 with 1/r, which the caller keeps), heat
  * rate. */
-static double condition(double H, double V, SjForces *f)
+static inline __attribute__((always_inline)) double condition(double H, double V, SjForces *f)
 {
     double rho, inv_a;
     sj_air(H, &rho, &inv_a);
@@ -31,8 +31,9 @@ static double condition(double H, double V, SjForces *f)
     return inv_r;
 }
 
-/* The forces at y; returns 1/r for the right-hand side. */
-static double forces(const SjDynamics *d, const double *y, SjForces *f)
+/* The forces at y; returns 1/r for the right-hand side. Inline in it (a
+ * call cost it spills of everything live across). */
+static inline __attribute__((always_inline)) double forces(const SjDynamics *d, const double *y, SjForces *f)
 {
     double H = y[SJ_Y_H], V = y[SJ_Y_V];
     double inv_r = condition(H, V, f);

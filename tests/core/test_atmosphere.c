@@ -113,6 +113,37 @@ int main(void)
         worst_p = fmax(worst_p, rel(s.p_Pa, p));
         worst_a = fmax(worst_a, rel(s.a_mps, a));
     }
+    /* at every layer base and the top of the layers (84 852 m', the layers
+     * end at 86 km geometric just above it), just below, on and just above,
+     * against the formulae with pow; visited in an order
+     * that jumps between far layers and steps to neighbours, so the layer of
+     * the last call is in turn right, one off and far off */
+    {
+        static const double bases[7] = {11000, 20000, 32000, 47000, 51000, 71000, 84852};
+        static const double offs[7] = {-1, -1e-3, -1e-9, 0, 1e-9, 1e-3, 1};
+        double worst = 0, worst_air = 0;
+        int n = 0;
+        for (int rep = 0; rep < 2; rep++)
+            for (int k = 0; k < 7 * 7; k++) {
+                int b = rep ? (k * 3) % 7 : k / 7, o = rep ? (k * 5) % 7 : k % 7;
+                double H = bases[b] + offs[o], r0 = 6356766.0, z = r0 * H / (r0 - H);
+                if (z > 86000) continue;
+                double p, rho, a;
+                reference(z, &p, &rho, &a);
+                SjAtmos s;
+                sj_atmosphere(z, &s);
+                worst = fmax(worst, fmax(rel(s.rho_kgm3, rho), fmax(rel(s.p_Pa, p), rel(s.a_mps, a))));
+                double r, ia;
+                sj_air(z, &r, &ia);
+                worst_air = fmax(worst_air, fmax(rel(r, s.rho_kgm3), rel(ia, 1 / s.a_mps)));
+                /* a call far away in between: the next one starts from another layer */
+                if (k % 2) sj_atmosphere(k % 4 == 1 ? -3000 : 80000, &s);
+                n++;
+            }
+        tap_ok(worst <= 1e-13, "%d points at the layer bases: rho, p and a within %.2g of the formulae with pow",
+               n, worst);
+        tap_ok(worst_air <= 1e-10, "the flight model's air there within %.2g of sj_atmosphere", worst_air);
+    }
     /* the flight model's air: cubic pieces, within their error bound */
     double air_rho = 0, air_ia = 0, air_at = 0;
     for (double z = -5000; z <= 120000; z += 0.377) {
