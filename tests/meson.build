@@ -3,6 +3,7 @@ test_inc = include_directories('.')
 
 core_tests = [
   'atmosphere', 'isp', 'integrate', 'physics', 'flight', 'flight_limits', 'validate', 'schema', 'heating', 'throttle', 'earth', 'table_grid',
+  'bank',
 ]
 foreach t : core_tests
   exe = executable('test_' + t, 'core/test_' + t + '.c',
@@ -48,6 +49,8 @@ test('lua_models', skipjet_exe, args : ['run', src_root / 'tests/lua/test_models
   suite : ['skipjet', 'lua'], protocol : 'tap', timeout : 300, workdir : src_root)
 # rows made on demand against the rows the flight recorded as it flew
 test('lua_rows', skipjet_exe, args : ['run', src_root / 'tests/lua/test_rows.lua'],
+  suite : ['skipjet', 'lua'], protocol : 'tap', timeout : 300, workdir : src_root)
+test('lua_bank', skipjet_exe, args : ['run', src_root / 'tests/lua/test_bank.lua'],
   suite : ['skipjet', 'lua'], protocol : 'tap', timeout : 300, workdir : src_root)
 test('lua_earth', skipjet_exe, args : ['run', src_root / 'tests/lua/test_earth.lua'],
   suite : ['skipjet', 'lua'], protocol : 'tap', timeout : 300, workdir : src_root)

@@ -1,6 +1,7 @@
 #include "dynamics_rotating.h"
 
 #include <math.h>
+#include <stddef.h>
 
 #include "earth.h"
 #include "trig.h"
@@ -52,6 +53,16 @@ static void rotation_terms(double omega, double r, const double *u, const double
     a[2] = 0;
 }
 
+void sj_rot_set_bank(SjRotating *R, double sigma, const SjBankSchedule *b)
+{
+    R->bank = b && b->n > 0 ? b : NULL;
+    R->cos_bank = cos(sigma), R->sin_bank = sin(sigma);
+    R->t0 = NAN;
+    R->nkink = R->bank ? sj_bank_kinks(b, R->kink) : 0;
+}
+
+void sj_rot_bank_start(SjRotating *R, double t) { R->t0 = t; }
+
 int sj_rot_rhs(double t, const double *y, double *dy, void *ud)
 {
     const SjRotating *R = ud;
@@ -73,12 +84,17 @@ int sj_rot_rhs(double t, const double *y, double *dy, void *ud)
     }
     cross(u, w, n);
     rotation_terms(R->omega, r, u, v, a);
+    double cb = R->cos_bank, sb = R->sin_bank;
+    if (R->bank) {
+        double sigma = sj_bank_at(R->bank, t - R->t0);
+        cb = cos(sigma), sb = sin(sigma);
+    }
     dy[SJ_Y_V] += dot(a, vhat);
     double Vc = V * c, kappa = 0;
     if (!d->hold_theta) {
-        dy[SJ_Y_TH] = (f->Y * R->cos_bank * inv_m - f->g * c) / V + Vc / r + dot(a, l) / V;
+        dy[SJ_Y_TH] = (f->Y * cb * inv_m - f->g * c) / V + Vc / r + dot(a, l) / V;
         /* the heading is undefined in vertical flight: no turn there */
-        if (fabs(Vc) > 1e-9 * fabs(V)) kappa = (dot(a, n) - f->Y * R->sin_bank * inv_m) / Vc;
+        if (fabs(Vc) > 1e-9 * fabs(V)) kappa = (dot(a, n) - f->Y * sb * inv_m) / Vc;
     }
     directions(u, w, Vc / r, kappa, dy + R->iu);
     return 0;

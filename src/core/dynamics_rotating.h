@@ -24,14 +24,28 @@
 #ifndef SJ_DYNAMICS_ROTATING_H
 #define SJ_DYNAMICS_ROTATING_H
 
+#include "bank.h"
 #include "dynamics.h"
 
 typedef struct SjRotating {
     SjDynamics *dyn;   /* the planar model whose forces this one uses */
     double omega;      /* rad/s, the Earth's rate; 0: a sphere at rest */
-    double cos_bank, sin_bank;
+    double cos_bank, sin_bank; /* a constant bank */
+    /* a scheduled bank instead (NULL: the constant): sigma at t - t0,
+     * t0 the basic segment's start (NaN before it: the first node's) */
+    const SjBankSchedule *bank;
+    double t0;
+    int nkink;         /* the schedule's kinks, s from t0 (sj_bank_kinks) */
+    double kink[SJ_BANK_MAXN];
     int iu;            /* y[iu .. iu+2]: u; y[iu+3 .. iu+5]: w */
 } SjRotating;
+
+/* The bank of R: a constant sigma (rad), or the schedule b (n > 0; kept
+ * by the caller, read at every call) with its kinks. */
+void sj_rot_set_bank(SjRotating *R, double sigma, const SjBankSchedule *b);
+
+/* The basic segment starts at t: the schedule's clock starts. */
+void sj_rot_bank_start(SjRotating *R, double t);
 
 /* u and w at latitude lat, longitude lon, heading azimuth (rad; azimuth
  * clockwise from north). */

@@ -273,6 +273,8 @@ static void start_basic(Flight *F, double t, double *y)
     start_extremes(s, y);
     F->Q_basic = y[SJ_Y_Q];
     sj_models_basic(&F->mod, y);
+    sj_models_basic_start(&F->mod, t);
+    F->ev.active[E_KINK_BANK] = F->mod.rot.iu >= 0 && F->mod.rot.nkink > 0;
     F->m_basic = y[SJ_Y_M];
     F->m_fuel_out = y[SJ_Y_M] - sc->vehicle.fuel;
     F->dyn.lift_on = 1;

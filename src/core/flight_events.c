@@ -45,7 +45,6 @@ static const double air_kinks[7] = {
 
 static void ev_eval(double t, const double *y, double *g, void *ud)
 {
-    (void)t;
     Flight *F = ud;
     const SjScenario *sc = F->sc;
     g[E_GROUND] = y[SJ_Y_H];
@@ -57,6 +56,8 @@ static void ev_eval(double t, const double *y, double *g, void *ud)
     g[E_GUIDE] = y[SJ_Y_V] - sc->boost.guide_speed;
     g[E_KINK_AIR] = kinks(air_kinks, 7, F->cruise ? F->dyn.cruise_H : y[SJ_Y_H]);
     g[E_KINK_M] = g[E_KINK_H] = 1;
+    const SjRotating *R = &F->mod.rot;
+    g[E_KINK_BANK] = F->ev.active[E_KINK_BANK] ? kinks(R->kink, R->nkink, t - R->t0) : 1;
     if (F->ev.active[E_ENV_MLO]) {
         const SjIspTable *tb = &F->isp->tab;
         double H, M = mach_at(F, y, &H);
@@ -153,6 +154,6 @@ void sj_flight_setup_events(Flight *F)
         ev->cut[k] = !cutoff;
         ev->gtol[k] = k <= E_ENV_MHI ? 1e-9 : 1e-6;
     }
-    ev->cut[E_KINK_AIR] = ev->cut[E_KINK_M] = ev->cut[E_KINK_H] = 1;
+    ev->cut[E_KINK_AIR] = ev->cut[E_KINK_M] = ev->cut[E_KINK_H] = ev->cut[E_KINK_BANK] = 1;
     ev->active[E_GROUND] = ev->active[E_KINK_AIR] = 1;
 }

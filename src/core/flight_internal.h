@@ -24,8 +24,8 @@ enum {
     E_ENV_MLO, E_ENV_MHI, E_ENV_HLO, E_ENV_HHI, /* Isp table edges */
     /* kinks of the right-hand side where steps end (cut events): the
      * atmosphere's layer bases (the density's slope jumps there), and the
-     * bilinear table's inner grid lines */
-    E_KINK_AIR, E_KINK_M, E_KINK_H,
+     * bilinear table's inner grid lines, a scheduled bank's nodes */
+    E_KINK_AIR, E_KINK_M, E_KINK_H, E_KINK_BANK,
     E_COUNT
 };
 

@@ -8,7 +8,7 @@
 
 unsigned sj_models_of(const SjScenario *sc)
 {
-    int earth = sc->earth.track || sc->earth.rotation || sc->vehicle.bank != 0;
+    int earth = sc->earth.track || sc->earth.rotation || sj_bank_nonzero(sc->vehicle.bank, &sc->vehicle.bank_nodes);
     return (sc->vehicle.nose_radius > 0 ? SJ_MODEL_NOSE : 0) | (earth ? SJ_MODEL_EARTH : 0);
 }
 
@@ -16,10 +16,10 @@ static void earth_init(SjFlightModels *m, const SjScenario *sc, SjDynamics *dyn)
 {
     m->models |= SJ_MODEL_EARTH;
     m->cols |= SJ_COLS_EARTH;
-    m->rot = (SjRotating){.dyn = dyn, .omega = sc->earth.rotation ? SJ_OMEGA_EARTH : 0,
-                          .cos_bank = cos(sc->vehicle.bank), .sin_bank = sin(sc->vehicle.bank), .iu = m->ny};
+    m->rot = (SjRotating){.dyn = dyn, .omega = sc->earth.rotation ? SJ_OMEGA_EARTH : 0, .iu = m->ny};
+    sj_rot_set_bank(&m->rot, sc->vehicle.bank, &sc->vehicle.bank_nodes);
     m->ny += 6;
-    m->coupled = sc->earth.rotation || sc->vehicle.bank != 0;
+    m->coupled = sc->earth.rotation || sj_bank_nonzero(sc->vehicle.bank, &sc->vehicle.bank_nodes);
     m->lat0 = sc->earth.lat0, m->lon0 = sc->earth.lon0, m->azimuth = sc->earth.azimuth;
 }
 
@@ -96,6 +96,11 @@ void sj_models_basic(SjFlightModels *m, const double *y)
 {
     if (m->i_qn >= 0) m->qn_basic = y[m->i_qn];
     if (m->rot.iu >= 0) memcpy(m->u_basic, y + m->rot.iu, sizeof m->u_basic);
+}
+
+void sj_models_basic_start(SjFlightModels *m, double t)
+{
+    if (m->rot.iu >= 0) sj_rot_bank_start(&m->rot, t);
 }
 
 void sj_models_row(const SjFlightModels *m, const double *y, double V, const SjForces *f, double *row)

@@ -65,6 +65,9 @@ void sj_models_start(const SjFlightModels *m, double *y);
 /* The basic segment starts at y: the after-boost integrals start here. */
 void sj_models_basic(SjFlightModels *m, const double *y);
 
+/* The basic segment starts at t: a scheduled bank's clock starts. */
+void sj_models_basic_start(SjFlightModels *m, double t);
+
 /* The models' columns of a row at y (speed V) with the forces f. */
 void sj_models_row(const SjFlightModels *m, const double *y, double V, const SjForces *f, double *row);
 

@@ -19,6 +19,7 @@ core_sources = files(
   'steppers.c',
   'dop853.c',
   'schedule.c',
+  'bank.c',
   'scenario_fields.c',
   'scenario.c',
   'trajectory.c',

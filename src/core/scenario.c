@@ -62,9 +62,13 @@ static int check_rules(const SjScenario *sc, SjErr *err)
         return sj_err(err, SJ_EINVAL,
                       "earth.rotation: a cruise holds lift = weight on a great circle without rotation; fly skip "
                       "or glide over a rotating Earth (earth.track = true gives a cruise its ground track)");
-    if (sc->mode == SJ_MODE_CRUISE && sc->vehicle.bank != 0)
+    if (sc->mode == SJ_MODE_CRUISE && sj_bank_nonzero(sc->vehicle.bank, &sc->vehicle.bank_nodes)) {
+        if (sc->vehicle.bank_nodes.n)
+            return sj_err(err, SJ_EINVAL, "vehicle.bank: a cruise flies wings level (got a schedule of %d node%s "
+                          "not 0 throughout)", sc->vehicle.bank_nodes.n, sc->vehicle.bank_nodes.n == 1 ? "" : "s");
         return sj_err(err, SJ_EINVAL, "vehicle.bank: a cruise flies wings level (got %g deg)",
                       sj_printable(sc->vehicle.bank / SJ_DEG));
+    }
     int adaptive = sc->integrator.method == SJ_METHOD_DOPRI5 || sc->integrator.method == SJ_METHOD_DOP853;
     if (!adaptive && !(sc->integrator.dt > 0))
         return sj_err(err, SJ_EINVAL, "integrator.dt: must be > 0 (got %g)", sc->integrator.dt);

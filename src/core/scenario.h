@@ -6,6 +6,7 @@
 
 #include <stddef.h>
 
+#include "bank.h"
 #include "isp.h"
 #include "schedule.h"
 #include "sj_error.h"
@@ -25,6 +26,7 @@ typedef struct SjScenario {
         double nose_radius; /* m, of the nose-heating model; 0: no such model */
         double emissivity;  /* of the nose, for its radiative-equilibrium temperature */
         double bank;        /* rad, constant bank angle (positive: lift to the right) */
+        SjBankSchedule bank_nodes; /* a scheduled bank instead (n > 0; bank.h) */
     } vehicle;
     struct {
         SjIspSource isp;      /* table | fit | constant */
@@ -97,6 +99,8 @@ typedef enum SjFieldType {
                         index, and the number (bounded by min, max) at aux */
     SJ_FT_ISP_TABLE, /* an SjIspTable; aux: its int "given" flag (absent: Table 1) */
     SJ_FT_SCHEDULE,  /* an SjSchedule (checked by sj_schedule_check) */
+    SJ_FT_BANK,      /* a number (bounded by min, max; open bounds by flags), or an SjBankSchedule
+                        at aux (n > 0) */
     SJ_FT_COUNT
 } SjFieldType;
 

@@ -71,9 +71,13 @@ const SjField sj_fields[] = {
         "`Q_nose`, `T_wall`"),
     NUM("vehicle.emissivity", vehicle.emissivity, 0.8, 0, 1, SJ_FF_MIN_OPEN | SJ_FF_INTERVAL, "-", NULL,
         "emissivity of the nose, for its radiative-equilibrium temperature `T_wall`"),
-    DEG("vehicle.bank", vehicle.bank, 0, -90, 90, 0,
-        "constant bank angle: the lift tilted out of the vertical plane, positive to the right (turns the "
-        "flight right); not 0 flies the 3-DOF model over the sphere (`earth`), with or without rotation"),
+    {.path = "vehicle.bank", .type = SJ_FT_BANK, MEMBER(vehicle.bank), .aux = offsetof(SjScenario, vehicle.bank_nodes),
+     .def = 0, .min = -90, .max = 90, .flags = SJ_FF_MIN_OPEN | SJ_FF_MAX_OPEN | SJ_FF_INTERVAL, .scale = SJ_DEG,
+     .unit = "deg",
+     .doc = "bank angle: the lift tilted out of the vertical plane, positive to the right (turns the flight "
+            "right); a number, or a schedule `{ {t = 0, 0}, {t = 600, 20}, ... }` (deg at s from the basic "
+            "segment's start, linear between nodes, held at the ends, at most 32 nodes); not 0 flies the 3-DOF "
+            "model over the sphere (`earth`), with or without rotation"},
 
     {.path = "engine.isp", .type = SJ_FT_ISP, MEMBER(engine.isp), .aux = offsetof(SjScenario, engine.isp_const),
      .def = 10000, .sdef = "table", .min = SJ_ISP_MIN, .max = SJ_ISP_MAX, .scale = 1,
@@ -227,6 +231,10 @@ void sj_field_default(const SjField *f, SjScenario *sc)
         *(int *)((char *)sc + f->aux) = 0;
         break;
     case SJ_FT_SCHEDULE: memset(p, 0, f->size); break;
+    case SJ_FT_BANK:
+        *(double *)p = f->def * f->scale;
+        memset((char *)sc + f->aux, 0, sizeof(SjBankSchedule));
+        break;
     case SJ_FT_COUNT: break;
     }
 }
@@ -343,6 +351,10 @@ int sj_field_check(const SjField *f, const SjScenario *sc, SjErr *err)
     case SJ_FT_ISP_TABLE:
         return *(const int *)((const char *)sc + f->aux) ? sj_isp_table_check(p, err) : SJ_OK;
     case SJ_FT_SCHEDULE: return sj_schedule_check(p, f->path, err);
+    case SJ_FT_BANK: {
+        const SjBankSchedule *b = (const void *)((const char *)sc + f->aux);
+        return b->n ? sj_bank_check(b, f->path, err) : check_number(f, *(const double *)p, err);
+    }
     case SJ_FT_COUNT: break;
     }
     return SJ_OK;

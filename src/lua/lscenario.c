@@ -137,7 +137,8 @@ static void push_names(lua_State *L, const SjField *f)
 static void push_default(lua_State *L, const SjField *f)
 {
     switch (f->type) {
-    case SJ_FT_NUMBER: lua_pushnumber(L, f->def); break;
+    case SJ_FT_NUMBER:
+    case SJ_FT_BANK: lua_pushnumber(L, f->def); break;
     case SJ_FT_INTEGER: lua_pushinteger(L, (lua_Integer)f->def); break;
     case SJ_FT_BOOLEAN: lua_pushboolean(L, f->def != 0); break;
     case SJ_FT_STRING:
@@ -150,7 +151,7 @@ static void push_default(lua_State *L, const SjField *f)
 static void push_field_info(lua_State *L, const SjField *f)
 {
     static const char *const type_names[SJ_FT_COUNT] = {"number", "integer", "boolean", "string",
-                                                        "enum",   "isp",     "isp_table", "schedule"};
+                                                        "enum",   "isp",     "isp_table", "schedule", "bank"};
     size_t g = sj_field_group_len(f);
     lua_createtable(L, 0, 12);
     set_string(L, "path", f->path);
@@ -166,7 +167,7 @@ static void push_field_info(lua_State *L, const SjField *f)
         push_names(L, f);
         lua_setfield(L, -2, "values");
     }
-    if (f->type == SJ_FT_NUMBER || f->type == SJ_FT_INTEGER || f->type == SJ_FT_ISP) {
+    if (f->type == SJ_FT_NUMBER || f->type == SJ_FT_INTEGER || f->type == SJ_FT_ISP || f->type == SJ_FT_BANK) {
         set_bound(L, f, "min", f->min);
         set_bound(L, f, "max", f->max);
         lua_pushboolean(L, (f->flags & SJ_FF_MIN_OPEN) != 0);

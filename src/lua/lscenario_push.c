@@ -89,6 +89,20 @@ static void push_number(lua_State *L, const SjField *f, double core)
     lua_pushnumber(L, v);
 }
 
+/* a bank schedule as its nodes { {t = s, deg}, ... } */
+static void push_bank(lua_State *L, const SjField *f, const SjBankSchedule *b)
+{
+    lua_createtable(L, b->n, 0);
+    for (int i = 0; i < b->n; i++) {
+        lua_createtable(L, 1, 1);
+        lua_pushnumber(L, b->t[i]);
+        lua_setfield(L, -2, "t");
+        push_number(L, f, b->sigma[i]);
+        lua_rawseti(L, -2, 1);
+        lua_rawseti(L, -2, i + 1);
+    }
+}
+
 void sjl_push_field(lua_State *L, const SjField *f, const SjScenario *sc)
 {
     luaL_checkstack(L, 4, "scenario");
@@ -108,6 +122,12 @@ void sjl_push_field(lua_State *L, const SjField *f, const SjScenario *sc)
         else lua_pushnil(L);
         break;
     case SJ_FT_SCHEDULE: sjl_pushschedule(L, p); break;
+    case SJ_FT_BANK: {
+        const SjBankSchedule *b = (const void *)((const char *)sc + f->aux);
+        if (b->n) push_bank(L, f, b);
+        else push_number(L, f, *(const double *)p);
+        break;
+    }
     case SJ_FT_COUNT: lua_pushnil(L); break;
     }
 }

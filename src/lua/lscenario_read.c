@@ -304,6 +304,55 @@ static int parse_schedule(lua_State *L, int idx, SjSchedule *s)
     return 0;
 }
 
+/* the keys of bank node i: 1 and "t" */
+static int check_node_keys(lua_State *L, int b, const char *path)
+{
+    lua_pushnil(L);
+    while (lua_next(L, b)) {
+        lua_pop(L, 1);
+        int ok = lua_isinteger(L, -1) ? lua_tointeger(L, -1) == 1
+                                      : lua_type(L, -1) == LUA_TSTRING && lua_rawlen(L, -1) == 1 &&
+                                            !strcmp(lua_tostring(L, -1), "t");
+        if (!ok) {
+            const char *k = sjl_describe(L, -1);
+            lua_pushfstring(L, "%s: unexpected key %s (expected {t = s, deg})", path, k);
+            return -1;
+        }
+    }
+    return 0;
+}
+
+/* vehicle.bank as a schedule { {t = s, deg}, ... } (the core checks the values) */
+static int parse_bank(lua_State *L, const SjField *f, int idx, SjBankSchedule *b)
+{
+    lua_Integer n = (lua_Integer)lua_rawlen(L, idx);
+    if (n < 1 || n > SJ_BANK_MAXN) {
+        lua_pushfstring(L, "%s: a schedule has 1 to %d nodes (got %d)", f->path, SJ_BANK_MAXN, (int)n);
+        return -1;
+    }
+    if (check_list(L, idx, n, f->path, "a list of {t = s, deg} nodes")) return -1;
+    b->n = (int)n;
+    for (int i = 1; i <= n; i++) {
+        char path[40], ipath[48];
+        snprintf(path, sizeof path, "%s[%d]", f->path, i);
+        lua_rawgeti(L, idx, i);
+        int node = lua_gettop(L);
+        if (!lua_istable(L, node)) return sjl_type_error(L, path, "{t = s, deg}", node);
+        if (check_node_keys(L, node, path)) return -1;
+        lua_pushliteral(L, "t");
+        lua_rawget(L, node);
+        snprintf(ipath, sizeof ipath, "%s.t", path);
+        if (lua_type(L, -1) != LUA_TNUMBER) return sjl_type_error(L, ipath, "a time in s", -1);
+        b->t[i - 1] = lua_tonumber(L, -1);
+        lua_pop(L, 1);
+        snprintf(ipath, sizeof ipath, "%s[1]", path);
+        if (list_number(L, node, 1, ipath, "a bank angle in deg", &b->sigma[i - 1])) return -1;
+        b->sigma[i - 1] *= f->scale;
+        lua_pop(L, 1);
+    }
+    return 0;
+}
+
 /* {==== one field ====} */
 
 static int parse_enum(lua_State *L, const SjField *f, int idx, int *out)
@@ -391,6 +440,17 @@ static int set_field(lua_State *L, const SjField *f, int idx, SjScenario *sc)
         *(int *)((char *)sc + f->aux) = 1;
         return 0;
     case SJ_FT_SCHEDULE: return parse_schedule(L, idx, p);
+    case SJ_FT_BANK: {
+        SjBankSchedule *b = (void *)((char *)sc + f->aux);
+        b->n = 0;
+        *(double *)p = 0;
+        if (lua_type(L, idx) == LUA_TNUMBER) {
+            *(double *)p = lua_tonumber(L, idx) * f->scale;
+            return 0;
+        }
+        if (!lua_istable(L, idx)) return sjl_type_error(L, f->path, "a number or a schedule { {t = s, deg}, ... }", idx);
+        return parse_bank(L, f, idx, b);
+    }
     case SJ_FT_COUNT: break;
     }
     return 0;

@@ -53,6 +53,18 @@ local function show(v)
   return tostring(v)
 end
 
+-- a bank schedule as the editor shows and reads it: "t:deg, t:deg, ..."
+local function show_bank(v)
+  local parts = {}
+  for i, n in ipairs(v) do parts[i] = fmt('%.6g:%.6g', n.t, n[1]) end
+  return table.concat(parts, ', ')
+end
+
+local function show_field(f, v)
+  if f.type == 'bank' and type(v) == 'table' then return show_bank(v) end
+  return show(v)
+end
+
 local function get(sc, path)
   local g, k = smatch(path, '^([^.]+)%.(.+)$')
   if not g then return sc[path] end
@@ -87,7 +99,7 @@ local function field_row(rows, sc, saved, f, top)
   local sv = saved and value_of(saved, f.path)
   local unit = (f.unit ~= '-' and f.unit) or ''
   if type(v) ~= 'number' then unit = '' end
-  rows[#rows + 1] = { kind = 'field', path = f.path, label = f.key, value = show(v), unit = unit,
+  rows[#rows + 1] = { kind = 'field', path = f.path, label = f.key, value = show_field(f, v), unit = unit,
     type = f.type, modified = saved ~= nil and not same(v, sv, 0), top = top }
 end
 
@@ -204,6 +216,21 @@ local function one_number(text, path)
   error(fmt('%s: expected a number (got "%s")', path, text), 0)
 end
 
+-- the bank as typed: one angle (deg), or nodes "t:deg, t:deg, ..." (s, deg)
+local function bank_value(text, path)
+  if not smatch(text, ':') then return one_number(text, path) end
+  local nodes = {}
+  for item in gmatch(text, '[^,;]+') do
+    local t, d = smatch(item, '^%s*([^:%s]+)%s*:%s*([^:%s]+)%s*$')
+    t, d = t and tonumber(t), d and tonumber(d)
+    if not (t and d) then
+      error(fmt('%s: expected an angle in deg, or nodes "t:deg, t:deg, ..." (got "%s")', path, text), 0)
+    end
+    nodes[#nodes + 1] = { t = t, d }
+  end
+  return nodes
+end
+
 local function copy_sched(sc)
   local s = {}
   for i, b in ipairs(sc.schedule or {}) do s[i] = { b[1], b[2], throttle = b.throttle } end
@@ -244,6 +271,7 @@ function T.edit(sc, a)
     v = booleans[slower(text)]
     if v == nil then error(path .. ': expected true or false (got "' .. text .. '")', 0) end
   elseif f.type == 'isp' then v = tonumber(text) or text
+  elseif f.type == 'bank' then v = bank_value(text, path)
   else v = text end
   return set(sc, path, v)
 end
@@ -363,6 +391,7 @@ function T.edit_text(sc, a)
   local v = value_of(sc, path)
   if type(v) == 'number' and math.type(v) ~= 'integer' then return num(v) end
   if v == nil then return '' end
+  if byp[path] and byp[path].type == 'bank' and type(v) == 'table' then return show_bank(v) end
   return tostring(v)
 end
 
@@ -411,7 +440,7 @@ function T.diff(a, b)
       if #parts < 2 then
         local unit = (type(va) == 'number' and f.unit ~= '-' and f.unit ~= '') and ' ' .. f.unit or ''
         parts[#parts + 1] = f.type == 'schedule' and fmt('schedule (%d burns)', #(va or {}))
-          or (f.key .. ' ' .. show(va) .. unit)
+          or (f.key .. ' ' .. show_field(f, va) .. unit)
       else more = more + 1 end
     end
   end

@@ -18,9 +18,9 @@ local bad = {
   { { earth = { rotation = 1 } }, "earth.rotation: expected a boolean (got 1)" },
   { { earth = { track = "yes" } }, 'earth.track: expected a boolean (got string "yes")' },
   { { earth = { rotaton = true } }, "earth.rotaton: unknown field (did you mean rotation?)" },
-  { { vehicle = { bank = 95 } }, "vehicle.bank: must be in [-90, 90] deg (got 95)" },
-  { { vehicle = { bank = -91 } }, "vehicle.bank: must be in [-90, 90] deg (got -91)" },
-  { { vehicle = { bank = {} } }, "vehicle.bank: expected a number (got table" },
+  { { vehicle = { bank = 95 } }, "vehicle.bank: must be in (-90, 90) deg (got 95)" },
+  { { vehicle = { bank = -91 } }, "vehicle.bank: must be in (-90, 90) deg (got -91)" },
+  { { vehicle = { bank = "left" } }, 'vehicle.bank: expected a number or a schedule { {t = s, deg}, ... } (got string "left")' },
   { { mode = "cruise", earth = { rotation = true } }, "earth.rotation: a cruise holds lift = weight" },
   { { mode = "cruise", vehicle = { bank = 10 } }, "vehicle.bank: a cruise flies wings level (got 10 deg)" },
 }

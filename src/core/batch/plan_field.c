@@ -23,7 +23,8 @@ int sj_input_find(const char *path, SjInput *in, SjErr *err)
         return SJ_OK;
     }
     const SjField *f = sj_field_find(path);
-    if (f && (f->type == SJ_FT_NUMBER || f->type == SJ_FT_ISP)) {
+    /* a bank is varied as its constant (a base with a schedule is refused) */
+    if (f && (f->type == SJ_FT_NUMBER || f->type == SJ_FT_ISP || f->type == SJ_FT_BANK)) {
         in->kind = f->type == SJ_FT_ISP ? SJ_INPUT_ISP_CONST : SJ_INPUT_FIELD;
         in->field = f;
         in->unit = f->unit;
@@ -43,6 +44,10 @@ int sj_input_check_base(const SjInput *in, const SjScenario *base, SjErr *err)
                       "\"engine.isp\": the base scenario's Isp is \"%s\", not a constant (vary "
                       "\"engine.isp_scale\" to scale it)",
                       sj_isp_source_name(base->engine.isp));
+    if (in->kind == SJ_INPUT_FIELD && in->field->type == SJ_FT_BANK && base->vehicle.bank_nodes.n)
+        return sj_err(err, SJ_EINVAL,
+                      "\"%s\": the base scenario's bank is a schedule of %d node%s; a plan varies a constant bank",
+                      in->field->path, base->vehicle.bank_nodes.n, base->vehicle.bank_nodes.n == 1 ? "" : "s");
     return SJ_OK;
 }
 
