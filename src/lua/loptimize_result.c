@@ -140,6 +140,12 @@ static void push_run(lua_State *L, const SjSchedResult *r)
     setint(L, "restarts", op->restarts);
     if (op->polish_at > 0) setint(L, "polish_at", op->polish_at);
     if (isfinite(r->initial_range_m)) setnum(L, "initial_range", r->initial_range_m);
+    lua_createtable(L, r->start_warning[0] ? 1 : 0, 0);
+    if (r->start_warning[0]) {
+        lua_pushstring(L, r->start_warning);
+        lua_rawseti(L, -2, 1);
+    }
+    lua_setfield(L, -2, "warnings");
 }
 
 void lopt_push_result(lua_State *L, int sc_idx, SjSchedResult *r, const SjSchedOptions *o,

@@ -188,4 +188,16 @@ else
     "sense \"max\" or \"min\"", "a bad sense")
 end
 
+-- from_scenario with a start schedule outside the bounds box: the search
+-- starts from it clamped, and the result says so (before, silently)
+local wide = sc:with { schedule = { { 0, 85 }, { 280, 600 }, { 700, 785 } } }
+local rw = sj.optimize(wide, { burns = 3, evals = 20, seed = 1, burn_max = 100 })
+T.ok(#rw.warnings == 1 and rw.warnings[1]:find("from_scenario: the scenario's schedule is outside the bounds box", 1, true)
+  and rw.warnings[1]:find("320 -> 100", 1, true), "a start schedule outside the box: a warning naming it: " .. tostring(rw.warnings[1]))
+local late = sc:with { schedule = { { 10, 85 }, { 280, 365 }, { 700, 785 } } }
+local rl = sj.optimize(late, { burns = 3, evals = 20, seed = 1 })
+T.ok(#rl.warnings == 1 and rl.warnings[1]:find("first burn starts at 10 s, the parameterisation's at T_0 = 0 s", 1, true),
+  "a first burn off T_0: a warning naming both")
+T.ok(#r.warnings == 0 and #sj.optimize(wide, { burns = 3, evals = 20, seed = 1, from_scenario = false }).warnings == 0,
+  "no warning when the start is in the box, or not the scenario's")
 T.done()

@@ -320,15 +320,50 @@ static int from_start_flight(const SjScenario *sc, const SjSchedOptions *o, Ctx 
     return rc;
 }
 
-/* the start point: the middle of the box, or the scenario's schedule */
+/* The components of the scenario's schedule (xs, unclamped) that lie
+ * outside the box, named with the bound they were moved to. */
+static void clamp_warning(const SjParam *p, const SjSchedule *sch, SjSchedResult *res)
+{
+    SjParam open = *p; /* the same map without a box: the schedule's own x */
+    double raw[SJ_PARAM_MAX_DIM];
+    for (int i = 0; i < p->dim; i++) open.lower[i] = -HUGE_VAL, open.upper[i] = HUGE_VAL;
+    if (sj_param_from_schedule(&open, sch, raw, NULL) < 0) return;
+    size_t len = (size_t)snprintf(res->start_warning, sizeof res->start_warning,
+                                  "from_scenario: the scenario's schedule is outside the bounds box; the search "
+                                  "starts from it clamped into the box:");
+    int shown = 0, first = 1;
+    for (int i = 0; i < p->dim && len < sizeof res->start_warning; i++) {
+        if (raw[i] >= p->lower[i] && raw[i] <= p->upper[i]) continue;
+        char name[32];
+        if (shown++ < 4)
+            len += (size_t)snprintf(res->start_warning + len, sizeof res->start_warning - len, "%s %s %g -> %g",
+                                    first ? "" : ",", sj_param_name(p, i, name, sizeof name), raw[i],
+                                    raw[i] < p->lower[i] ? p->lower[i] : p->upper[i]);
+        first = 0;
+    }
+    if (shown == 0) /* only the first on time, replaced by the parameterisation's T_0 */
+        snprintf(res->start_warning, sizeof res->start_warning,
+                 "from_scenario: the scenario's first burn starts at %g s, the parameterisation's at T_0 = %g s; "
+                 "the search starts from the schedule with it moved there", sch->burn[0].on_s, p->t0_s);
+    else if (shown > 4 && len < sizeof res->start_warning)
+        snprintf(res->start_warning + len, sizeof res->start_warning - len, " and %d more", shown - 4);
+}
+
+/* the start point: the middle of the box, or the scenario's schedule
+ * (clamped into the box, with a warning in the result when it was not in
+ * it) */
 static void start_point(const SjScenario *sc, const SjSchedOptions *o, const SjParam *p,
-                        double *x0)
+                        double *x0, SjSchedResult *res)
 {
     sj_param_center(p, x0);
     if (o->from_scenario && sc->schedule.n == p->burns) {
         double xs[SJ_PARAM_MAX_DIM];
-        if (sj_param_from_schedule(p, &sc->schedule, xs, NULL) >= 0)
-            memcpy(x0, xs, sizeof xs);
+        int adjusted = sj_param_from_schedule(p, &sc->schedule, xs, NULL);
+        if (adjusted >= 0) memcpy(x0, xs, sizeof xs);
+        if (adjusted > 0) {
+            res->start_clamped = adjusted;
+            clamp_warning(p, &sc->schedule, res);
+        }
     }
 }
 
@@ -421,7 +456,7 @@ int sj_sched_optimize(const SjScenario *sc, const SjSchedOptions *o, SjSchedResu
     if (rc < 0) return rc;
 
     double x0[SJ_PARAM_MAX_DIM];
-    start_point(sc, o, &k.param, x0);
+    start_point(sc, o, &k.param, x0, res);
     SjOptOptions opt = o->opt;
     opt.dim = k.param.dim;
     opt.lower = k.param.lower;

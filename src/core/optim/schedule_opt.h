@@ -122,6 +122,11 @@ typedef struct SjSchedResult {
     SjScenario best;        /* the scenario with that schedule (its own settings) */
     SjTrajectory trajectory; /* the best schedule flown with the scenario's settings */
     double initial_range_m; /* range of the scenario's own schedule (its settings), NAN if none */
+    /* from_scenario with a schedule outside the box: the search started from
+     * it clamped into the box; start_clamped components were moved and
+     * start_warning says which and by how much ("" when none) */
+    int start_clamped;
+    char start_warning[SJ_ERRMSG_MAX];
     int flight_ok;          /* the best flight ended on the ground */
     SjSchedFront front;     /* multi-objective runs: the Pareto front (n = 0 otherwise) */
 } SjSchedResult;
