@@ -142,14 +142,17 @@ static void init_air(void)
  * layer for many steps). Shared by all threads: relaxed, since any start
  * finds the same layer, and written only when it changes. */
 static atomic_int last_layer;
+/* the geopotential range of each layer: the first goes on below the
+ * ground, the last above its top (to 86 km geometric) */
+static const double layer_lo[7] = {-INFINITY, 11000, 20000, 32000, 47000, 51000, 71000};
+static const double layer_hi[7] = {11000, 20000, 32000, 47000, 51000, 71000, INFINITY};
 
-/* The layer of geopotential H: the first one whose top is above H (the
- * first layer below the ground, the seventh above its top, NaN in the
- * first). */
+/* The layer of geopotential H: the first one whose top is above H (NaN in
+ * the first). */
 static int layer_of(double H)
 {
     int i = atomic_load_explicit(&last_layer, memory_order_relaxed);
-    if ((i == 0 || H >= Hb[i]) && (i == 6 || H < Hb[i + 1])) return i;
+    if (H >= layer_lo[i] && H < layer_hi[i]) return i;
     i = 0;
     while (i < 6 && H >= Hb[i + 1]) i++;
     atomic_store_explicit(&last_layer, i, memory_order_relaxed);

@@ -205,19 +205,25 @@ double sj_isp_eval_far(const SjIspModel *m, double M, double H_m, int *outside, 
     if (outside) *outside = out;
     if (!out) return eval_in(m, M, H_m, cell);
     if (m->envelope == SJ_ENV_CUTOFF) return 0.0;
-    double f = eval_in(m, Mc, Hc, cell);
-    if (m->envelope == SJ_ENV_CLAMP) return f;
+    double fcc = eval_in(m, Mc, Hc, cell);
+    if (m->envelope == SJ_ENV_CLAMP) return fcc;
     /* extrapolate: the edge cell's secants continue the surface linearly
      * (for the bilinear source this is exactly the edge cell's bilinear
-     * form); continuous across the envelope's boundary. */
-    double dM = M - Mc, dH = H_m - Hc;
+     * form); continuous across the envelope's boundary. Each corner is
+     * read once (a sixth of a Fig. 7 flight's RHS calls come here). */
+    double dM = M - Mc, dH = H_m - Hc, f = fcc, fac = 0, fca = 0;
     double Ma = dM > 0 ? t->M[t->nM - 2] : t->M[1];
     double Ha = dH > 0 ? t->H_m[t->nH - 2] : t->H_m[1];
-    if (dM != 0) f += dM * (f - eval_in(m, Ma, Hc, cell)) / (Mc - Ma);
-    if (dH != 0) f += dH * (eval_in(m, Mc, Hc, cell) - eval_in(m, Mc, Ha, cell)) / (Hc - Ha);
+    if (dM != 0) {
+        fac = eval_in(m, Ma, Hc, cell);
+        f += dM * (fcc - fac) / (Mc - Ma);
+    }
+    if (dH != 0) {
+        fca = eval_in(m, Mc, Ha, cell);
+        f += dH * (fcc - fca) / (Hc - Ha);
+    }
     if (dM != 0 && dH != 0) {
-        double fcc = eval_in(m, Mc, Hc, cell), fac = eval_in(m, Ma, Hc, cell);
-        double fca = eval_in(m, Mc, Ha, cell), faa = eval_in(m, Ma, Ha, cell);
+        double faa = eval_in(m, Ma, Ha, cell);
         f += dM * dH * (fcc - fac - fca + faa) / ((Mc - Ma) * (Hc - Ha));
     }
     return f > 0 ? f : 0.0;
