@@ -6,6 +6,8 @@
  * stopping root is its phases' business (flight.c). */
 #include "flight_internal.h"
 
+#include <math.h>
+
 #include "atmosphere.h"
 
 /* Mach number and altitude at y (fixed in a cruise); at a step's end from
@@ -16,21 +18,23 @@ static double mach_at(const Flight *F, const double *y, double *H)
     *H = F->cruise ? d->cruise_H : y[SJ_Y_H];
     const SjForces *last = sj_dyn_cached(d, y);
     if (last) return last->M;
-    double V = F->cruise ? d->cruise_V : y[SJ_Y_V];
-    SjAtmos at;
-    sj_atmosphere(*H, &at);
+    double V = F->cruise ? d->cruise_V : y[SJ_Y_V], rho, inv_a;
+    sj_air(*H, &rho, &inv_a); /* the right-hand side's own air */
     F->tr->cost.air_events++;
-    return V / at.a_mps;
+    return V * inv_a;
 }
 
 /* A continuous function with a simple root at each of the n increasing
- * values x[i] and none elsewhere, alternating in sign between them:
- * +-(v - x[i-1]) (x[i] - v) in each gap. */
+ * values x[i] and none elsewhere, alternating in sign between them: the
+ * distance to the nearest x[i], signed. Its slope is +-1 at every root,
+ * so the root finder's secants hit it at once (a product of the two
+ * distances has slopes of the gap's width, and curves: regula falsi took
+ * some 20 iterations at the layer bases). */
 static double kinks(const double *x, int n, double v)
 {
     int i = 0;
     while (i < n && v >= x[i]) i++;
-    double g = i == 0 ? x[0] - v : i == n ? v - x[n - 1] : (v - x[i - 1]) * (x[i] - v);
+    double g = i == 0 ? x[0] - v : i == n ? v - x[n - 1] : fmin(v - x[i - 1], x[i] - v);
     return i % 2 ? -g : g;
 }
 
@@ -43,33 +47,53 @@ static const double air_kinks[7] = {
     6356766.0 * 51000 / (6356766.0 - 51000), 6356766.0 * 71000 / (6356766.0 - 71000), 86000.0,
 };
 
+/* Event k at y; M, H: the Mach number and altitude there, found on
+ * first need (*have_M). The envelope's events are in units of M and m,
+ * so they too have slope 1 at their roots. */
+static double ev_one(Flight *F, int k, double t, const double *y, double *M, double *H, int *have_M)
+{
+    const SjScenario *sc = F->sc;
+    const SjIspTable *tb = &F->isp->tab;
+    if (k >= E_ENV_MLO && k <= E_KINK_H && k != E_KINK_AIR && !*have_M) *M = mach_at(F, y, H), *have_M = 1;
+    switch (k) {
+    case E_GROUND: return y[SJ_Y_H];
+    case E_THETA0: return y[SJ_Y_TH];
+    case E_VMIN: return y[SJ_Y_V] - sc->stop.V_min;
+    case E_THMAX: return y[SJ_Y_TH] - sc->stop.theta_max;
+    case E_THMIN: return y[SJ_Y_TH] + sc->stop.theta_max;
+    case E_FUEL: return y[SJ_Y_M] - F->m_fuel_out;
+    case E_GUIDE: return y[SJ_Y_V] - sc->boost.guide_speed;
+    case E_KINK_AIR: return kinks(air_kinks, 7, F->cruise ? F->dyn.cruise_H : y[SJ_Y_H]);
+    case E_ENV_MLO: return *M - tb->M[0];
+    case E_ENV_MHI: return *M - tb->M[tb->nM - 1];
+    case E_ENV_HLO: return *H - tb->H_m[0];
+    case E_ENV_HHI: return *H - tb->H_m[tb->nH - 1];
+    case E_KINK_M: return tb->nM > 2 ? kinks(tb->M + 1, tb->nM - 2, *M) : 1;
+    case E_KINK_H: return tb->nH > 2 ? kinks(tb->H_m + 1, tb->nH - 2, *H) : 1;
+    case E_KINK_BANK: return kinks(F->mod.rot.kink, F->mod.rot.nkink, t - F->mod.rot.t0);
+    default: return 1;
+    }
+}
+
+/* The events ks[0..nk-1] only: the Mach number (the air, off a step's
+ * end) is found only when an envelope event asks for it. */
+static void ev_eval_some(double t, const double *y, double *g, const int *ks, int nk, void *ud)
+{
+    double M = 0, H = 0;
+    int have_M = 0;
+    for (int j = 0; j < nk; j++) g[ks[j]] = ev_one(ud, ks[j], t, y, &M, &H, &have_M);
+}
+
+/* Every event (the envelope's when they are active, else 1). */
 static void ev_eval(double t, const double *y, double *g, void *ud)
 {
     Flight *F = ud;
-    const SjScenario *sc = F->sc;
-    g[E_GROUND] = y[SJ_Y_H];
-    g[E_THETA0] = y[SJ_Y_TH];
-    g[E_VMIN] = y[SJ_Y_V] - sc->stop.V_min;
-    g[E_THMAX] = y[SJ_Y_TH] - sc->stop.theta_max;
-    g[E_THMIN] = y[SJ_Y_TH] + sc->stop.theta_max;
-    g[E_FUEL] = y[SJ_Y_M] - F->m_fuel_out;
-    g[E_GUIDE] = y[SJ_Y_V] - sc->boost.guide_speed;
-    g[E_KINK_AIR] = kinks(air_kinks, 7, F->cruise ? F->dyn.cruise_H : y[SJ_Y_H]);
-    g[E_KINK_M] = g[E_KINK_H] = 1;
-    const SjRotating *R = &F->mod.rot;
-    g[E_KINK_BANK] = F->ev.active[E_KINK_BANK] ? kinks(R->kink, R->nkink, t - R->t0) : 1;
-    if (F->ev.active[E_ENV_MLO]) {
-        const SjIspTable *tb = &F->isp->tab;
-        double H, M = mach_at(F, y, &H);
-        g[E_ENV_MLO] = M - tb->M[0];
-        g[E_ENV_MHI] = M - tb->M[tb->nM - 1];
-        g[E_ENV_HLO] = H - tb->H_m[0];
-        g[E_ENV_HHI] = H - tb->H_m[tb->nH - 1];
-        if (F->ev.active[E_KINK_M] && tb->nM > 2) g[E_KINK_M] = kinks(tb->M + 1, tb->nM - 2, M);
-        if (F->ev.active[E_KINK_H] && tb->nH > 2) g[E_KINK_H] = kinks(tb->H_m + 1, tb->nH - 2, H);
-    } else {
-        g[E_ENV_MLO] = g[E_ENV_MHI] = g[E_ENV_HLO] = g[E_ENV_HHI] = 1;
+    int ks[E_COUNT], nk = 0;
+    for (int k = 0; k < E_COUNT; k++) {
+        if (F->ev.active[k] || k < E_ENV_MLO || k == E_KINK_AIR) ks[nk++] = k;
+        else g[k] = 1;
     }
+    ev_eval_some(t, y, g, ks, nk, ud);
 }
 
 /* Is the state inside the Isp table? At the root of an edge's event
@@ -137,6 +161,7 @@ void sj_flight_setup_events(Flight *F)
     SjEvents *ev = &F->ev;
     ev->n = E_COUNT;
     ev->eval = ev_eval;
+    ev->eval_some = ev_eval_some;
     ev->report = ev_report;
     ev->ud = F;
     ev->direction[E_GROUND] = -1, ev->terminal[E_GROUND] = 1, ev->gtol[E_GROUND] = 1e-6;

@@ -12,7 +12,7 @@ struct SjOde {
     SjRhs f;
     void *ud;
     double h; /* fixed step, or the adaptive method's next step */
-    double pi_beta, e_prev; /* PI step control: its weight and the last accepted error */
+    double pi_beta, ln_e_prev; /* PI step control: its weight and the log of the last accepted error */
     double h_max, rtol, atol, scale[SJ_ODE_MAXDIM];
     long max_steps;
     SjEvents *events;
@@ -26,7 +26,10 @@ struct SjOde {
     double g0[SJ_ODE_MAXEV];
     int sign[SJ_ODE_MAXEV];
     int have_g;
-    int have_cuts; /* some active event is a cut event */
+    /* the active events and the active cut events, as index lists (the
+     * loops of a step visit only these) */
+    int act[SJ_ODE_MAXEV], nact;
+    int cuts[SJ_ODE_MAXEV], ncut;
     SjStepWork w;    /* the stages of the last step made by error control */
     int dense_ready; /* w->coef holds its dense output */
 };
@@ -46,7 +49,7 @@ SjOde *sj_ode_new(const SjOdeSpec *spec, SjRhs f, void *ud)
     for (int i = 0; i < d->n; i++) d->scale[i] = spec->scale ? spec->scale[i] : 1.0;
     d->max_steps = spec->max_steps > 0 ? spec->max_steps : 10000000;
     d->pi_beta = spec->pi_beta;
-    d->e_prev = 1e-4;
+    d->ln_e_prev = log(1e-4);
     d->events = spec->events;
     d->hook = spec->hook;
     d->hook_ud = spec->hook_ud;
@@ -92,6 +95,42 @@ void sj_hermite(int n, double t0, const double *y0, const double *f0, double t1,
 
 static int sgn(double x) { return (x > 0) - (x < 0); }
 
+/* The active events' values at (t, y) into g. */
+static void ev_values(const SjOde *d, double t, const double *y, double *g)
+{
+    const SjEvents *ev = d->events;
+    if (ev->eval_some) ev->eval_some(t, y, g, d->act, d->nact, ev->ud);
+    else ev->eval(t, y, g, ev->ud);
+}
+
+/* Event k's value at (t, y): a root finder needs no other. */
+static double ev_value(const SjOde *d, int k, double t, const double *y)
+{
+    const SjEvents *ev = d->events;
+    double g[SJ_ODE_MAXEV];
+    if (ev->eval_some) ev->eval_some(t, y, g, &k, 1, ev->ud);
+    else ev->eval(t, y, g, ev->ud);
+    return g[k];
+}
+
+/* The index lists of the active events and cut events (a constant-step
+ * method keeps its grid: it steps through kinks); a change of the set
+ * makes the events' values at the current point due again. */
+static void list_events(SjOde *d)
+{
+    const SjEvents *ev = d->events;
+    int act[SJ_ODE_MAXEV], na = 0, nc = 0;
+    for (int k = 0; ev && k < ev->n; k++) {
+        if (!ev->active[k]) continue;
+        act[na++] = k;
+        if (ev->cut[k] && d->type->adaptive) d->cuts[nc++] = k;
+    }
+    if (na != d->nact || memcmp(act, d->act, (size_t)na * sizeof *act)) d->have_g = 0;
+    memcpy(d->act, act, (size_t)na * sizeof *act);
+    d->nact = na;
+    d->ncut = nc;
+}
+
 /* {==== step control ====} */
 
 /* The step's error in the tolerances: max_i |e_i| / (atol scale_i +
@@ -120,7 +159,8 @@ static double err_norm(const SjOde *d, const double *y0, const double *y1, const
 }
 
 /* The factor of the next step after a step whose scaled error is e (<= 1:
- * accepted), q the power of h the stepper's error estimate scales with.
+ * accepted), q the power of h the stepper's error estimate scales with;
+ * the powers as one log and one exp (the step's cost is its RHS calls).
  * A rejected step: (1/e)^(1/q) with a safety factor (Hairer, Norsett &
  * Wanner I, II.4), at most 5x smaller, 10x when not finite. An accepted
  * one: the PI controller (Gustafsson; Hairer & Wanner's form)
@@ -128,12 +168,17 @@ static double err_norm(const SjOde *d, const double *y0, const double *y1, const
  * accept-reject cycles where the error climbs along the flight (beta = 0:
  * the plain controller); growth limited to 5x, and to none right after a
  * rejection. */
-static double control_factor(const SjOde *d, double e, int after_reject)
+static double control_factor(SjOde *d, double e, int after_reject)
 {
-    const double safety = 0.9, fac_min = 0.2, fac_max = 5.0;
+    const double safety = 0.9, fac_min = 0.2, fac_max = 5.0, ln_e_min = -9.210340371976182; /* log 1e-4 */
     double q = d->type->err_order, beta = d->pi_beta;
-    if (!(e <= 1.0)) return isfinite(e) ? fmax(fac_min, safety * pow(e, -1.0 / q)) : 0.1;
-    double fac = e > 1e-10 ? safety * pow(e, -(1.0 / q - 0.75 * beta)) * pow(d->e_prev, beta) : fac_max;
+    if (!(e <= 1.0)) return isfinite(e) ? fmax(fac_min, safety * exp(-log(e) / q)) : 0.1;
+    double fac = fac_max, ln_e = ln_e_min;
+    if (e > 1e-10) {
+        ln_e = log(e);
+        fac = safety * exp(beta * d->ln_e_prev - (1.0 / q - 0.75 * beta) * ln_e);
+    }
+    d->ln_e_prev = fmax(ln_e, ln_e_min); /* the error the next step's control remembers */
     if (fac > fac_max) fac = fac_max;
     if (after_reject && fac > 1.0) fac = 1.0;
     return fac;
@@ -211,6 +256,7 @@ typedef struct Step {
     Point p1;
     StepCause cause;
     int cut, cut_dir; /* BY_CUT: the kink's event and the side it goes to */
+    int have_g1;      /* p1.g holds the active events' values at p1 */
 } Step;
 
 /* The roots of one step: the earliest terminal one (kt = -1: none) and
@@ -243,20 +289,23 @@ static void interp(SjOde *d, const Step *s, double t, double *y)
 }
 
 /* Root of g_k on the step's dense output (hermite: on the cubic Hermite
- * of its ends, which costs no stages). */
-static double locate(SjOde *d, int k, const Step *s, int hermite)
+ * of its ends, which costs no stages), to within tol in t: the bracket
+ * that narrow, or an iterate whose secant step (from the iterate before)
+ * is that short; on either side of the root. */
+static double locate(SjOde *d, int k, const Step *s, int hermite, double tol)
 {
     const Point *p = &s->p1;
     Bracket b = {s->t0, p->t, d->g0[k], p->g[k], 0};
-    double y[SJ_ODE_MAXDIM], g[SJ_ODE_MAXEV];
+    double y[SJ_ODE_MAXDIM], tp = p->t, gp = p->g[k];
     for (int it = 0; it < 60; it++) {
         double tm = bracket_next(&b);
         if (hermite) sj_hermite(d->n, s->t0, s->y0, s->f0, p->t, p->y, p->f, tm, y);
         else interp(d, s, tm, y);
-        d->events->eval(tm, y, g, d->events->ud);
-        if (g[k] == 0) return tm;
-        bracket_update(&b, tm, g[k]);
-        if (b.tb - b.ta <= 1e-12 * fmax(1.0, fabs(b.tb))) break;
+        double gm = ev_value(d, k, tm, y);
+        if (gm == 0 || (gm != gp && fabs(gm * (tm - tp) / (gm - gp)) <= tol)) return tm;
+        tp = tm, gp = gm;
+        bracket_update(&b, tm, gm);
+        if (b.tb - b.ta <= tol) break;
     }
     return b.tb;
 }
@@ -271,13 +320,14 @@ static void find_roots(SjOde *d, const Step *s, Roots *r)
     r->tt = INFINITY;
     r->n = 0;
     if (!ev) return;
-    for (int k = 0; k < ev->n; k++) {
+    for (int j = 0; j < d->nact; j++) {
+        int k = d->act[j];
         int s1 = sgn(s->p1.g[k]);
-        if (!ev->active[k] || s1 == 0) continue;
+        if (s1 == 0) continue;
         if (d->sign[k] == 0) continue;
         if (s1 == d->sign[k]) continue;
         if (ev->direction[k] && s1 != ev->direction[k]) continue;
-        double tr = locate(d, k, s, 0);
+        double tr = locate(d, k, s, 0, 1e-12 * fmax(1.0, fabs(s->p1.t)));
         if (ev->terminal[k]) {
             if (tr < r->tt) r->tt = tr, r->kt = k;
         } else {
@@ -291,12 +341,11 @@ static void find_roots(SjOde *d, const Step *s, Roots *r)
 /* dg_k/dt at t on the step's dense output. */
 static double dense_slope(SjOde *d, const Step *s, int k, double t)
 {
-    double e = 1e-6 * (s->p1.t - s->t0), y[SJ_ODE_MAXDIM], ga[SJ_ODE_MAXEV], gb[SJ_ODE_MAXEV];
+    double e = 1e-6 * (s->p1.t - s->t0), y[SJ_ODE_MAXDIM];
     interp(d, s, t - e, y);
-    d->events->eval(t - e, y, ga, d->events->ud);
+    double ga = ev_value(d, k, t - e, y);
     interp(d, s, t + e, y);
-    d->events->eval(t + e, y, gb, d->events->ud);
-    return (gb[k] - ga[k]) / (2 * e);
+    return (ev_value(d, k, t + e, y) - ga) / (2 * e);
 }
 
 /* The terminal root kt stepped to with real steps from the step's start
@@ -318,7 +367,7 @@ static int refine_root(SjOde *d, const Step *s, const Roots *r, Point *q)
         if (d->type->step(d->f, d->ud, d->n, t0, s->y0, s->f0, tr - t0, q->y, q->f, NULL, NULL, nrhs))
             return SJ_EUSER;
         q->t = tr;
-        ev->eval(tr, q->y, q->g, ev->ud);
+        ev_values(d, tr, q->y, q->g);
         if (fabs(q->g[kt]) <= ev->gtol[kt] || br.tb - br.ta <= 1e-13 * fmax(1.0, fabs(br.tb))) break;
         bracket_update(&br, tr, q->g[kt]);
         double tn = tr - q->g[kt] / dense_slope(d, s, kt, tr);
@@ -332,17 +381,17 @@ static int refine_root(SjOde *d, const Step *s, const Roots *r, Point *q)
  * kink at the step's very start is not cut (the step goes on from it). */
 static int find_cut(SjOde *d, Step *s, double *tc)
 {
-    const SjEvents *ev = d->events;
-    ev->eval(s->p1.t, s->p1.y, s->p1.g, ev->ud);
+    ev_values(d, s->p1.t, s->p1.y, s->p1.g);
+    s->have_g1 = 1;
     int found = 0;
     double h = s->p1.t - s->t0;
     *tc = s->p1.t;
-    for (int k = 0; k < ev->n; k++) {
-        if (!ev->cut[k] || !ev->active[k]) continue;
+    for (int j = 0; j < d->ncut; j++) {
+        int k = d->cuts[j];
         int s1 = sgn(s->p1.g[k]);
         if (s1 == 0 || d->sign[k] == 0 || s1 == d->sign[k]) continue;
         /* where a step ends matters little: the candidate's Hermite will do */
-        double tr = locate(d, k, s, 1);
+        double tr = locate(d, k, s, 1, 1e-10 * h);
         if (tr - s->t0 > 1e-9 * h && tr < *tc) {
             *tc = tr;
             s->cut = k;
@@ -368,26 +417,27 @@ static int commit(SjOde *d, double *t, double *y, const Step *s, Roots *r, const
             int kx = r->k[b]; r->k[b] = r->k[b - 1]; r->k[b - 1] = kx;
             int dx = r->dir[b]; r->dir[b] = r->dir[b - 1]; r->dir[b - 1] = dx;
         }
+    int cut_passed = s->cause == BY_CUT && q == &s->p1; /* a terminal root before it stops short */
     int cut_reported = 0;
     for (int j = 0; j < r->n; j++)
         if (r->t[j] < t_cut && ev->report) {
             double yr[SJ_ODE_MAXDIM];
             interp(d, s, r->t[j], yr);
             ev->report(r->k[j], r->t[j], yr, r->dir[j], ev->ud);
-            cut_reported |= s->cause == BY_CUT && r->k[j] == s->cut;
+            cut_reported |= cut_passed && r->k[j] == s->cut;
         }
     /* a step cut at a kink ends at its root, on either side of it */
-    if (s->cause == BY_CUT && !cut_reported && ev->report) ev->report(s->cut, q->t, q->y, s->cut_dir, ev->ud);
+    if (cut_passed && !cut_reported && ev->report) ev->report(s->cut, q->t, q->y, s->cut_dir, ev->ud);
     int rc = d->hook ? d->hook(d->hook_ud, *t, y, d->f0, q->t, q->y, q->f) : 0;
     *t = q->t;
     memcpy(y, q->y, (size_t)n * sizeof *y);
     memcpy(d->f0, q->f, (size_t)n * sizeof *d->f0);
-    if (ev)
-        for (int k = 0; k < ev->n; k++) {
-            d->g0[k] = q->g[k];
-            if (q->g[k] != 0) d->sign[k] = sgn(q->g[k]);
-        }
-    if (s->cause == BY_CUT) d->sign[s->cut] = s->cut_dir; /* the kink is passed */
+    for (int j = 0; j < d->nact; j++) {
+        int k = d->act[j];
+        d->g0[k] = q->g[k];
+        if (q->g[k] != 0) d->sign[k] = sgn(q->g[k]);
+    }
+    if (cut_passed) d->sign[s->cut] = s->cut_dir; /* the kink is passed */
     d->stats.steps++;
     long *by[] = {&d->stats.steps_control, &d->stats.steps_hmax, &d->stats.steps_landing, &d->stats.steps_root,
                   &d->stats.steps_cut};
@@ -408,11 +458,12 @@ static int prepare(SjOde *d, double t, const double *y, double t_stop)
     }
     SjEvents *ev = d->events;
     if (ev && !d->have_g) {
-        ev->eval(t, y, d->g0, ev->ud);
-        for (int k = 0; k < ev->n; k++) {
+        ev_values(d, t, y, d->g0);
+        for (int j = 0; j < d->nact; j++) {
             /* an event at exactly 0 with a direction is on the side it
              * leaves by that direction: a fuel-out event at m = m_out
              * fires as the mass drops, not never */
+            int k = d->act[j];
             d->sign[k] = d->g0[k] != 0 ? sgn(d->g0[k]) : -ev->direction[k];
         }
         d->have_g = 1;
@@ -433,6 +484,7 @@ static int attempt(SjOde *d, double t, const double *y, double t_stop, int *afte
     const int adaptive = d->type->adaptive;
     double h = d->h;
     s->cause = BY_CONTROL;
+    s->have_g1 = 0;
     if (d->h_max > 0 && h > d->h_max) h = d->h_max, s->cause = BY_HMAX;
     int last = 0;
     if (t + h * 1.000001 >= t_stop) {
@@ -454,7 +506,7 @@ static int attempt(SjOde *d, double t, const double *y, double t_stop, int *afte
         finite = 1;
         for (int i = 0; i < n; i++) finite &= isfinite(p->y[i]) && isfinite(p->f[i]);
         p->t = last ? t_stop : t + h;
-        if (pass > 0 || !finite || !d->have_cuts) break;
+        if (pass > 0 || !finite || !d->ncut) break;
         double tc;
         if (!find_cut(d, s, &tc)) break;
         /* end the step at the kink instead (the candidate's stages are spent) */
@@ -463,6 +515,7 @@ static int attempt(SjOde *d, double t, const double *y, double t_stop, int *afte
         h = tc - t;
         last = 0;
         s->cause = BY_CUT;
+        s->have_g1 = 0;
     }
     if (adaptive) {
         double e = finite ? err_norm(d, y, p->y, yerr) : INFINITY;
@@ -476,7 +529,6 @@ static int attempt(SjOde *d, double t, const double *y, double t_stop, int *afte
             return STEP_REJECTED;
         }
         *after_reject = 0;
-        d->e_prev = fmax(e, 1e-4);
         /* a step shortened to land on t_stop or a kink leaves the step size */
         if (!(last || s->cause == BY_CUT) || fac < 1.0) d->h = h * fac;
     } else if (!finite) {
@@ -491,9 +543,7 @@ int sj_ode_evolve(SjOde *d, double *t, double *y, double t_stop, int *event, int
 {
     SjEvents *ev = d->events;
     int after_reject = 0;
-    /* a constant-step method keeps its grid: it steps through kinks */
-    d->have_cuts = 0;
-    for (int k = 0; ev && d->type->adaptive && k < ev->n; k++) d->have_cuts |= ev->active[k] && ev->cut[k];
+    list_events(d);
     while (*t < t_stop) {
         int rc = prepare(d, *t, y, t_stop);
         if (rc) return rc;
@@ -501,7 +551,7 @@ int sj_ode_evolve(SjOde *d, double *t, double *y, double t_stop, int *event, int
         rc = attempt(d, *t, y, t_stop, &after_reject, &s);
         if (rc == STEP_REJECTED) continue;
         if (rc) return rc;
-        if (ev) ev->eval(s.p1.t, s.p1.y, s.p1.g, ev->ud);
+        if (ev && !s.have_g1) ev_values(d, s.p1.t, s.p1.y, s.p1.g);
         Roots r;
         find_roots(d, &s, &r);
         if (r.kt < 0) {

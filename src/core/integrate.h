@@ -65,6 +65,10 @@ extern const SjStepType sj_step_dop853;
 typedef struct SjEvents {
     int n;
     void (*eval)(double t, const double *y, double *g, void *ud);
+    /* Optional: only the nk events ks[0..nk-1] into g[ks[j]] (the active
+     * ones at a step's end, one event while its root is located); the
+     * others in g are left as they are. NULL: eval gives them all. */
+    void (*eval_some)(double t, const double *y, double *g, const int *ks, int nk, void *ud);
     /* +1: rising only, -1: falling only, 0: both. An event with a
      * direction that is exactly 0 where the integration (re)starts counts
      * as on the side it leaves by that direction, so it fires at once if

@@ -75,7 +75,7 @@ return {
     ["9b K = 1.5: longest optimised skip range"] = { golden = 4798.85985739842 },
     ["9b K = 3.5: longest optimised skip range"] = { golden = 10037.964862736688, paper = { 9350, 12650, "11 000 km +-15 % (quick budget)" } },
     ["9a K = 3.5: mean speed over V0 (low)"] = { golden = 1538.9042142270789, paper = { 1350, 1650, "about 1500 m/s +-10 %" } },
-    ["9a K = 3.5: mean speed over V0 (high)"] = { golden = 1589.7790039532936, paper = { 1350, 1650, "about 1500 m/s +-10 %" } },
+    ["9a K = 3.5: mean speed over V0 (high)"] = { golden = 1589.7790019707506, paper = { 1350, 1650, "about 1500 m/s +-10 %" } },
     ["wall time of the sweep"] = { timing = true },
   },
   ["Fig. 10"] = {
@@ -96,7 +96,7 @@ return {
   ["Sensitivity"] = {
     ["Fig. 7 schedule optimised once: extrapolate, cubic, dopri5 (defaults)"] = { golden = 6139.8740088345712 },
     ["Fig. 7 schedule optimised once: envelope clamp"] = { golden = 6792.8786809240255 },
-    ["Fig. 7 schedule optimised once: envelope cutoff"] = { golden = 3276.6243324700881 },
+    ["Fig. 7 schedule optimised once: envelope cutoff"] = { golden = 6042.3814954373138 },
     ["Fig. 7 schedule optimised once: interp linear"] = { golden = 6092.641870794725 },
     ["Fig. 7 schedule optimised once: isp fit"] = { golden = 6133.9445959853529 },
     ["Fig. 7 schedule optimised once: rk2, dt = 0.1 s (the paper's)"] = { golden = 6139.6809462716246 },
@@ -107,7 +107,7 @@ return {
   ["Throttle"] = {
     ["Fig. 7, 15 burns, direct from the best known (nlopt:LN_SBPLX)"] = { golden = 6191.9684193056573 },
     ["Fig. 7, 15 burns, direct_throttle from the best known (nlopt:LN_SBPLX)"] = { golden = 6189.6048721636189 },
-    ["Fig. 7, 15 burns, direct from the best known (nlopt:LN_BOBYQA)"] = { golden = 6189.4967531788798 },
+    ["Fig. 7, 15 burns, direct from the best known (nlopt:LN_BOBYQA)"] = { golden = 6189.5086591698928 },
     ["Fig. 7, 15 burns, direct_throttle from the best known (nlopt:LN_BOBYQA)"] = { golden = 6187.0989286200547 },
   },
 }
