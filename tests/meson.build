@@ -3,7 +3,7 @@ test_inc = include_directories('.')
 
 core_tests = [
   'atmosphere', 'isp', 'integrate', 'physics', 'flight', 'flight_limits', 'validate', 'schema', 'heating', 'throttle', 'earth', 'table_grid',
-  'bank',
+  'bank', 'aero_table',
 ]
 foreach t : core_tests
   exe = executable('test_' + t, 'core/test_' + t + '.c',
@@ -44,6 +44,9 @@ test('lua_scenario_input', skipjet_exe, args : ['run', src_root / 'tests/lua/tes
   suite : ['skipjet', 'lua'], protocol : 'tap', timeout : 300, workdir : src_root)
 # table files: where they are found, malformed ones, Table 1 from its CSV
 test('lua_tables', skipjet_exe, args : ['run', src_root / 'tests/lua/test_tables.lua'],
+  suite : ['skipjet', 'lua'], protocol : 'tap', timeout : 300, workdir : src_root)
+# Cx and K tables: constants bit for bit, a K(M) glide against an RK4, bad tables
+test('lua_aero_tables', skipjet_exe, args : ['run', src_root / 'tests/lua/test_aero_tables.lua'],
   suite : ['skipjet', 'lua'], protocol : 'tap', timeout : 300, workdir : src_root)
 test('lua_models', skipjet_exe, args : ['run', src_root / 'tests/lua/test_models.lua'],
   suite : ['skipjet', 'lua'], protocol : 'tap', timeout : 300, workdir : src_root)

@@ -28,6 +28,7 @@ end
 local function default(f)
   if f.type == "schedule" then return "`{}`" end
   if f.type == "isp_table" then return "Table 1" end
+  if f.type == "aero_table" then return "`" .. f.key:gsub("_table$", "") .. "`" end
   local d = f.default
   if type(d) == "string" then return ('`"%s"`'):format(d) end
   if type(d) == "number" then return num(d) end

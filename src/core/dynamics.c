@@ -37,7 +37,7 @@ static inline __attribute__((always_inline)) double forces(const SjDynamics *d, 
 {
     double H = y[SJ_Y_H], V = y[SJ_Y_V];
     double inv_r = condition(H, V, f);
-    sj_aero_forces(&d->aero, f->rho, V, d->lift_on, &f->X, &f->Y);
+    sj_aero_forces(&d->aero, f->rho, V, f->M, H, d->lift_on, &f->X, &f->Y);
     f->outside = 0;
     f->tau = 0;
     switch (d->engine) {
@@ -125,7 +125,8 @@ void sj_cruise_forces(const SjDynamics *d, const double *y, SjForces *f)
     double inv_r = condition(H, V, f);
     double geff = f->g - V * V * inv_r;
     f->Y = m * geff;                       /* lift balances weight less centripetal relief */
-    f->X = d->aero.K > 0 ? f->Y / d->aero.K : INFINITY;
+    double K = sj_aero_K(&d->aero, f->M, H);
+    f->X = K > 0 ? f->Y / K : INFINITY;
     f->P = f->X;                           /* thrust balances drag */
     SjIspCell c0 = {0, 0};
     double isp = sj_isp_eval_near(d->ramjet.isp, f->M, H, &f->outside, d->cache ? &d->cache->cell : &c0);

@@ -20,6 +20,7 @@ static int no_fuel(double mass, double fuel)
 
 typedef struct Work {
     SjIspModel isp;
+    SjAeroTables aero;
 } Work;
 
 /* {==== derived quantities and rows ====} */
@@ -84,6 +85,26 @@ static SjRowModel row_model(const Flight *F)
                         d->booster_thrust_N, d->booster_flow_kgs};
 }
 
+/* An aerodynamic table's excursion: dt (the step that ends at M, H)
+ * counted when M, H lies outside the table. */
+static void aero_excursion(double *time, double *M_min, double *M_max, const SjAeroTable *a, double dt, double M,
+                           double H)
+{
+    const SjGrid *g = &a->g;
+    int out = M < g->M[0] || M > g->M[g->nM - 1] || (g->nH && (H < g->H_m[0] || H > g->H_m[g->nH - 1]));
+    if (out) *time += dt;
+    if (M < *M_min) *M_min = M;
+    if (M > *M_max) *M_max = M;
+}
+
+static void track_aero(Flight *F, double dt, double M, double H)
+{
+    const SjAero *a = &F->dyn.aero;
+    SjSummary *s = F->s;
+    if (a->cx_table) aero_excursion(&s->cx_table.outside_time, &s->cx_table.M_min, &s->cx_table.M_max, a->cx_table, dt, M, H);
+    if (a->K_table) aero_excursion(&s->K_table.outside_time, &s->K_table.M_min, &s->K_table.M_max, a->K_table, dt, M, H);
+}
+
 /* A row at (t, y) (the start, a switch, the end): the summary's extremes
  * take it in, and with rows the knot it is made from is kept. */
 static void push_row(Flight *F, double t, const double *y)
@@ -91,6 +112,7 @@ static void push_row(Flight *F, double t, const double *y)
     SjForces f;
     forces(F, y, &f);
     track(F, t, y, &f);
+    track_aero(F, 0, f.M, y[SJ_Y_H]);
     if (!F->rows) return;
     SjRowModel m = row_model(F);
     if (sj_rows_knot(F->st, SJ_KNOT_ROW, t, y, NULL, &m)) F->error = SJ_ENOMEM;
@@ -151,6 +173,7 @@ static int on_step(void *ud, double t0, const double *y0, const double *f0, doub
     SjForces f;
     forces(F, y1, &f);
     track(F, t1, y1, &f);
+    track_aero(F, t1 - t0, f.M, F->cruise ? F->dyn.cruise_H : y1[SJ_Y_H]);
     if (F->cruise) {
         if (f.tau > F->s->tau_max) F->s->tau_max = f.tau;
         if (f.tau > 1) F->s->thrust_short_time += t1 - t0;
@@ -474,12 +497,14 @@ static int flight_open(Flight *F, const SjScenario *sc, atomic_int *cancel, SjTr
     F->cancel = cancel;
     if (!tr->work && !(tr->work = malloc(sizeof(Work)))) return sj_err(err, SJ_ENOMEM, "out of memory");
     Work *w = tr->work;
-    int rc = sj_flight_dynamics(sc, &w->isp, &F->dyn, err);
+    int rc = sj_flight_dynamics(sc, &w->isp, &w->aero, &F->dyn, err);
     if (rc) return rc;
     F->isp = &w->isp;
     F->dyn.throttle = 1;
     F->s->envelope_M_min = F->s->envelope_H_min = INFINITY;
     F->s->envelope_M_max = F->s->envelope_H_max = -INFINITY;
+    F->s->cx_table.M_min = F->s->K_table.M_min = INFINITY;
+    F->s->cx_table.M_max = F->s->K_table.M_max = -INFINITY;
     sj_flight_setup_events(F);
     sj_models_init(&F->mod, sc, &F->dyn);
     if (sj_traj_set_columns(tr, F->mod.cols) || !(F->st = sj_rows_begin(tr, sc, F->mod.ny)))
@@ -613,6 +638,8 @@ static void finish_summary(Flight *F, double t, const double *y)
     if (!isfinite(s->H_min)) s->H_min = s->H_end;
     if (!isfinite(s->envelope_M_min)) s->envelope_M_min = s->envelope_M_max = NAN;
     if (!isfinite(s->envelope_H_min)) s->envelope_H_min = s->envelope_H_max = NAN;
+    if (!isfinite(s->cx_table.M_min)) s->cx_table.M_min = s->cx_table.M_max = NAN;
+    if (!isfinite(s->K_table.M_min)) s->K_table.M_min = s->K_table.M_max = NAN;
     s->burn_time = burn_time(F->tr, s);
     sj_models_finish(&F->mod, y, s);
     F->tr->cost.ode = sj_ode_stats(F->ode);

@@ -9,7 +9,8 @@
 unsigned sj_models_of(const SjScenario *sc)
 {
     int earth = sc->earth.track || sc->earth.rotation || sj_bank_nonzero(sc->vehicle.bank, &sc->vehicle.bank_nodes);
-    return (sc->vehicle.nose_radius > 0 ? SJ_MODEL_NOSE : 0) | (earth ? SJ_MODEL_EARTH : 0);
+    return (sc->vehicle.nose_radius > 0 ? SJ_MODEL_NOSE : 0) | (earth ? SJ_MODEL_EARTH : 0) |
+           (sc->vehicle.has_cx_table ? SJ_MODEL_CX_TABLE : 0) | (sc->vehicle.has_K_table ? SJ_MODEL_K_TABLE : 0);
 }
 
 static void earth_init(SjFlightModels *m, const SjScenario *sc, SjDynamics *dyn)
@@ -39,6 +40,7 @@ void sj_models_init(SjFlightModels *m, const SjScenario *sc, SjDynamics *dyn)
     }
     m->rot.iu = -1;
     if (sj_models_of(sc) & SJ_MODEL_EARTH) earth_init(m, sc, dyn);
+    m->models |= sj_models_of(sc) & (SJ_MODEL_CX_TABLE | SJ_MODEL_K_TABLE); /* no component, no column */
 }
 
 void sj_models_scale(const SjFlightModels *m, double *scale)

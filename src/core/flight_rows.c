@@ -13,13 +13,21 @@
 #include "flight_models.h"
 #include "row_store.h"
 
-int sj_flight_dynamics(const SjScenario *sc, SjIspModel *isp, SjDynamics *dyn, SjErr *err)
+int sj_flight_dynamics(const SjScenario *sc, SjIspModel *isp, SjAeroTables *aero, SjDynamics *dyn, SjErr *err)
 {
     int rc = sj_isp_init(isp, sc->engine.has_table ? &sc->engine.table : NULL, sc->engine.isp,
                          sc->engine.interp, sc->engine.envelope, sc->engine.isp_const, err);
     if (rc) return rc;
     double S = sj_midsection_area(sc->vehicle.diameter);
-    dyn->aero = (SjAero){S, sc->vehicle.cx, sc->vehicle.K};
+    dyn->aero = (SjAero){S, sc->vehicle.cx, sc->vehicle.K, NULL, NULL};
+    if (sc->vehicle.has_cx_table) {
+        sj_aero_table_init(&aero->cx, &sc->vehicle.cx_table, sc->vehicle.cx_interp, sc->vehicle.cx_envelope);
+        dyn->aero.cx_table = &aero->cx;
+    }
+    if (sc->vehicle.has_K_table) {
+        sj_aero_table_init(&aero->K, &sc->vehicle.K_table, sc->vehicle.K_interp, sc->vehicle.K_envelope);
+        dyn->aero.K_table = &aero->K;
+    }
     dyn->ramjet = sj_ramjet_make(isp, sc->engine.capture > 0 ? sc->engine.capture : S, sc->engine.alpha,
                                  sc->engine.L0);
     return SJ_OK;
@@ -146,14 +154,15 @@ int sj_traj_rows(SjTrajectory *tr, SjErr *err)
     if (sj_traj_reserve(tr, rows)) return sj_err(err, SJ_ENOMEM, "out of memory making %zu trajectory rows", rows);
     SjScenario *sc = malloc(sizeof *sc);
     SjIspModel *isp = malloc(sizeof *isp);
+    SjAeroTables *aero = sc && (st->vehicle.has_cx_table || st->vehicle.has_K_table) ? malloc(sizeof *aero) : NULL;
     Maker k = {.tr = tr, .st = st};
-    rc = sc && isp ? SJ_OK : sj_err(err, SJ_ENOMEM, "out of memory making the trajectory's rows");
+    rc = sc && isp && (aero || !(st->vehicle.has_cx_table || st->vehicle.has_K_table)) ? SJ_OK : sj_err(err, SJ_ENOMEM, "out of memory making the trajectory's rows");
     if (!rc) {
         memset(sc, 0, sizeof *sc);
         sc->vehicle = st->vehicle;
         sc->engine = st->engine;
         sc->earth = st->earth;
-        rc = sj_flight_dynamics(sc, isp, &k.dyn, err);
+        rc = sj_flight_dynamics(sc, isp, aero, &k.dyn, err);
     }
     if (!rc && !(k.dyn.cache = sj_dyn_cache_new())) rc = sj_err(err, SJ_ENOMEM, "out of memory making rows");
     if (!rc) {
@@ -163,6 +172,7 @@ int sj_traj_rows(SjTrajectory *tr, SjErr *err)
         tr->lazy = 0;
     }
     sj_dyn_cache_free(k.dyn.cache);
+    free(aero);
     free(isp);
     free(sc);
     return rc;

@@ -9,6 +9,7 @@ core_sources = files(
   'sj_cancel.c',
   'atmosphere.c',
   'aero.c',
+  'aero_table.c',
   'isp.c',
   'isp_patches.c',
   'table_grid.c',

@@ -57,8 +57,9 @@ void sj_rows_free(SjRowStore *st);
 int sj_traj_reserve(SjTrajectory *tr, size_t cap);
 
 /* The Isp model and the dynamics' fixed parts (aero, ramjet) of a flight
- * of sc: the flight and its rows make them alike (flight_rows.c). */
-int sj_flight_dynamics(const SjScenario *sc, SjIspModel *isp, SjDynamics *dyn, SjErr *err);
+ * of sc, with its aerodynamic tables in aero when it has any: the flight
+ * and its rows make them alike (flight_rows.c). */
+int sj_flight_dynamics(const SjScenario *sc, SjIspModel *isp, SjAeroTables *aero, SjDynamics *dyn, SjErr *err);
 
 /* Appends a knot of kind at (t, y, f) flown under m (f: NULL for a ROW);
  * SJ_ENOMEM on failure. */

@@ -8,6 +8,7 @@
 
 #include "bank.h"
 #include "isp.h"
+#include "table_grid.h"
 #include "schedule.h"
 #include "sj_error.h"
 
@@ -27,6 +28,11 @@ typedef struct SjScenario {
         double emissivity;  /* of the nose, for its radiative-equilibrium temperature */
         double bank;        /* rad, constant bank angle (positive: lift to the right) */
         SjBankSchedule bank_nodes; /* a scheduled bank instead (n > 0; bank.h) */
+        /* tables replacing cx and K (has_*: given); interpolation and envelope as the Isp table's */
+        int has_cx_table, has_K_table;
+        SjInterp cx_interp, K_interp;
+        SjEnvelope cx_envelope, K_envelope; /* extrapolate | clamp */
+        SjGrid cx_table, K_table;
     } vehicle;
     struct {
         SjIspSource isp;      /* table | fit | constant */
@@ -101,6 +107,9 @@ typedef enum SjFieldType {
     SJ_FT_SCHEDULE,  /* an SjSchedule (checked by sj_schedule_check) */
     SJ_FT_BANK,      /* a number (bounded by min, max; open bounds by flags), or an SjBankSchedule
                         at aux (n > 0) */
+    SJ_FT_AERO_TABLE, /* an SjGrid of M or of M and H, values in [min, max]; aux: its int "given"
+                         flag (absent: the constant of the field named as the path without
+                         "_table") */
     SJ_FT_COUNT
 } SjFieldType;
 
@@ -120,7 +129,7 @@ typedef struct SjField {
     SjFieldType type;
     size_t offset;             /* of the member in SjScenario */
     size_t size;               /* of the member (a string's buffer) */
-    size_t aux;                /* see SJ_FT_ISP, SJ_FT_ISP_TABLE */
+    size_t aux;                /* see SJ_FT_ISP, SJ_FT_ISP_TABLE, SJ_FT_AERO_TABLE */
     double def;                /* default of a number, integer or boolean (user units) */
     const char *sdef;          /* default of a string or enum (a name) */
     double min, max;           /* bounds of numbers and integers (user units) */

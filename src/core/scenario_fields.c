@@ -36,6 +36,7 @@ static const char *const boost_names[] = {"none", "solid", "hybrid", NULL};
 static const char *const source_names[] = {"table", "fit", "constant", NULL};
 static const char *const interp_names[] = {"cubic", "linear", NULL};
 static const char *const env_names[] = {"extrapolate", "clamp", "cutoff", NULL};
+static const char *const aero_env_names[] = {"extrapolate", "clamp", NULL}; /* no drag, no lift: no policy */
 
 #define MEMBER(m) .offset = offsetof(SjScenario, m), .size = sizeof(((SjScenario *)0)->m)
 #define NUM(p, m, d, lo, hi, fl, u, h, doc_) \
@@ -49,6 +50,9 @@ static const char *const env_names[] = {"extrapolate", "clamp", "cutoff", NULL};
      .doc = doc_}
 #define BOOL(p, m, d, doc_) \
     {.path = p, .type = SJ_FT_BOOLEAN, MEMBER(m), .def = d, .max = 1, .scale = 1, .unit = "", .doc = doc_}
+#define AERO_TABLE(p, m, has, hi, doc_) \
+    {.path = p, .type = SJ_FT_AERO_TABLE, MEMBER(m), .aux = offsetof(SjScenario, has), .min = 0, .max = hi, \
+     .scale = 1, .unit = "", .doc = doc_}
 #define ENUM(p, m, n, d, fl, doc_) \
     {.path = p, .type = SJ_FT_ENUM, MEMBER(m), .sdef = d, .flags = fl, .scale = 1, .unit = "", .names = n, \
      .doc = doc_}
@@ -78,6 +82,20 @@ const SjField sj_fields[] = {
             "right); a number, or a schedule `{ {t = 0, 0}, {t = 600, 20}, ... }` (deg at s from the basic "
             "segment's start, linear between nodes, held at the ends, at most 32 nodes); not 0 flies the 3-DOF "
             "model over the sphere (`earth`), with or without rotation"},
+    AERO_TABLE("vehicle.cx_table", vehicle.cx_table, vehicle.has_cx_table, 10,
+               "Cx of M `{M = {...}, cx = {...}}` or of M and H `{M = {...}, H = {...} (m), cx = {{...}, ...}}`, "
+               "or a CSV file's name (see Table files); absent: the constant `cx`"),
+    ENUM("vehicle.cx_interp", vehicle.cx_interp, interp_names, "cubic", 0,
+         "`cx_table` between its nodes: `\"cubic\"` (C1 Hermite) or `\"linear\"`"),
+    ENUM("vehicle.cx_envelope", vehicle.cx_envelope, aero_env_names, "clamp", 0,
+         "outside `cx_table`: `\"clamp\"` (edge value) or `\"extrapolate\"` (linear continuation, floored at 0)"),
+    AERO_TABLE("vehicle.K_table", vehicle.K_table, vehicle.has_K_table, 100,
+               "K of M `{M = {...}, K = {...}}` or of M and H `{M = {...}, H = {...} (m), K = {{...}, ...}}`, "
+               "or a CSV file's name; absent: the constant `K`"),
+    ENUM("vehicle.K_interp", vehicle.K_interp, interp_names, "cubic", 0,
+         "`K_table` between its nodes: `\"cubic\"` or `\"linear\"`"),
+    ENUM("vehicle.K_envelope", vehicle.K_envelope, aero_env_names, "clamp", 0,
+         "outside `K_table`: `\"clamp\"` or `\"extrapolate\"`"),
 
     {.path = "engine.isp", .type = SJ_FT_ISP, MEMBER(engine.isp), .aux = offsetof(SjScenario, engine.isp_const),
      .def = 10000, .sdef = "table", .min = SJ_ISP_MIN, .max = SJ_ISP_MAX, .scale = 1,
@@ -230,6 +248,10 @@ void sj_field_default(const SjField *f, SjScenario *sc)
         memset(p, 0, f->size);
         *(int *)((char *)sc + f->aux) = 0;
         break;
+    case SJ_FT_AERO_TABLE:
+        memset(p, 0, f->size);
+        *(int *)((char *)sc + f->aux) = 0;
+        break;
     case SJ_FT_SCHEDULE: memset(p, 0, f->size); break;
     case SJ_FT_BANK:
         *(double *)p = f->def * f->scale;
@@ -350,6 +372,12 @@ int sj_field_check(const SjField *f, const SjScenario *sc, SjErr *err)
     }
     case SJ_FT_ISP_TABLE:
         return *(const int *)((const char *)sc + f->aux) ? sj_isp_table_check(p, err) : SJ_OK;
+    case SJ_FT_AERO_TABLE: {
+        if (!*(const int *)((const char *)sc + f->aux)) return SJ_OK;
+        char key[16]; /* the value's name: the key without "_table" */
+        snprintf(key, sizeof key, "%.*s", (int)strlen(sj_field_key(f)) - 6, sj_field_key(f));
+        return sj_grid_check(p, f->path, key, f->min, f->max, err);
+    }
     case SJ_FT_SCHEDULE: return sj_schedule_check(p, f->path, err);
     case SJ_FT_BANK: {
         const SjBankSchedule *b = (const void *)((const char *)sc + f->aux);

@@ -95,6 +95,16 @@ const SjSummaryField sj_summary_fields[] = {
     REAL("envelope_M_max", "envelope", envelope_M_max, "-", 1e-3, 0, "the highest Mach number while the ramjet ran"),
     REAL("envelope_H_min", "envelope", envelope_H_min, "m", 10, 0, "the lowest altitude while the ramjet ran"),
     REAL("envelope_H_max", "envelope", envelope_H_max, "m", 10, 0, "the highest altitude while the ramjet ran"),
+    REAL("cx_table_outside_time", "cx_table", cx_table.outside_time, "s", 0.5, SJ_SUMF_CX,
+         "time flown outside `vehicle.cx_table` (its envelope policy in force), to within a step"),
+    REAL("cx_table_M_min", "cx_table", cx_table.M_min, "-", 1e-3, SJ_SUMF_CX,
+         "the lowest Mach number flown, against `cx_table`'s first M"),
+    REAL("cx_table_M_max", "cx_table", cx_table.M_max, "-", 1e-3, SJ_SUMF_CX,
+         "the highest Mach number flown, against `cx_table`'s last M"),
+    REAL("K_table_outside_time", "K_table", K_table.outside_time, "s", 0.5, SJ_SUMF_K,
+         "time flown outside `vehicle.K_table`, to within a step"),
+    REAL("K_table_M_min", "K_table", K_table.M_min, "-", 1e-3, SJ_SUMF_K, "the lowest Mach number flown"),
+    REAL("K_table_M_max", "K_table", K_table.M_max, "-", 1e-3, SJ_SUMF_K, "the highest Mach number flown"),
     REAL("tau_max", NULL, tau_max, "-", 1e-3, 0,
          "cruise: the highest throttle needed (> 1: the ramjet cannot hold the cruise; inf: no thrust at "
          "the start, so no cruise was flown)"),
@@ -141,13 +151,18 @@ unsigned sj_summary_model(int q)
 {
     if (q < 0 || q >= sj_summary_nfields) return 0;
     unsigned fl = sj_summary_fields[q].flags;
-    return (fl & SJ_SUMF_NOSE ? SJ_MODEL_NOSE : 0) | (fl & SJ_SUMF_EARTH ? SJ_MODEL_EARTH : 0);
+    return (fl & SJ_SUMF_NOSE ? SJ_MODEL_NOSE : 0) | (fl & SJ_SUMF_EARTH ? SJ_MODEL_EARTH : 0) |
+           (fl & SJ_SUMF_CX ? SJ_MODEL_CX_TABLE : 0) | (fl & SJ_SUMF_K ? SJ_MODEL_K_TABLE : 0);
 }
 
 const char *sj_summary_needs(int q)
 {
     unsigned m = sj_summary_model(q);
-    return m & SJ_MODEL_NOSE ? "vehicle.nose_radius > 0" : m & SJ_MODEL_EARTH ? SJ_EARTH_NEEDS : NULL;
+    return m & SJ_MODEL_NOSE    ? "vehicle.nose_radius > 0"
+           : m & SJ_MODEL_EARTH ? SJ_EARTH_NEEDS
+           : m & SJ_MODEL_CX_TABLE ? "a vehicle.cx_table"
+           : m & SJ_MODEL_K_TABLE  ? "a vehicle.K_table"
+                                   : NULL;
 }
 
 int sj_summary_present(const SjSummary *s, int q)

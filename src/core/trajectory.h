@@ -87,7 +87,9 @@ extern const char *const sj_segment_names[SJ_NSEGS];
 
 enum { /* SjSummary.models */
     SJ_MODEL_NOSE = 1 << 0, /* nose heating: vehicle.nose_radius > 0 */
-    SJ_MODEL_EARTH = 1 << 1 /* 3-DOF over the sphere: earth.track, earth.rotation or vehicle.bank */
+    SJ_MODEL_EARTH = 1 << 1, /* 3-DOF over the sphere: earth.track, earth.rotation or vehicle.bank */
+    SJ_MODEL_CX_TABLE = 1 << 2, /* vehicle.cx_table */
+    SJ_MODEL_K_TABLE = 1 << 3   /* vehicle.K_table */
 };
 
 typedef struct SjSummary {
@@ -133,6 +135,10 @@ typedef struct SjSummary {
     int envelope_exits;
     double envelope_time; /* s */
     double envelope_M_min, envelope_M_max, envelope_H_min, envelope_H_max; /* while on */
+    /* an aerodynamic table's excursions (SJ_MODEL_CX_TABLE, _K_TABLE): the
+     * time flown outside it (steps whose end lies outside: to within a
+     * step) and the Mach range flown (the step ends and the start) */
+    struct { double outside_time, M_min, M_max; } cx_table, K_table;
     /* cruise: the throttle needed (> 1 means the ramjet cannot supply it) */
     double tau_max;
     double thrust_short_time; /* s with tau > 1 */
@@ -158,7 +164,9 @@ enum { /* SjSummaryField.flags */
     SJ_SUMF_BOOST = 1 << 1, /* only when the flight got past a boost (has_boost) */
     SJ_SUMF_MAIN = 1 << 2,  /* in sweeps' CSV files by default */
     SJ_SUMF_NOSE = 1 << 3,  /* only with a nose-heating model (SJ_MODEL_NOSE) */
-    SJ_SUMF_EARTH = 1 << 4  /* only with the 3-DOF model over the sphere (SJ_MODEL_EARTH) */
+    SJ_SUMF_EARTH = 1 << 4, /* only with the 3-DOF model over the sphere (SJ_MODEL_EARTH) */
+    SJ_SUMF_CX = 1 << 5,    /* only with a Cx table (SJ_MODEL_CX_TABLE) */
+    SJ_SUMF_K = 1 << 6      /* only with a K table (SJ_MODEL_K_TABLE) */
 };
 
 typedef struct SjSummaryField {

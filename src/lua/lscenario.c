@@ -151,7 +151,8 @@ static void push_default(lua_State *L, const SjField *f)
 static void push_field_info(lua_State *L, const SjField *f)
 {
     static const char *const type_names[SJ_FT_COUNT] = {"number", "integer", "boolean", "string",
-                                                        "enum",   "isp",     "isp_table", "schedule", "bank"};
+                                                        "enum",   "isp",     "isp_table", "schedule", "bank",
+                                                        "aero_table"};
     size_t g = sj_field_group_len(f);
     lua_createtable(L, 0, 12);
     set_string(L, "path", f->path);

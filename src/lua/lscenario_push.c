@@ -39,7 +39,35 @@ const SjField *sjl_group_switch(const char *group, size_t len)
     return NULL;
 }
 
-int sjl_is_table_field(const SjField *f) { return f->type == SJ_FT_ISP_TABLE; }
+int sjl_is_table_field(const SjField *f) { return f->type == SJ_FT_ISP_TABLE || f->type == SJ_FT_AERO_TABLE; }
+
+static void push_list(lua_State *L, const double *v, int n)
+{
+    lua_createtable(L, n, 0);
+    for (int i = 0; i < n; i++) lua_pushnumber(L, v[i]), lua_rawseti(L, -2, i + 1);
+}
+
+/* {M =, cx =} or {M =, H =, cx = {{...}}}: the value named as the key
+ * without "_table" */
+static void push_aero_table(lua_State *L, const SjField *f, const SjGrid *g)
+{
+    luaL_checkstack(L, 4, "scenario");
+    lua_createtable(L, 0, 3);
+    push_list(L, g->M, g->nM);
+    lua_setfield(L, -2, "M");
+    if (g->nH) {
+        push_list(L, g->H_m, g->nH);
+        lua_setfield(L, -2, "H");
+        lua_createtable(L, g->nM, 0);
+        for (int i = 0; i < g->nM; i++) push_list(L, g->v[i], g->nH), lua_rawseti(L, -2, i + 1);
+    } else {
+        lua_createtable(L, g->nM, 0);
+        for (int i = 0; i < g->nM; i++) lua_pushnumber(L, g->v[i][0]), lua_rawseti(L, -2, i + 1);
+    }
+    lua_pushlstring(L, sj_field_key(f), strlen(sj_field_key(f)) - 6);
+    lua_insert(L, -2);
+    lua_rawset(L, -3);
+}
 
 static void push_isp_table(lua_State *L, const SjIspTable *t)
 {
@@ -119,6 +147,10 @@ void sjl_push_field(lua_State *L, const SjField *f, const SjScenario *sc)
         break;
     case SJ_FT_ISP_TABLE:
         if (*(const int *)((const char *)sc + f->aux)) push_isp_table(L, p);
+        else lua_pushnil(L);
+        break;
+    case SJ_FT_AERO_TABLE:
+        if (*(const int *)((const char *)sc + f->aux)) push_aero_table(L, f, p);
         else lua_pushnil(L);
         break;
     case SJ_FT_SCHEDULE: sjl_pushschedule(L, p); break;

@@ -235,6 +235,93 @@ static int isp_table_file(lua_State *L, int idx, SjIspTable *t)
     return 0;
 }
 
+/* {==== aerodynamic tables: {M =, cx =} or {M =, H =, cx = {{...}}} ====} */
+
+/* a list of 2..SJ_GRID_MAXN numbers at key of the table at idx */
+static int grid_axis(lua_State *L, int idx, const char *field, const char *key, double *vals, int *n)
+{
+    char path[64];
+    snprintf(path, sizeof path, "%s.%s", field, key);
+    lua_pushstring(L, key);
+    if (lua_rawget(L, idx) != LUA_TTABLE) return sjl_type_error(L, path, "a list of numbers", -1);
+    int t = lua_gettop(L);
+    lua_Integer len = (lua_Integer)lua_rawlen(L, t);
+    if (len < 2 || len > SJ_GRID_MAXN) {
+        lua_pushfstring(L, "%s: needs 2 to %d values (got %d)", path, SJ_GRID_MAXN, (int)len);
+        return -1;
+    }
+    if (check_list(L, t, len, path, "a list of numbers")) return -1;
+    *n = (int)len;
+    for (int i = 1; i <= *n; i++) {
+        char ipath[80];
+        snprintf(ipath, sizeof ipath, "%s[%d]", path, i);
+        if (list_number(L, t, i, ipath, "a number", &vals[i - 1])) return -1;
+    }
+    lua_pop(L, 1);
+    return 0;
+}
+
+/* the values at key: nM numbers (1-D) or nM rows of nH numbers */
+static int grid_values(lua_State *L, int idx, const char *field, const char *key, SjGrid *g)
+{
+    char path[64], ipath[80], jpath[96];
+    snprintf(path, sizeof path, "%s.%s", field, key);
+    lua_pushstring(L, key);
+    lua_rawget(L, idx);
+    int v = lua_gettop(L);
+    if (!lua_istable(L, v) || (int)lua_rawlen(L, v) != g->nM) {
+        lua_pushfstring(L, "%s: expected %d %s (one per M)", path, g->nM, g->nH ? "rows" : "values");
+        return -1;
+    }
+    if (check_list(L, v, g->nM, path, "one entry per M")) return -1;
+    for (int i = 1; i <= g->nM; i++) {
+        snprintf(ipath, sizeof ipath, "%s[%d]", path, i);
+        if (!g->nH) {
+            if (list_number(L, v, i, ipath, "a number", &g->v[i - 1][0])) return -1;
+            continue;
+        }
+        lua_rawgeti(L, v, i);
+        int row = lua_gettop(L);
+        if (!lua_istable(L, row) || (int)lua_rawlen(L, row) != g->nH) {
+            lua_pushfstring(L, "%s: expected %d values (one per H)", ipath, g->nH);
+            return -1;
+        }
+        if (check_list(L, row, g->nH, ipath, "one value per H")) return -1;
+        for (int j = 1; j <= g->nH; j++) {
+            snprintf(jpath, sizeof jpath, "%s[%d]", ipath, j);
+            if (list_number(L, row, j, jpath, "a number", &g->v[i - 1][j - 1])) return -1;
+        }
+        lua_pop(L, 1);
+    }
+    lua_pop(L, 1);
+    return 0;
+}
+
+static int parse_aero_table(lua_State *L, const SjField *f, int idx, SjGrid *g)
+{
+    char key[16], want[96];
+    snprintf(key, sizeof key, "%.*s", (int)strlen(sj_field_key(f)) - 6, sj_field_key(f));
+    if (lua_type(L, idx) == LUA_TSTRING) return sjl_table_file(L, f->path, idx, g);
+    snprintf(want, sizeof want, "a table {M=, %s=} or {M=, H=, %s=}, or a file name", key, key);
+    if (!lua_istable(L, idx)) return sjl_type_error(L, f->path, want, idx);
+    int has_H = 0;
+    lua_pushnil(L);
+    while (lua_next(L, idx)) {
+        lua_pop(L, 1);
+        const char *k = lua_type(L, -1) == LUA_TSTRING ? lua_tostring(L, -1) : NULL;
+        if (!k || (strcmp(k, "M") && strcmp(k, "H") && strcmp(k, key)) || lua_rawlen(L, -1) != strlen(k)) {
+            const char *d = sjl_describe(L, -1);
+            lua_pushfstring(L, "%s: unexpected key %s (expected M, %s and optionally H)", f->path, d, key);
+            return -1;
+        }
+        has_H |= !strcmp(k, "H");
+    }
+    memset(g, 0, sizeof *g);
+    if (grid_axis(L, idx, f->path, "M", g->M, &g->nM)) return -1;
+    if (has_H && grid_axis(L, idx, f->path, "H", g->H_m, &g->nH)) return -1;
+    return grid_values(L, idx, f->path, key, g);
+}
+
 /* the keys of burn b: 1, 2 and optionally "throttle" */
 static int check_burn_keys(lua_State *L, int b, const char *path)
 {
@@ -437,6 +524,10 @@ static int set_field(lua_State *L, const SjField *f, int idx, SjScenario *sc)
     case SJ_FT_ISP: return set_isp(L, f, idx, sc);
     case SJ_FT_ISP_TABLE:
         if (lua_type(L, idx) == LUA_TSTRING ? isp_table_file(L, idx, p) : parse_isp_table(L, idx, p)) return -1;
+        *(int *)((char *)sc + f->aux) = 1;
+        return 0;
+    case SJ_FT_AERO_TABLE:
+        if (parse_aero_table(L, f, idx, p)) return -1;
         *(int *)((char *)sc + f->aux) = 1;
         return 0;
     case SJ_FT_SCHEDULE: return parse_schedule(L, idx, p);

@@ -109,8 +109,10 @@ static TuiRedo act_edit(Tui *t, TuiAction a)
     } else if (r.kind == ROW_FIELD && (!strcmp(r.type, "enum") || !strcmp(r.type, "boolean"))) {
         TuiOp op = {OP_CYCLE, r.path, NULL, 0, 0, 1};
         if (tui_model_op(t, &op) == 0) say_row(t, "");
-    } else if (r.kind == ROW_FIELD && !strcmp(r.type, "isp_table")) {
-        tui_msg(t, 1, "engine.isp_table: set it from the console (scenario = scenario:with{...})");
+    } else if (r.kind == ROW_FIELD && (!strcmp(r.type, "isp_table") || !strcmp(r.type, "aero_table"))) {
+        /* a table: a CSV file's name, from the current directory (or the console's scenario:with{...}) */
+        snprintf(label, sizeof label, "%s = file ", r.path);
+        tui_prompt(t, PR_EDIT, label, "");
     } else if (r.kind == ROW_FIELD) {
         tui_model_edit_text(t, &r, 0, text, sizeof text);
         snprintf(label, sizeof label, "%s%s%s%s = ", r.path, r.unit[0] ? " [" : "", r.unit, r.unit[0] ? "]" : "");
@@ -123,7 +125,7 @@ static TuiRedo act_nudge(Tui *t, TuiAction a)
 {
     const TuiRow *r = sel_row(t);
     if (!r || (r->kind != ROW_FIELD && r->kind != ROW_BURN)) return REDO_NONE;
-    if (!strcmp(r->type, "string") || !strcmp(r->type, "isp_table")) {
+    if (!strcmp(r->type, "string") || !strcmp(r->type, "isp_table") || !strcmp(r->type, "aero_table")) {
         tui_msg(t, 1, "%s: Enter edits this field", r->path);
         return REDO_NONE;
     }

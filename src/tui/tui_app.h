@@ -27,7 +27,7 @@ typedef struct TuiRow {
     char value[64];       /* display text */
     char on[24], off[24]; /* burns */
     char unit[12];
-    char type[12];        /* number, integer, boolean, string, enum, isp, isp_table */
+    char type[12];        /* number, integer, boolean, string, enum, isp, isp_table, aero_table */
     int burn;             /* 1-based burn index */
     int modified;         /* differs from the saved scenario */
     int top;              /* a top-level field (name, mode) */

@@ -120,7 +120,8 @@ end
 -- The editor's rows for sc, in the order of the scenario's schema
 -- (sj.fields()): top-level fields, then each group under its name, the
 -- schedule as a row per burn; `modified` compares with saved. An absent
--- group shows only its kind; an absent isp_table is not shown.
+-- group shows only its kind; an absent table (isp_table, cx_table, K_table)
+-- is not shown.
 function T.rows(sc, saved)
   local rows, group = {}, nil
   for _, f in ipairs(fields) do
@@ -135,7 +136,8 @@ function T.rows(sc, saved)
         rows[#rows + 1] = { kind = 'group', label = f.group }
         group = f.group
       end
-      local hide = (sc[f.group] == nil and not is_switch(f)) or (f.type == 'isp_table' and get(sc, f.path) == nil)
+      local hide = (sc[f.group] == nil and not is_switch(f))
+        or ((f.type == 'isp_table' or f.type == 'aero_table') and get(sc, f.path) == nil)
       if not hide then field_row(rows, sc, saved, f) end
     end
   end
@@ -392,6 +394,7 @@ function T.edit_text(sc, a)
   if type(v) == 'number' and math.type(v) ~= 'integer' then return num(v) end
   if v == nil then return '' end
   if byp[path] and byp[path].type == 'bank' and type(v) == 'table' then return show_bank(v) end
+  if type(v) == 'table' then return '' end -- a table: a file name is typed
   return tostring(v)
 end
 
