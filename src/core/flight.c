@@ -118,22 +118,6 @@ static void push_row(Flight *F, double t, const double *y)
     if (sj_rows_knot(F->st, SJ_KNOT_ROW, t, y, NULL, &m)) F->error = SJ_ENOMEM;
 }
 
-/* A row instant inside a step: the summary's extremes take in its state
- * (they read only the flight condition there); its row is made later. */
-static void track_row(Flight *F, double t, const double *y)
-{
-    SjForces f;
-    const SjForces *c = sj_dyn_cached(&F->dyn, y);
-    if (c) {
-        f = *c;
-    } else {
-        F->tr->cost.forces_rows++;
-        sj_dyn_condition_at(&F->dyn, F->cruise, y, &f);
-    }
-    track(F, t, y, &f);
-    F->st->out_rows++;
-}
-
 void sj_flight_add_event(Flight *F, SjEventKind kind, double t, const double *y)
 {
     SjAtmos at;
@@ -144,34 +128,21 @@ void sj_flight_add_event(Flight *F, SjEventKind kind, double t, const double *y)
     if (sj_traj_push_event(F->tr, &e)) F->error = SJ_ENOMEM;
 }
 
-/* Step hook: the step kept for rows and the extremes at its rows'
- * instants (multiples of output.dt, by the step's dense output), extremes
- * at the step's end, cruise throttle book-keeping. */
+/* Step hook: the step kept for rows (and the count of the rows'
+ * instants in it, multiples of output.dt), the summary's extremes on the
+ * step and at its end, cruise throttle book-keeping. */
 static int on_step(void *ud, double t0, const double *y0, const double *f0, double t1,
                    const double *y1, const double *f1)
 {
     Flight *F = ud;
     if (F->rows) {
-        /* a step may hold many rows: stop at an allocation error or a
-         * cancel, and return it to stop the integrator */
-        int look = sj_flight_step_may_track(F, t0, y0, f0, t1, y1, f1);
-        while (!F->error && !(F->cancel && *F->cancel)) {
-            double to = F->out_t0 + (double)F->out_k * F->out_dt;
-            if (to > t1) break;
-            if (to > t0 && look) {
-                double y[SJ_ODE_MAXDIM];
-                sj_hermite(F->mod.ny, t0, y0, f0, t1, y1, f1, to, y);
-                track_row(F, to, y);
-            } else if (to > t0) {
-                F->st->out_rows++;
-            }
-            F->out_k++;
-        }
+        F->st->out_rows += sj_rows_passed(F->st, t0, t1, &F->out_k);
         SjRowModel m = row_model(F);
         if (sj_rows_step(F->st, t0, y0, f0, t1, y1, f1, &m)) F->error = SJ_ENOMEM;
     }
     SjForces f;
     forces(F, y1, &f);
+    sj_flight_track_step(F, t0, y0, f0, t1, y1, f1, &f);
     track(F, t1, y1, &f);
     track_aero(F, t1 - t0, f.M, F->cruise ? F->dyn.cruise_H : y1[SJ_Y_H]);
     if (F->cruise) {

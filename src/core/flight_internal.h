@@ -33,6 +33,13 @@ enum {
  * than this, or less than a subtraction from the mass can see, is none. */
 #define FUEL_RESOLUTION_KG 1e-10
 
+/* The air at the last step's end, for the next step's extremes
+ * (flight_track.c). */
+typedef struct SjTrackEnd {
+    int valid;
+    double H, rho, inv_a;
+} SjTrackEnd;
+
 typedef enum { PH_BOOST, PH_COAST, PH_HYBRID, PH_BASIC, PH_DESCENT, PH_DONE } Phase;
 
 typedef struct Flight {
@@ -59,6 +66,7 @@ typedef struct Flight {
     struct SjRowStore *st;
     double out_t0, out_dt;
     long out_k;
+    SjTrackEnd track_end;
     /* envelope */
     int env_out, env_entered;
     double env_t, env_enter_t;
@@ -76,10 +84,10 @@ void sj_flight_track_envelope(Flight *F, double M, double H);
 
 /* {==== flight_track.c ====} */
 
-/* Could a row instant inside the step change an extreme of the summary?
- * 0 only when it cannot. */
-int sj_flight_step_may_track(const Flight *F, double t0, const double *y0, const double *f0, double t1,
-                             const double *y1, const double *f1);
+/* The summary's extremes take in the step's dense output between its
+ * ends (force1: the forces at y1). */
+void sj_flight_track_step(Flight *F, double t0, const double *y0, const double *f0, double t1, const double *y1,
+                          const double *f1, const SjForces *force1);
 
 /* {==== flight_events.c ====} */
 

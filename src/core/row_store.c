@@ -1,5 +1,6 @@
 #include "row_store.h"
 
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -91,7 +92,8 @@ static int continues(const SjRowStore *st, double t, const double *y, const doub
     if (!st->last_state) return 0;
     const double *k = st->knot + (st->last_state - 1) * (size_t)st->stride;
     size_t ny = (size_t)st->ny;
-    return memcmp(k, &t, sizeof t) == 0 && memcmp(k + 1, y, ny * sizeof *y) == 0 &&
+    if (memcmp(k, &t, sizeof t) != 0) return 0;
+    return memcmp(k + 1, y, ny * sizeof *y) == 0 &&
            memcmp(k + 1 + ny, f, ny * sizeof *f) == 0;
 }
 
@@ -101,4 +103,32 @@ int sj_rows_step(SjRowStore *st, double t0, const double *y0, const double *f0, 
     if (!(st->out_dt > 0)) return SJ_OK; /* no rows inside steps: only the ROW knots */
     if (!continues(st, t0, y0, f0) && sj_rows_knot(st, SJ_KNOT_FROM, t0, y0, f0, m)) return SJ_ENOMEM;
     return sj_rows_knot(st, SJ_KNOT_STEP, t1, y1, f1, m);
+}
+
+/* the instant of index k, as flight_rows.c computes it */
+static double instant(const SjRowStore *st, long k) { return st->out_t0 + (double)k * st->out_dt; }
+
+/* the last index from k on whose instant is at or before t (k - 1: none);
+ * a guess by division, made exact by the instants' own arithmetic */
+static long last_at(const SjRowStore *st, double t, long k)
+{
+    double g = floor((t - st->out_t0) / st->out_dt);
+    long j = g < (double)k ? k - 1 : g > 1e15 ? (long)1e15 : (long)g;
+    while (j >= k && instant(st, j) > t) j--;
+    while (instant(st, j + 1) <= t) j++;
+    return j;
+}
+
+long sj_rows_passed(const SjRowStore *st, double t0, double t1, long *k)
+{
+    if (!(st->out_dt > 0) || instant(st, *k) > t1) return 0; /* most steps at a small output.dt hold none */
+    long first = instant(st, *k) > t0 ? *k : last_at(st, t0, *k) + 1; /* the instants after t0 */
+    long last = *k;
+    if ((t1 - t0) < 8 * st->out_dt) { /* a few: counted as the rows are made */
+        while (instant(st, last + 1) <= t1) last++;
+    } else {
+        last = last_at(st, t1, *k);
+    }
+    *k = last + 1;
+    return last >= first ? last - first + 1 : 0;
 }

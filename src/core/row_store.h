@@ -70,4 +70,9 @@ int sj_rows_knot(SjRowStore *st, int kind, double t, const double *y, const doub
 int sj_rows_step(SjRowStore *st, double t0, const double *y0, const double *f0, double t1, const double *y1,
                  const double *f1, const SjRowModel *m);
 
+/* The rows' instants at output.dt in the step (t0, t1]: how many, from
+ * the next one's index *k (moved past them), by the same arithmetic the
+ * rows are made with (flight_rows.c). */
+long sj_rows_passed(const SjRowStore *st, double t0, double t1, long *k);
+
 #endif

@@ -1,10 +1,9 @@
-/* A flight cancelled inside a step (the TUI cancels the run in progress at
- * every edit, then makes that run's rows): the step is stored whole, but
- * the flight passed only some of its row instants, and the rows made
- * later stop where the flight's count does, inside the buffer reserved
- * for them. Many rounds of a flight whose time goes mostly into the rows
- * of long steps (output.dt 1 ms), each cancelled by another thread at a
- * different moment. */
+/* A flight cancelled (the TUI cancels the run in progress at every edit,
+ * then makes that run's rows): the rows made later stop where the
+ * flight's count of row instants does, inside the buffer reserved for
+ * them. Many rounds of flights with many rows (output.dt 1 ms), flown
+ * again and again until another thread cancels one, at a different
+ * moment each round. */
 #define _POSIX_C_SOURCE 200809L
 #include <pthread.h>
 #include <stdatomic.h>
@@ -30,7 +29,7 @@ static void *flier(void *arg)
     sc.output.max_rows = 200000;
     sc.stop.t_max = 120;
     atomic_store(&r->started, 1);
-    for (int i = 0; i < 1000; i++) {
+    for (long i = 0; i < 100000000L; i++) { /* until the cancel */
         r->rc = sj_simulate(&sc, &r->cancel, &r->tr, NULL);
         if (r->rc != SJ_OK) break;
     }

@@ -1,11 +1,9 @@
 /* Flights at the edges of their inputs: fuel below what the flight
  * resolves is none, a boost that fails ends on the ground with a summary
  * that says so, mass is conserved whatever the fuel, and the rows a
- * scenario asks for are bounded, stopped by a cancel and by a failed
- * allocation. */
+ * scenario asks for are bounded, cost the flight nothing however many,
+ * and are stopped by a failed allocation. */
 #define _GNU_SOURCE
-#include <pthread.h>
-#include <stdatomic.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/resource.h>
@@ -129,19 +127,11 @@ static void row_bound(void)
     tap_ok(sj_simulate(&sc, NULL, &tr, &err) == SJ_EINVAL, "and not 1000");
 }
 
-typedef struct { atomic_int *flag; long ms; } Canceller;
-
-static void *cancel_later(void *p)
-{
-    Canceller *c = p;
-    struct timespec ts = {0, c->ms * 1000000L};
-    nanosleep(&ts, NULL);
-    *c->flag = 1;
-    return NULL;
-}
-
-/* rk4 steps of 10 s with a row every 10 us: a million rows per step, more
- * than a cancel 20 ms into the first steps can see through */
+/* rk4 steps of 10 s with a row every 10 us: a million rows per step. The
+ * flight only counts them (rows on demand, flight_rows.c): it takes the
+ * steps and the summary of the flight without rows, whatever their
+ * number. (It used to pass every instant, and had to stop inside a step
+ * at a cancel.) */
 static void dense_rows(SjScenario *sc)
 {
     sj_scenario_fig7(sc);
@@ -151,19 +141,18 @@ static void dense_rows(SjScenario *sc)
     sc->output.max_rows = 10000000000L;
 }
 
-static void rows_stop_at_cancel(void)
+static void dense_rows_cost_nothing(void)
 {
     SjScenario sc;
     dense_rows(&sc);
-    atomic_int cancel = 0;
-    Canceller c = {&cancel, 20};
-    pthread_t th;
-    pthread_create(&th, NULL, cancel_later, &c);
     SjErr err = {0};
-    int rc = sj_simulate(&sc, &cancel, &tr, &err);
-    pthread_join(th, NULL);
-    tap_ok(rc == SJ_EINTR && tr.n < 1000000, "a cancel stops the rows within a step (%zu rows, %s)", tr.n,
-           err.msg);
+    int rc = sj_simulate(&sc, NULL, &tr, &err);
+    long steps = tr.sum.steps;
+    double range = tr.sum.range, q_max = tr.sum.q_max;
+    sc.output.dt = 0;
+    int rc0 = sj_simulate(&sc, NULL, &tr, &err);
+    tap_ok(rc == SJ_OK && rc0 == SJ_OK && steps == tr.sum.steps && range == tr.sum.range && q_max == tr.sum.q_max,
+           "a flight with a million row instants a step flies as without rows (%ld steps, %s)", steps, err.msg);
 }
 
 /* The process's address space now, bytes. */
@@ -214,7 +203,7 @@ int main(void)
     hybrid_edges();
     impact_in_the_boost();
     row_bound();
-    rows_stop_at_cancel();
+    dense_rows_cost_nothing();
     rows_stop_at_enomem();
     sj_traj_free(&tr);
     return tap_done();
