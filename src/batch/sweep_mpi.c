@@ -1,17 +1,30 @@
 /* skipjet sweep under an MPI launcher: a dynamic work queue. Rank 0 reads
  * the plan, owns the output folder, hands out chunks of points (two in
  * flight per rank, at most a window ahead of what is written, so a slow
- * optimisation holds no one up) and computes chunks itself between the
- * messages; the other ranks compute what they are given and send the
- * records back. Rank 0 writes them in index order through the same sink as
- * a single process, so the files are the same bytes. Every rank reads the
- * plan file itself and must find the same plan hash. Only the main thread
- * of a rank calls MPI (MPI_THREAD_FUNNELED). Records cross as bytes: the
- * ranks must run the same build on machines of one kind. */
+ * optimisation holds no one up) and computes chunks itself; the other
+ * ranks compute what they are given and send the records back. Rank 0
+ * writes them in index order through the same sink as a single process,
+ * so the files are the same bytes. Every rank reads the plan file itself
+ * and must find the same plan hash. Records cross as bytes: the ranks must
+ * run the same build on machines of one kind.
+ *
+ * Every rank computes on a thread of its own (the compute thread, with the
+ * rank's pool) while its main thread, the only one that calls MPI
+ * (MPI_THREAD_FUNNELED), keeps the messages moving: rank 0 answers a
+ * result with the next chunk at once, and a rank's result is sent while it
+ * computes the next chunk. (When rank 0 computed on its main thread, a
+ * rank that finished both its chunks waited for rank 0's own chunk to end
+ * before it got more, and a result larger than MPI's eager limit moved
+ * only when its sender next called MPI: 2 ranks ran 1.52-1.70 x one.) The
+ * main threads poll with MPI_Test and sleep 1 ms between polls, so they
+ * take no core from the compute threads; a compute thread starts the next
+ * chunk it has been given as soon as one ends. */
 #include <mpi.h>
+#include <pthread.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 
 #include "sweep_run.h"
 
@@ -35,6 +48,13 @@ void sj_sweep_mpi_end(void)
     MPI_Initialized(&init);
     MPI_Finalized(&fin);
     if (init && !fin) MPI_Finalize();
+}
+
+/* the main thread's pause when a poll found nothing to do */
+static void idle(void)
+{
+    struct timespec ts = {0, 1000000};
+    nanosleep(&ts, NULL);
 }
 
 /* {==== one chunk on this rank's threads ====} */
@@ -70,11 +90,102 @@ static int compute(Sweep *s, SjPool *pool, long first, long count, unsigned char
     return sj_batch_run(&b, NULL, err);
 }
 
+/* {==== the compute thread ====} */
+
+/* Chunks queued by the main thread, computed one after the other (the
+ * next starts as soon as one ends, without waiting for the main thread's
+ * next poll), and collected by the main thread when done. */
+enum { WQ = 8 };
+
+typedef struct Job {
+    long chunk, first, count;
+    unsigned char *recs;
+    int rc;
+    SjErr err;
+} Job;
+
+typedef struct Worker {
+    pthread_t th;
+    pthread_mutex_t mu;
+    pthread_cond_t cv;
+    Sweep *s;
+    SjPool *pool;
+    Job todo[WQ], done[WQ];
+    int ntodo, ndone, quit;
+} Worker;
+
+static void *worker_main(void *ud)
+{
+    Worker *w = ud;
+    pthread_mutex_lock(&w->mu);
+    for (;;) {
+        while (!w->ntodo && !w->quit) pthread_cond_wait(&w->cv, &w->mu);
+        if (!w->ntodo) break;
+        Job j = w->todo[0];
+        pthread_mutex_unlock(&w->mu);
+        memset(&j.err, 0, sizeof j.err);
+        j.rc = compute(w->s, w->pool, j.first, j.count, j.recs, &j.err);
+        pthread_mutex_lock(&w->mu);
+        memmove(w->todo, w->todo + 1, (size_t)--w->ntodo * sizeof *w->todo);
+        w->done[w->ndone++] = j;
+    }
+    pthread_mutex_unlock(&w->mu);
+    return NULL;
+}
+
+static int worker_open(Worker *w, Sweep *s, SjPool *pool)
+{
+    memset(w, 0, sizeof *w);
+    w->s = s;
+    w->pool = pool;
+    pthread_mutex_init(&w->mu, NULL);
+    pthread_cond_init(&w->cv, NULL);
+    if (pthread_create(&w->th, NULL, worker_main, w) == 0) return 0;
+    pthread_cond_destroy(&w->cv);
+    pthread_mutex_destroy(&w->mu);
+    return -1;
+}
+
+/* queues the chunk (the callers keep at most DEPTH < WQ queued or uncollected) */
+static void worker_push(Worker *w, long chunk, long first, long count, unsigned char *recs)
+{
+    pthread_mutex_lock(&w->mu);
+    w->todo[w->ntodo++] = (Job){.chunk = chunk, .first = first, .count = count, .recs = recs};
+    pthread_cond_signal(&w->cv);
+    pthread_mutex_unlock(&w->mu);
+}
+
+/* 1 with the oldest finished chunk in *j */
+static int worker_collect(Worker *w, Job *j)
+{
+    pthread_mutex_lock(&w->mu);
+    int any = w->ndone > 0;
+    if (any) {
+        *j = w->done[0];
+        memmove(w->done, w->done + 1, (size_t)--w->ndone * sizeof *w->done);
+    }
+    pthread_mutex_unlock(&w->mu);
+    return any;
+}
+
+/* finishes the chunks queued and ends the thread */
+static void worker_close(Worker *w)
+{
+    pthread_mutex_lock(&w->mu);
+    w->quit = 1;
+    pthread_cond_signal(&w->cv);
+    pthread_mutex_unlock(&w->mu);
+    pthread_join(w->th, NULL);
+    pthread_cond_destroy(&w->cv);
+    pthread_mutex_destroy(&w->mu);
+}
+
 /* {==== rank 0 ====} */
 
 typedef struct Queue {
     Sweep *s;
-    SjPool *pool;
+    Worker local;           /* rank 0's own compute thread */
+    int local_n;            /* the chunks it has, queued or done and not collected */
     int size, window;
     long chunk, nchunks, next, flushed;
     size_t rs;
@@ -83,6 +194,9 @@ typedef struct Queue {
     char *slot_done;
     int *inflight;
     unsigned char *msg;     /* one result message */
+    size_t msg_cap;
+    MPI_Request rreq;       /* the posted receive of a result */
+    MPI_Status rst;
     int stop, rc;
     SjErr err;
 } Queue;
@@ -91,6 +205,11 @@ static long chunk_count(const Queue *q, long c)
 {
     long first = q->s->base + c * q->chunk, end = q->s->m.end;
     return end - first < q->chunk ? end - first : q->chunk;
+}
+
+static unsigned char *slot_recs(const Queue *q, long c)
+{
+    return q->slots + (size_t)(c % q->window) * (size_t)q->chunk * q->rs;
 }
 
 static int take(Queue *q, long *c)
@@ -103,131 +222,247 @@ static int take(Queue *q, long *c)
     return 1;
 }
 
-static void assign(Queue *q, int w)
+static void fail_queue(Queue *q, int rc, const SjErr *e)
+{
+    if (!q->rc) {
+        q->rc = rc;
+        q->err = *e;
+    }
+    q->stop = 1;
+}
+
+static int assign(Queue *q, int w)
 {
     long c;
+    int sent = 0;
     while (q->inflight[w] < DEPTH && take(q, &c)) {
-        MPI_Send(&c, 1, MPI_LONG, w, TAG_ASSIGN, MPI_COMM_WORLD);
+        MPI_Send(&c, 1, MPI_LONG, w, TAG_ASSIGN, MPI_COMM_WORLD); /* one long: eager, returns at once */
         q->inflight[w]++;
+        sent = 1;
     }
+    return sent;
 }
 
-static void receive(Queue *q, int blocking)
+static void post_receive(Queue *q)
 {
-    for (;;) {
-        int flag = 1;
-        MPI_Status st;
-        if (blocking) MPI_Probe(MPI_ANY_SOURCE, TAG_RESULT, MPI_COMM_WORLD, &st);
-        else MPI_Iprobe(MPI_ANY_SOURCE, TAG_RESULT, MPI_COMM_WORLD, &flag, &st);
-        if (!flag) return;
-        blocking = 0;
-        int bytes;
-        MPI_Get_count(&st, MPI_BYTE, &bytes);
-        MPI_Recv(q->msg, bytes, MPI_BYTE, st.MPI_SOURCE, TAG_RESULT, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
-        q->inflight[st.MPI_SOURCE]--;
-        long head[2];
-        memcpy(head, q->msg, sizeof head);
-        if (head[1] != SJ_OK) {
-            if (!q->rc) {
-                q->rc = (int)head[1];
-                sj_err(&q->err, q->rc, "rank %d: %s", st.MPI_SOURCE,
-                       head[1] == SJ_EINTR ? "interrupted" : (const char *)q->msg + sizeof head);
-            }
-            q->stop = 1;
-            continue;
-        }
-        int slot = (int)(head[0] % q->window);
-        memcpy(q->slots + (size_t)slot * q->chunk * q->rs, q->msg + sizeof head, (size_t)chunk_count(q, head[0]) * q->rs);
-        q->slot_done[slot] = 1;
-    }
+    MPI_Irecv(q->msg, (int)q->msg_cap, MPI_BYTE, MPI_ANY_SOURCE, TAG_RESULT, MPI_COMM_WORLD, &q->rreq);
 }
 
-static void flush(Queue *q)
+/* a result that has arrived, into its slot; 1 when one did */
+static int receive(Queue *q)
 {
+    int flag = 0;
+    MPI_Test(&q->rreq, &flag, &q->rst);
+    if (!flag) return 0;
+    int from = q->rst.MPI_SOURCE;
+    q->inflight[from]--;
+    long head[2];
+    memcpy(head, q->msg, sizeof head);
+    if (head[1] != SJ_OK) {
+        SjErr e = {0};
+        sj_err(&e, (int)head[1], "rank %d: %s", from,
+               head[1] == SJ_EINTR ? "interrupted" : (const char *)q->msg + sizeof head);
+        fail_queue(q, (int)head[1], &e);
+    } else {
+        memcpy(slot_recs(q, head[0]), q->msg + sizeof head, (size_t)chunk_count(q, head[0]) * q->rs);
+        q->slot_done[head[0] % q->window] = 1;
+    }
+    post_receive(q);
+    return 1;
+}
+
+/* rank 0's own chunks: DEPTH queued on its compute thread, as a rank
+ * has; those done marked in their slots. 1 when something changed. */
+static int local_step(Queue *q)
+{
+    int any = 0;
+    Job j;
+    while (worker_collect(&q->local, &j)) {
+        q->local_n--;
+        if (j.rc) fail_queue(q, j.rc, &j.err);
+        else q->slot_done[j.chunk % q->window] = 1;
+        any = 1;
+    }
+    long c;
+    while (q->local_n < DEPTH && take(q, &c)) {
+        worker_push(&q->local, c, q->s->base + c * q->chunk, chunk_count(q, c), slot_recs(q, c));
+        q->local_n++;
+        any = 1;
+    }
+    return any;
+}
+
+static int flush(Queue *q)
+{
+    int any = 0;
     while (!q->stop && q->flushed < q->nchunks) {
         int slot = (int)(q->flushed % q->window);
-        if (q->slot_chunk[slot] != q->flushed || !q->slot_done[slot]) return;
+        if (q->slot_chunk[slot] != q->flushed || !q->slot_done[slot]) break;
         long first = q->flushed * q->chunk, count = chunk_count(q, q->flushed);
         SjErr e = {0};
-        int rc = sj_sweep_sink(q->s, first, count, q->slots + (size_t)slot * q->chunk * q->rs, &e);
+        int rc = sj_sweep_sink(q->s, first, count, slot_recs(q, q->flushed), &e);
         if (rc) {
-            q->rc = rc;
-            q->err = e;
-            q->stop = 1;
-            return;
+            fail_queue(q, rc, &e);
+            break;
         }
         sj_sweep_progress(q->s, first + count, q->s->m.end - q->s->base);
         q->slot_chunk[slot] = -1;
         q->flushed++;
+        any = 1;
+    }
+    return any;
+}
+
+static int waiting(const Queue *q)
+{
+    int n = q->local_n;
+    for (int w = 1; w < q->size; w++) n += q->inflight[w];
+    return n;
+}
+
+static void stop_ranks(int size)
+{
+    for (int w = 1; w < size; w++) {
+        long stop = -1;
+        MPI_Send(&stop, 1, MPI_LONG, w, TAG_ASSIGN, MPI_COMM_WORLD);
     }
 }
 
 static int coordinate(Queue *q)
 {
+    post_receive(q);
     for (int w = 1; w < q->size; w++) assign(q, w);
-    while (!q->stop && q->flushed < q->nchunks) {
-        long c;
-        int local = take(q, &c);
-        if (local) {
-            int slot = (int)(c % q->window);
-            SjErr e = {0};
-            int rc = compute(q->s, q->pool, q->s->base + c * q->chunk, chunk_count(q, c),
-                             q->slots + (size_t)slot * q->chunk * q->rs, &e);
-            if (rc) {
-                q->rc = rc;
-                q->err = e;
-                q->stop = 1;
-                break;
-            }
-            q->slot_done[slot] = 1;
-        }
-        flush(q);
-        int waiting = 0;
-        for (int w = 1; w < q->size; w++) waiting += q->inflight[w];
-        /* block only when there is nothing to do here and something out there */
-        receive(q, !local && waiting > 0);
-        flush(q);
-        for (int w = 1; w < q->size; w++) assign(q, w);
+    /* until everything is written, or after a failure until nothing is out */
+    while (q->stop ? waiting(q) > 0 : q->flushed < q->nchunks) {
+        int busy = receive(q);
+        busy |= local_step(q);
+        busy |= flush(q);
+        for (int w = 1; w < q->size; w++) busy |= assign(q, w);
+        if (!busy) idle();
     }
-    /* collect what is still out, then stop every rank */
-    for (int w = 1; w < q->size; w++) {
-        while (q->inflight[w] > 0) receive(q, 1);
-        long stop = -1;
-        MPI_Send(&stop, 1, MPI_LONG, w, TAG_ASSIGN, MPI_COMM_WORLD);
-    }
+    stop_ranks(q->size);
+    MPI_Cancel(&q->rreq);
+    MPI_Wait(&q->rreq, MPI_STATUS_IGNORE);
     return q->rc;
 }
 
 /* {==== the other ranks ====} */
 
+/* A rank's state: the chunks given and not yet queued (no buffer free),
+ * the compute thread's queue, the results being sent. A buffer is busy
+ * from its chunk's queueing to the end of its result's send. */
+enum { NBUF = 2 * DEPTH };
+
+typedef struct Rank {
+    Sweep *s;
+    Worker wk;
+    long chunk;
+    size_t rs, cap;
+    long given[DEPTH + 1];
+    int ngiven, stop, queued;
+    long assign_msg;
+    MPI_Request areq;          /* the posted receive of an assignment */
+    unsigned char *buf[NBUF];
+    int busy[NBUF];            /* queued on the compute thread */
+    MPI_Request sreq[NBUF];
+} Rank;
+
+static long rank_count(const Rank *r, long c)
+{
+    long first = r->s->base + c * r->chunk;
+    return r->s->m.end - first < r->chunk ? r->s->m.end - first : r->chunk;
+}
+
+/* a buffer neither computed into nor being sent, or -1 */
+static int free_buffer(Rank *r)
+{
+    for (int k = 0; k < NBUF; k++) {
+        int flag = 1;
+        if (r->busy[k]) continue;
+        if (r->sreq[k] != MPI_REQUEST_NULL) MPI_Test(&r->sreq[k], &flag, MPI_STATUS_IGNORE);
+        if (flag) return k;
+    }
+    return -1;
+}
+
+static int rank_receive(Rank *r)
+{
+    int flag = 0;
+    if (r->stop) return 0;
+    MPI_Test(&r->areq, &flag, MPI_STATUS_IGNORE);
+    if (!flag) return 0;
+    if (r->assign_msg < 0) r->stop = 1;
+    else r->given[r->ngiven++] = r->assign_msg;
+    if (!r->stop) MPI_Irecv(&r->assign_msg, 1, MPI_LONG, 0, TAG_ASSIGN, MPI_COMM_WORLD, &r->areq);
+    return 1;
+}
+
+static int buffer_of(const Rank *r, const unsigned char *recs)
+{
+    for (int k = 0; k < NBUF; k++)
+        if (recs == r->buf[k] + 2 * sizeof(long)) return k;
+    return 0;
+}
+
+/* finished chunks sent back; given ones queued where a buffer is free */
+static int rank_step(Rank *r)
+{
+    int any = 0;
+    Job j;
+    while (worker_collect(&r->wk, &j)) {
+        int k = buffer_of(r, j.recs);
+        unsigned char *b = r->buf[k];
+        long head[2] = {j.chunk, j.rc};
+        size_t len = sizeof head + (j.rc ? strlen(j.err.msg) + 1 : (size_t)j.count * r->rs);
+        if (j.rc) memcpy(b + sizeof head, j.err.msg, strlen(j.err.msg) + 1);
+        memcpy(b, head, sizeof head);
+        MPI_Isend(b, (int)len, MPI_BYTE, 0, TAG_RESULT, MPI_COMM_WORLD, &r->sreq[k]);
+        r->busy[k] = 0;
+        r->queued--;
+        any = 1;
+    }
+    int k;
+    while (r->ngiven && (k = free_buffer(r)) >= 0) {
+        long c = r->given[0];
+        memmove(r->given, r->given + 1, (size_t)--r->ngiven * sizeof *r->given);
+        r->busy[k] = 1;
+        r->queued++;
+        worker_push(&r->wk, c, r->s->base + c * r->chunk, rank_count(r, c), r->buf[k] + 2 * sizeof(long));
+        any = 1;
+    }
+    return any;
+}
+
+/* without memory or a thread: every chunk given comes back as a failure */
+static int refuse(Rank *r)
+{
+    if (!r->ngiven) return 0;
+    long head[2] = {r->given[--r->ngiven], SJ_ENOMEM};
+    char m[sizeof head + 16];
+    memcpy(m, head, sizeof head);
+    memcpy(m + sizeof head, "out of memory", 14);
+    MPI_Send(m, (int)sizeof m, MPI_BYTE, 0, TAG_RESULT, MPI_COMM_WORLD);
+    return 1;
+}
+
 static int work(Sweep *s, SjPool *pool, long chunk, size_t rs)
 {
-    size_t cap = 2 * sizeof(long) + (size_t)chunk * rs;
-    unsigned char *buf[2] = {malloc(cap), malloc(cap)};
-    MPI_Request req[2] = {MPI_REQUEST_NULL, MPI_REQUEST_NULL};
-    int k = 0, rc = buf[0] && buf[1] ? SJ_OK : SJ_ENOMEM;
-    for (;;) {
-        long c;
-        MPI_Recv(&c, 1, MPI_LONG, 0, TAG_ASSIGN, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
-        if (c < 0) break;
-        MPI_Wait(&req[k], MPI_STATUS_IGNORE);
-        long first = s->base + c * chunk, count = s->m.end - first < chunk ? s->m.end - first : chunk;
-        long head[2] = {c, rc};
-        SjErr e = {0};
-        size_t len = sizeof head;
-        if (!rc && buf[k]) {
-            head[1] = compute(s, pool, first, count, buf[k] + sizeof head, &e);
-            len += head[1] ? strlen(e.msg) + 1 : (size_t)count * rs;
-            if (head[1]) memcpy(buf[k] + sizeof head, e.msg, strlen(e.msg) + 1);
-        }
-        unsigned char *out = buf[k] ? buf[k] : (unsigned char *)head;
-        memcpy(out, head, sizeof head);
-        MPI_Isend(out, (int)len, MPI_BYTE, 0, TAG_RESULT, MPI_COMM_WORLD, &req[k]);
-        k ^= 1;
+    Rank r = {.s = s, .chunk = chunk, .rs = rs};
+    r.cap = 2 * sizeof(long) + (size_t)chunk * rs + SJ_ERRMSG_MAX;
+    int thread = worker_open(&r.wk, s, pool) == 0, ok = thread;
+    for (int k = 0; k < NBUF; k++) {
+        r.sreq[k] = MPI_REQUEST_NULL;
+        if (!(r.buf[k] = malloc(r.cap))) ok = 0;
     }
-    MPI_Waitall(2, req, MPI_STATUSES_IGNORE);
-    free(buf[0]);
-    free(buf[1]);
+    MPI_Irecv(&r.assign_msg, 1, MPI_LONG, 0, TAG_ASSIGN, MPI_COMM_WORLD, &r.areq);
+    while (!r.stop || r.ngiven || r.queued) {
+        int busy = rank_receive(&r);
+        busy |= ok ? rank_step(&r) : refuse(&r);
+        if (!busy) idle();
+    }
+    MPI_Waitall(NBUF, r.sreq, MPI_STATUSES_IGNORE);
+    if (thread) worker_close(&r.wk);
+    for (int k = 0; k < NBUF; k++) free(r.buf[k]);
     return 0;
 }
 
@@ -250,6 +485,32 @@ static int agree(Sweep *s, int rank, int status)
     return all ? 0 : 1;
 }
 
+/* rank 0's part: the queue's memory and compute thread, the run, the
+ * other ranks stopped */
+static int queue_run(Queue *q, SjPool *pool)
+{
+    Sweep *s = q->s;
+    q->nchunks = (s->m.end - s->base + q->chunk - 1) / q->chunk;
+    q->slots = malloc((size_t)q->window * (size_t)q->chunk * q->rs);
+    q->slot_chunk = malloc((size_t)q->window * sizeof *q->slot_chunk);
+    q->slot_done = calloc((size_t)q->window, 1);
+    q->inflight = calloc((size_t)q->size, sizeof *q->inflight);
+    q->msg_cap = 2 * sizeof(long) + (size_t)q->chunk * q->rs + SJ_ERRMSG_MAX;
+    q->msg = malloc(q->msg_cap);
+    int thread = 0;
+    if (q->slots && q->slot_chunk && q->slot_done && q->inflight && q->msg) thread = worker_open(&q->local, s, pool) == 0;
+    if (thread) {
+        for (int i = 0; i < q->window; i++) q->slot_chunk[i] = -1;
+        coordinate(q);
+        worker_close(&q->local);
+    } else {
+        q->rc = sj_err(&q->err, SJ_ENOMEM, "out of memory for the work queue");
+        stop_ranks(q->size);
+    }
+    free(q->slots), free(q->slot_chunk), free(q->slot_done), free(q->inflight), free(q->msg);
+    return q->rc;
+}
+
 int sj_sweep_mpi_run(Sweep *s, int rank, int size, int status)
 {
     if ((status = agree(s, rank, status))) return status;
@@ -259,7 +520,10 @@ int sj_sweep_mpi_run(Sweep *s, int rank, int size, int status)
         info[0] = sj_sweep_prepare(s);
         info[1] = s->m.next;
         info[2] = s->m.end;
-        long n = info[2] - info[1], c = s->chunk ? s->chunk : n / (16L * size * (s->threads ? s->threads : 1));
+        /* 64 chunks per thread: the last chunk, which one rank computes
+         * while the others have nothing left, is 1/64 of a thread's share
+         * (a message per chunk costs microseconds) */
+        long n = info[2] - info[1], c = s->chunk ? s->chunk : n / (64L * size * (s->threads ? s->threads : 1));
         info[3] = c < 1 ? 1 : (s->chunk ? c : (c > 256 ? 256 : c));
     }
     MPI_Bcast(info, 4, MPI_LONG, 0, MPI_COMM_WORLD);
@@ -278,26 +542,13 @@ int sj_sweep_mpi_run(Sweep *s, int rank, int size, int status)
         sj_pool_free(pool);
         return 0;
     }
-    Queue q = {.s = s, .pool = pool, .size = size, .window = 4 * size, .chunk = info[3], .rs = rs};
-    q.nchunks = (s->m.end - s->base + q.chunk - 1) / q.chunk;
-    q.slots = malloc((size_t)q.window * q.chunk * rs);
-    q.slot_chunk = malloc((size_t)q.window * sizeof *q.slot_chunk);
-    q.slot_done = calloc((size_t)q.window, 1);
-    q.inflight = calloc((size_t)size, sizeof *q.inflight);
-    q.msg = malloc(2 * sizeof(long) + (size_t)q.chunk * rs + SJ_ERRMSG_MAX);
-    int rc;
-    if (!q.slots || !q.slot_chunk || !q.slot_done || !q.inflight || !q.msg) {
-        q.stop = 1;
-        q.rc = sj_err(&q.err, SJ_ENOMEM, "out of memory for the work queue");
-    }
-    for (int i = 0; q.slot_chunk && i < q.window; i++) q.slot_chunk[i] = -1;
+    Queue q = {.s = s, .size = size, .window = 4 * size, .chunk = info[3], .rs = rs};
     long total = s->m.end - s->m.first;
     sjl_progress_start(&s->prog, "sweep", total, s->m.next - s->m.first, s->quiet ? 0 : -1);
-    rc = coordinate(&q);
+    int rc = queue_run(&q, pool);
     sjl_progress_end(&s->prog, s->m.next - s->m.first);
     SjErr me = {0};
     if (sj_manifest_write(s->dir, &s->m, 0, &me) && !rc) rc = q.rc = sj_err(&q.err, SJ_EIO, "%s", me.msg);
-    free(q.slots), free(q.slot_chunk), free(q.slot_done), free(q.inflight), free(q.msg);
     sj_pool_free(pool);
     if (rc == SJ_EINTR) {
         fprintf(stderr, "skipjet: sweep: interrupted: %ld of %ld points written to %s; --resume goes on from there\n",
