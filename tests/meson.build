@@ -83,7 +83,8 @@ test('lua_memory', skipjet_exe, args : ['run', src_root / 'tests/lua/test_memory
 test('lua_sigint', find_program('bash'), args : [src_root / 'tests/lua/test_sigint.sh', skipjet_exe.full_path()],
   depends : skipjet_exe, suite : ['skipjet', 'lua'], protocol : 'tap', timeout : 120, workdir : src_root)
 foreach ex : ['glide_k', 'cruise_table', 'skip_schedule', 'optimise_schedule', 'montecarlo_fig7',
-             'sensitivity_fig7', 'east_west_launch', 'nose_temperature']
+             'sensitivity_fig7', 'east_west_launch', 'nose_temperature',
+             'scramjet_tables']
   test('example_' + ex, skipjet_exe, args : ['run', src_root / 'scripts/examples' / ex + '.lua',
     build_root / 'examples-out'],
     suite : ['skipjet', 'examples'], timeout : 300, workdir : src_root)
