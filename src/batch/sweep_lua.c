@@ -30,6 +30,9 @@ static void push_plan_env(lua_State *L)
 
 int sj_plan_load(lua_State *L, const char *path)
 {
+    /* a plan is untrusted as a scenario file is: its tables from its folder
+     * and below, for the whole run (the plan's scenarios are read later) */
+    sjl_table_dir_set(L, path, 1);
     push_plan_env(L);
     int rc = sjl_dofile_sandboxed(L, path, -1);
     lua_remove(L, -2);

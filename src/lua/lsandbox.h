@@ -35,6 +35,16 @@ int sjl_run_sandboxed(lua_State *L, const SjlBudgets *b);
  * name). Errors are raised and start with `label` or the path. */
 int sjl_load_scenario_file(lua_State *L, const char *path, const char *label, const SjlBudgets *b);
 
+/* Where the tables a scenario names as files are found (ltable_file.c):
+ * while a scenario file is validated, from its folder (the folder of
+ * `file`; NULL: the current directory) and, sandboxed, only there and
+ * below; for a sweep's plan, from the plan's folder, sandboxed, for the
+ * whole run. save pushes the state's setting (two values) and restore
+ * (given the index of the first) puts it back. */
+void sjl_table_dir_save(lua_State *L);
+void sjl_table_dir_restore(lua_State *L, int saved);
+void sjl_table_dir_set(lua_State *L, const char *file, int sandboxed);
+
 /* For hosts that load untrusted files away from their interactive thread:
  * loads the scenario file at path in a fresh lua_State of its own, under
  * the budgets b (NULL: defaults), and returns its canonical source

@@ -52,14 +52,6 @@ int sjl_is_table_field(const SjField *f);
  * field and the file). */
 int sjl_table_file(lua_State *L, const char *field, int idx, SjGrid *g);
 
-/* While a scenario file is validated its tables are found from its folder
- * (the folder of `file`; NULL: the current directory), and, sandboxed,
- * only there and below. save pushes the state's folder (two values) and
- * restore (given the index of the first) puts it back. */
-void sjl_table_dir_save(lua_State *L);
-void sjl_table_dir_restore(lua_State *L, int saved);
-void sjl_table_dir_set(lua_State *L, const char *file, int sandboxed);
-
 /* tostring(sc) */
 int sjl_scenario_source(lua_State *L);
 

@@ -2,10 +2,10 @@
  * they are found and how they are read. A scenario file's tables are found
  * in its own folder and, because the file is untrusted data, only there and
  * below: no ".." component, and the resolved path (symbolic links
- * followed) must stay inside the folder. A script's tables (sj.scenario in
- * a script or the console) are found from the current directory, any path
- * allowed. The folder and the rule are the state's while a scenario file
- * is validated (sjl_table_dir_set). */
+ * followed) must stay inside the folder; so are a sweep plan's. A script's
+ * tables (sj.scenario in a script or the console) are found from the
+ * current directory, any path allowed. The folder and the rule are the
+ * state's (sjl_table_dir_set). */
 #define _GNU_SOURCE
 #include <errno.h>
 #include <fcntl.h>
@@ -16,6 +16,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include "lsandbox.h"
 #include "lscenario.h"
 
 static const char DIR_KEY = 'd';     /* registry: the folder (string) or nil */
@@ -78,7 +79,7 @@ static int resolve(lua_State *L, const char *field, const char *path, char *buf,
     }
     if (has_dotdot(path)) {
         lua_pop(L, 1);
-        lua_pushfstring(L, "%s: \"%s\": a scenario file reads tables only from its own folder and below (no ..)",
+        lua_pushfstring(L, "%s: \"%s\": a scenario or plan file reads tables only from its own folder and below (no ..)",
                         field, path);
         return -1;
     }
@@ -92,7 +93,7 @@ static int resolve(lua_State *L, const char *field, const char *path, char *buf,
     }
     lua_pop(L, 1);
     if (!inside) {
-        lua_pushfstring(L, "%s: \"%s\": a scenario file reads tables only from its own folder and below", field,
+        lua_pushfstring(L, "%s: \"%s\": a scenario or plan file reads tables only from its own folder and below", field,
                         path);
         return -1;
     }

@@ -162,6 +162,16 @@ nf=$(grep -c '"vehicle.fuel: fuel' fuel/points.csv)
 check "invalid samples are rows with their message ($nf), counted as failed in stats.csv" \
     '[ "$nf" -gt 0 ] && grep -q ",$((40 - nf)),$nf$" fuel/stats.csv && [ "$(tail -n +2 fuel/points.csv | wc -l)" = 40 ]'
 
+# a plan's table files come from its folder and below, as a scenario file's
+mkdir -p tabs/in
+printf 'M,cx\n0,0.3\n10,0.3\n' > tabs/in/cx.csv
+printf 'return { base = { vehicle = { cx_table = "in/cx.csv" } }, grid = { { "vehicle.K", { 3 } } }, outputs = { "range" } }\n' > tabs/ok.lua
+"$sj" sweep tabs/ok.lua --out tabs/o1 -q 2> e1
+check "a plan reads a table from its own folder: $(head -c 120 e1)" '[ "$(tail -n +2 tabs/o1/points.csv | wc -l)" = 1 ]'
+printf 'return { base = { vehicle = { cx_table = "../tabs/in/cx.csv" } }, grid = { { "vehicle.K", { 3 } } } }\n' > tabs/up.lua
+"$sj" sweep tabs/up.lua --out tabs/o2 -q 2> e1
+check "and not from above it: $(head -c 160 e1)" 'grep -q "reads tables only from its own folder and below" e1 && [ ! -f tabs/o2/points.csv ]'
+
 # plans are sandboxed; point functions run in one Lua state per thread
 cat > evil.lua <<'PLAN'
 local f = io.open("/etc/passwd")

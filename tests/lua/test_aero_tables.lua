@@ -90,7 +90,7 @@ T.ok(loaded.vehicle.cx_table.cx[2] == 0.3 and loaded.vehicle.K_table.H[2] == 1e5
 local ftr = sj.simulate(loaded)
 T.close(ftr[#ftr].L, y[1], 1e-8, "the file-table glide against the same RK4")
 T.raises(function() sj.load(write("up.lua", 'return { vehicle = { cx_table = "../x.csv" } }')) end,
-  'vehicle.cx_table: "../x.csv": a scenario file reads tables only from its own folder and below (no ..)', "a path with ..")
+  'vehicle.cx_table: "../x.csv": a scenario or plan file reads tables only from its own folder and below (no ..)', "a path with ..")
 
 -- {==== bad tables ====}
 local bad = {

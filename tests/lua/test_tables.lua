@@ -59,16 +59,16 @@ T.ok(tostring(loaded):find("M = {3, 3.5, 4,", 1, true) ~= nil and not tostring(l
 write("sub/abs.lua", ('return { engine = { isp_table = %q } }'):format(dir .. "/sub/deeper/t1.csv"))
 T.ok(pcall(sj.load, dir .. "/sub/abs.lua"), "an absolute path inside the file's folder is allowed")
 T.raises(function() sj.load(write("sub/up.lua", 'return { engine = { isp_table = "../outside/t1.csv" } }')) end,
-  'up.lua: engine.isp_table: "../outside/t1.csv": a scenario file reads tables only from its own folder and below (no ..)',
+  'up.lua: engine.isp_table: "../outside/t1.csv": a scenario or plan file reads tables only from its own folder and below (no ..)',
   "a scenario file's path with .. is refused")
 T.raises(function() sj.load(write("sub/dots.lua", 'return { engine = { isp_table = "deeper/../deeper/t1.csv" } }')) end,
   "(no ..)", "even one that would come back inside")
 T.raises(function()
   sj.load(write("sub/abs_out.lua", ('return { engine = { isp_table = %q } }'):format(dir .. "/outside/t1.csv")))
-end, "a scenario file reads tables only from its own folder and below", "an absolute path outside the folder is refused")
+end, "a scenario or plan file reads tables only from its own folder and below", "an absolute path outside the folder is refused")
 assert(os.execute("ln -s '" .. dir .. "/outside' '" .. dir .. "/sub/link'"))
 T.raises(function() sj.load(write("sub/link.lua", 'return { engine = { isp_table = "link/t1.csv" } }')) end,
-  '"link/t1.csv": a scenario file reads tables only from its own folder and below',
+  '"link/t1.csv": a scenario or plan file reads tables only from its own folder and below',
   "a symbolic link out of the folder is refused")
 T.raises(function() sj.load(write("sub/missing.lua", 'return { engine = { isp_table = "nope.csv" } }')) end,
   'missing.lua: engine.isp_table: cannot open "nope.csv": No such file or directory', "a missing file")
