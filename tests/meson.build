@@ -3,7 +3,7 @@ test_inc = include_directories('.')
 
 core_tests = [
   'atmosphere', 'isp', 'integrate', 'physics', 'flight', 'flight_limits', 'validate', 'schema', 'heating', 'throttle', 'earth', 'table_grid',
-  'bank', 'aero_table', 'summary_steps',
+  'bank', 'aero_table', 'summary_steps', 'traj_block',
 ]
 foreach t : core_tests
   exe = executable('test_' + t, 'core/test_' + t + '.c',

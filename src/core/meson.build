@@ -24,6 +24,7 @@ core_sources = files(
   'scenario_fields.c',
   'scenario.c',
   'trajectory.c',
+  'row_block.c',
   'summary_fields.c',
   'flight_models.c',
   'row_store.c',

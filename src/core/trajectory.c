@@ -3,6 +3,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "row_block.h"
 #include "row_store.h"
 #include "sj_error.h"
 
@@ -59,7 +60,7 @@ void sj_traj_init(SjTrajectory *tr)
 
 void sj_traj_free(SjTrajectory *tr)
 {
-    for (int i = 0; i < SJ_NCOLS; i++) free(tr->col[i]);
+    sj_block_put(tr->block, tr->block_bytes);
     free(tr->ev);
     free(tr->work);
     sj_rows_free(tr->store);
@@ -76,39 +77,54 @@ void sj_traj_clear(SjTrajectory *tr)
     memset(&tr->cost, 0, sizeof tr->cost);
 }
 
-/* Room for cap rows in every column held (each held column's buffer has
- * room for tr->cap rows; a column not held has none). */
-static int reserve(SjTrajectory *tr, size_t cap)
+/* The columns cols with room for cap rows (or more, when the block got
+ * is larger) in one new block, the n rows made so far copied into those
+ * held before; the old block goes back. A column not held has no
+ * buffer. */
+static int layout(SjTrajectory *tr, unsigned cols, size_t cap)
 {
-    for (int i = 0; i < SJ_NCOLS; i++) {
-        if (!sj_traj_has(tr, i) || (tr->col[i] && cap == tr->cap)) continue;
-        double *p = realloc(tr->col[i], cap * sizeof *p);
-        if (!p) return SJ_ENOMEM;
-        tr->col[i] = p;
+    size_t nc = (size_t)__builtin_popcount(cols), got = 0;
+    double *b = cap && nc ? sj_block_get(cap * nc * sizeof *b, &got) : NULL;
+    if (cap && nc && !b) return SJ_ENOMEM;
+    if (nc) cap = got / (nc * sizeof *b);
+    double *col[SJ_NCOLS] = {0};
+    for (int i = 0, k = 0; i < SJ_NCOLS && b; i++) {
+        if (!(cols >> i & 1u)) continue;
+        col[i] = b + (size_t)k++ * cap;
+        if (tr->col[i] && tr->n) memcpy(col[i], tr->col[i], tr->n * sizeof *b);
     }
-    tr->cap = cap;
+    sj_block_put(tr->block, tr->block_bytes);
+    memcpy(tr->col, col, sizeof col);
+    tr->block = b, tr->block_bytes = got;
+    tr->cols = cols;
+    tr->cap = b ? cap : 0;
     return SJ_OK;
 }
 
 int sj_traj_reserve(SjTrajectory *tr, size_t cap)
 {
-    return cap <= tr->cap && tr->cap ? SJ_OK : reserve(tr, cap ? cap : 1);
+    return cap <= tr->cap && tr->cap ? SJ_OK : layout(tr, tr->cols, cap > tr->n ? cap : tr->n + 1);
 }
 
 int sj_traj_set_columns(SjTrajectory *tr, unsigned cols)
 {
-    tr->cols = cols & ((1u << SJ_NCOLS) - 1);
-    for (int i = 0; i < SJ_NCOLS; i++)
-        if (!sj_traj_has(tr, i)) free(tr->col[i]), tr->col[i] = NULL;
-    if (!tr->cap || reserve(tr, tr->cap) == SJ_OK) return SJ_OK; /* a column taken up by a later run */
-    for (int i = 0; i < SJ_NCOLS; i++)
-        if (!tr->col[i]) tr->cols &= ~(1u << i); /* never a held column without its buffer */
+    cols &= (1u << SJ_NCOLS) - 1;
+    if (cols == tr->cols) return SJ_OK;
+    if (!tr->cap) { /* no buffers yet: the next reserve lays them out */
+        tr->cols = cols;
+        return SJ_OK;
+    }
+    if (layout(tr, cols, tr->cap) == SJ_OK) return SJ_OK; /* a column taken up by a later run */
+    sj_block_put(tr->block, tr->block_bytes); /* never a held column without its buffer: none at all */
+    memset(tr->col, 0, sizeof tr->col);
+    tr->block = NULL, tr->block_bytes = 0, tr->cap = tr->n = 0;
+    tr->cols = cols;
     return SJ_ENOMEM;
 }
 
 int sj_traj_push_row(SjTrajectory *tr, const double *row)
 {
-    if (tr->n == tr->cap && reserve(tr, tr->cap ? tr->cap * 2 : 1024)) return SJ_ENOMEM;
+    if (tr->n == tr->cap && layout(tr, tr->cols, tr->cap ? tr->cap * 2 : 1024)) return SJ_ENOMEM;
     for (int i = 0; i < SJ_NCOLS; i++)
         if (sj_traj_has(tr, i)) tr->col[i][tr->n] = row[i];
     tr->n++;
@@ -131,7 +147,7 @@ int sj_traj_push_event(SjTrajectory *tr, const SjEvent *e)
 size_t sj_traj_bytes(const SjTrajectory *tr)
 {
     size_t b = sizeof *tr + tr->evcap * sizeof *tr->ev;
-    b += tr->cap * sizeof(double) * (size_t)__builtin_popcount(tr->cols);
+    b += tr->block_bytes;
     const SjRowStore *st = tr->store;
     if (st)
         b += sizeof *st + st->kcap * ((size_t)st->stride * sizeof(double) + sizeof *st->meta) +

@@ -9,6 +9,8 @@
  * same values a row recorder in the flight would have (the same
  * interpolant at the same instants, the same force functions). Until then
  * n is 0 and col[] hold nothing. Memory: O(steps) until the rows are made.
+ * The columns share one block (row_block.h); a freed trajectory's block
+ * is kept for the next one (one spare block in the process).
  *
  * Threads: a trajectory is not shared. Making its rows writes to it, so
  * one trajectory is read or materialised by one thread at a time (the
@@ -218,7 +220,9 @@ struct SjRowStore; /* the steps and knots rows are made from (row_store.h) */
 typedef struct SjTrajectory {
     size_t n, cap;         /* rows made (0 until sj_traj_rows while lazy) */
     unsigned cols;         /* the columns held (SJ_COLS_*); the others are NULL or stale */
-    double *col[SJ_NCOLS];
+    double *col[SJ_NCOLS]; /* cap rows each, in one block (row_block.h) */
+    double *block;
+    size_t block_bytes;
     size_t nev, evcap;
     SjEvent *ev;
     SjSummary sum;
