@@ -83,6 +83,16 @@ keys() { tmux -L "$S" send-keys -t "$S" "$@"; }
 lit() { tmux -L "$S" send-keys -t "$S" -l -- "$@"; }
 # the pid of skipjet in the session (the wrapper shell's child)
 tui_pid() { server_tui_pid "$S"; }
+# lag SECONDS: the TUI frozen (SIGSTOP) for SECONDS from now, as a loaded
+# machine may hold it: the keys sent meanwhile wait in its terminal, so a
+# check that looks once instead of waiting on its condition fails here
+# every time rather than now and then under load
+lag() {
+    local p
+    p=$(tui_pid)
+    [ -n "$p" ] || return 1
+    kill -STOP "$p" && { sleep "$1"; kill -CONT "$p"; } >/dev/null 2>&1 &
+}
 # wait_for REGEX [SECONDS]: polls the screen
 wait_for() {
     local i n=$(( ${2:-10} * 10 * SLOW ))
@@ -96,6 +106,16 @@ wait_gone() {
     local i n=$(( ${2:-10} * 10 * SLOW ))
     for ((i = 0; i < n; i++)); do
         screen | grep -Eq -- "$1" || return 0
+        sleep 0.1
+    done
+    return 1
+}
+# wait_until 'SHELL CONDITION' [SECONDS]: polls a condition of its own
+# (a count grown, a footer changed) as wait_for polls the screen
+wait_until() {
+    local i n=$(( ${2:-10} * 10 * SLOW ))
+    for ((i = 0; i < n; i++)); do
+        eval "$1" 2>/dev/null && return 0
         sleep 0.1
     done
     return 1
@@ -121,5 +141,23 @@ goto_K() { keys g j j j j j j j; }
 edit_K() { goto_K; keys Enter; wait_for 'vehicle.K = ' && keys C-u && lit "$1" && keys Enter; }
 # mass is the 4th row
 edit_mass() { keys g j j j; keys Enter; wait_for 'vehicle.mass \[kg\] = ' && keys C-u && lit "$1" && keys Enter; }
+# help_find REGEX: in the open help, pages on (Space) until REGEX is on
+# the screen; each page is looked at once its footer (" 1-22 of 180 ")
+# says it is drawn, so a slow redraw never makes a page skipped; fails
+# after the last page
+help_foot() { screen | grep -Eo '[0-9]+-[0-9]+ of [0-9]+' | tail -1; }
+help_find() {
+    local foot i
+    wait_for 'skipjet help' && wait_for '[0-9]+-[0-9]+ of [0-9]+' || return 1
+    for ((i = 0; i < 100; i++)); do
+        foot=$(help_foot)
+        screen | grep -Eq -- "$1" && return 0
+        # the last page: "a-N of N"
+        [ "${foot#*-}" = "${foot##* }" ] && return 1
+        keys Space
+        wait_until '[ "$(help_foot)" != "$foot" ]' || return 1
+    done
+    return 1
+}
 # console LINE: types a line into the (open) console and runs it
 console() { lit "$1"; keys Enter; }

@@ -46,7 +46,7 @@ check eval 'wait_for "range +[0-9.]+ km" && ! screen | grep -q "Monte Carlo ("'
 
 mc "$DISP, samples=100000, seed=1"
 DESC="a long run shows its count growing"
-check eval 'wait_for "samples [1-9][0-9]*/100000" 30 && c1=$(count) && sleep 1 && wait_for "samples [0-9]+/" && [ "$(count)" -gt "$c1" ]'
+check eval 'wait_for "samples [1-9][0-9]*/100000" 30 && c1=$(count) && wait_until "[ \"\$(count)\" -gt $c1 ]" 30'
 DESC="the percentiles appear while it runs"
 check wait_for 'p5 [0-9.]+  p50 [0-9.]+  p95 [0-9.]+ km' 20
 edit_K 3.4
@@ -70,13 +70,16 @@ check wait_for 'montecarlo: samples = 0: an integer in 1 .. 100000 required'
 keys m
 DESC="the next m shows what was typed (the edits are not lost)"
 check wait_for 'Monte Carlo \(of nominal.*samples=0, K=0.05'
-keys Escape
+# the TUI held a moment, as under load: the editor shows K all along, the
+# prompt's going is what is waited for
+lag 1; keys Escape
 DESC="the session goes on: the edited K is still there"
-check eval 'wait_for "K +3.4" && ! screen | grep -q "Monte Carlo ("'
+check eval 'wait_gone "Monte Carlo \(" && screen | grep -Eq "^[* ] *K +3\.4 "'
 
-keys '?'
+# held again: the help is paged only once each page is drawn
+lag 2; keys '?'
 DESC="the help screen lists m"
-check eval 'for i in 1 2 3 4 5; do wait_for "m +Monte Carlo of the scenario in the background" 1 && break; keys Space; done'
+check help_find 'm +Monte Carlo of the scenario in the background'
 keys Escape; wait_gone 'Monte Carlo of the scenario'
 
 mc "$DISP, samples=100000"

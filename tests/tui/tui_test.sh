@@ -47,8 +47,11 @@ check eval 'wait_for "console:1: boom" && wait_for "stack traceback"'
 # a pure Lua loop never makes: under TSan the loop calls os.time()
 loop='while true do end'
 [ "${SKIPJET_TSAN:-}" = 1 ] && loop='while true do os.time() end'
-lit "$loop"; keys Enter
-sleep 0.5
+# the TUI held a moment (as under load) while the line is typed: Ctrl-C
+# once the loop runs, as one sent before the line was read finds nothing
+# to stop, and the loop would then never end
+lag 1; lit "$loop"; keys Enter
+wait_for 'running\.\.\. \(Ctrl-C stops\)'
 keys C-c
 DESC="Ctrl-C stops '$loop' and the console keeps working"
 check eval 'wait_for "interrupted!" && lit "print(\"still\" .. \"here\")" && keys Enter && wait_for "^stillhere$"'
