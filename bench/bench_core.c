@@ -77,7 +77,7 @@ static double ns_per_rhs(void)
     sj_isp_init(&isp, NULL, SJ_ISP_TABLE, SJ_INTERP_CUBIC, SJ_ENV_EXTRAPOLATE, 0, NULL);
     SjDynamics d = {0};
     double S = SJ_PI * 0.25 * 0.25;
-    d.aero = (SjAero){S, 0.3, 3.5, NULL, NULL};
+    d.aero = (SjAero){S, 0.3, 3.5, NULL, NULL, 0};
     d.ramjet = sj_ramjet_make(&isp, S, 1.0, 14.7);
     d.engine = SJ_ENG_RAMJET;
     d.throttle = 1;

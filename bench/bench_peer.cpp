@@ -49,7 +49,7 @@ struct Model {
         sj_isp_init(&isp, sc->engine.has_table ? &sc->engine.table : nullptr, sc->engine.isp,
                     sc->engine.interp, sc->engine.envelope, sc->engine.isp_const, nullptr);
         double S = SJ_PI * sc->vehicle.diameter * sc->vehicle.diameter / 4;
-        dyn.aero = SjAero{S, sc->vehicle.cx, sc->vehicle.K, nullptr, nullptr};
+        dyn.aero = SjAero{S, sc->vehicle.cx, sc->vehicle.K, nullptr, nullptr, 0};
         dyn.ramjet = sj_ramjet_make(&isp, sc->engine.capture > 0 ? sc->engine.capture : S, sc->engine.alpha,
                                     sc->engine.L0);
         dyn.throttle = 1;

@@ -12,6 +12,7 @@ typedef struct SjAero {
     double cx;   /* drag coefficient */
     double K;    /* lift-to-drag ratio Y/X */
     const SjAeroTable *cx_table, *K_table; /* NULL: the constants */
+    int tables;  /* 1: cx_table or K_table is set (one test in the right-hand side) */
 } SjAero;
 
 /* The tables of a flight (the constants' replacements), kept beside its
@@ -33,14 +34,23 @@ static inline double sj_aero_K(const SjAero *a, double M, double H_m)
     return a->K_table ? sj_aero_table_eval(a->K_table, M, H_m, NULL) : a->K;
 }
 
+/* sj_aero_forces with a table: out of line (aero_table.c), so that the
+ * constants' path inside the right-hand side stays as short as it was. */
+void sj_aero_forces_tables(const SjAero *a, double rho, double V, double M, double H_m, int lift_on,
+                           double *X_N, double *Y_N);
+
 /* Drag X and lift Y (N) at density rho, speed V, Mach M and altitude H;
  * lift_on = 0 gives Y = 0. */
 static inline void sj_aero_forces(const SjAero *a, double rho, double V, double M, double H_m, int lift_on,
                                   double *X_N, double *Y_N)
 {
-    double X = sj_aero_cx(a, M, H_m) * 0.5 * rho * V * V * a->S_m2;
+    if (__builtin_expect(a->tables, 0)) {
+        sj_aero_forces_tables(a, rho, V, M, H_m, lift_on, X_N, Y_N);
+        return;
+    }
+    double X = a->cx * 0.5 * rho * V * V * a->S_m2;
     *X_N = X;
-    *Y_N = lift_on ? sj_aero_K(a, M, H_m) * X : 0.0;
+    *Y_N = lift_on ? a->K * X : 0.0;
 }
 
 #endif

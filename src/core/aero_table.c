@@ -3,6 +3,8 @@
  * table is the 2-D one with a single altitude column. */
 #include "aero_table.h"
 
+#include "aero.h"
+
 #include <string.h>
 
 /* Slope at node i of the parabola through nodes i-1, i, i+1 (one-sided
@@ -124,4 +126,12 @@ double sj_aero_table_eval(const SjAeroTable *t, double M, double H_m, int *outsi
                  / ((Mc - Ma) * (Hc - Ha));
     }
     return f > 0 ? f : 0.0;
+}
+
+void sj_aero_forces_tables(const SjAero *a, double rho, double V, double M, double H_m, int lift_on,
+                           double *X_N, double *Y_N)
+{
+    double X = sj_aero_cx(a, M, H_m) * 0.5 * rho * V * V * a->S_m2;
+    *X_N = X;
+    *Y_N = lift_on ? sj_aero_K(a, M, H_m) * X : 0.0;
 }

@@ -100,6 +100,7 @@ static void aero_excursion(double *time, double *M_min, double *M_max, const SjA
 static void track_aero(Flight *F, double dt, double M, double H)
 {
     const SjAero *a = &F->dyn.aero;
+    if (!a->tables) return;
     SjSummary *s = F->s;
     if (a->cx_table) aero_excursion(&s->cx_table.outside_time, &s->cx_table.M_min, &s->cx_table.M_max, a->cx_table, dt, M, H);
     if (a->K_table) aero_excursion(&s->K_table.outside_time, &s->K_table.M_min, &s->K_table.M_max, a->K_table, dt, M, H);

@@ -19,7 +19,7 @@ int sj_flight_dynamics(const SjScenario *sc, SjIspModel *isp, SjAeroTables *aero
                          sc->engine.interp, sc->engine.envelope, sc->engine.isp_const, err);
     if (rc) return rc;
     double S = sj_midsection_area(sc->vehicle.diameter);
-    dyn->aero = (SjAero){S, sc->vehicle.cx, sc->vehicle.K, NULL, NULL};
+    dyn->aero = (SjAero){S, sc->vehicle.cx, sc->vehicle.K, NULL, NULL, 0};
     if (sc->vehicle.has_cx_table) {
         sj_aero_table_init(&aero->cx, &sc->vehicle.cx_table, sc->vehicle.cx_interp, sc->vehicle.cx_envelope);
         dyn->aero.cx_table = &aero->cx;
@@ -28,6 +28,7 @@ int sj_flight_dynamics(const SjScenario *sc, SjIspModel *isp, SjAeroTables *aero
         sj_aero_table_init(&aero->K, &sc->vehicle.K_table, sc->vehicle.K_interp, sc->vehicle.K_envelope);
         dyn->aero.K_table = &aero->K;
     }
+    dyn->aero.tables = dyn->aero.cx_table || dyn->aero.K_table;
     dyn->ramjet = sj_ramjet_make(isp, sc->engine.capture > 0 ? sc->engine.capture : S, sc->engine.alpha,
                                  sc->engine.L0);
     return SJ_OK;
