@@ -12,6 +12,11 @@ foreach t : core_tests
     workdir : src_root)
 endforeach
 
+# the cutoff policy's slide along the Isp table's top Mach edge
+test('cutoff', executable('test_cutoff', 'core/test_cutoff.c',
+    include_directories : test_inc, dependencies : [core_dep]),
+  suite : ['skipjet', 'core'], protocol : 'tap', timeout : 300, workdir : src_root)
+
 # a cancel flag set from another thread (build-tsan runs the 'threads' suite)
 test('cancel', executable('test_cancel', 'core/test_cancel.c',
     include_directories : test_inc, dependencies : [core_dep, threads]),

@@ -82,7 +82,7 @@ static SjRowModel row_model(const Flight *F)
 {
     const SjDynamics *d = &F->dyn;
     return (SjRowModel){d->engine, d->lift_on, F->cruise, d->throttle, d->cruise_H, d->cruise_V,
-                        d->booster_thrust_N, d->booster_flow_kgs};
+                        d->booster_thrust_N, d->booster_flow_kgs, F->slide ? F->slide_M : 0};
 }
 
 /* An aerodynamic table's excursion: dt (the step that ends at M, H)
@@ -314,6 +314,7 @@ static double next_time_event(const Flight *F)
 static void end_flight(Flight *F, SjEndReason why, double t, const double *y)
 {
     SjSummary *s = F->s;
+    if (F->slide) sj_slide_end(F);
     s->end_segment = F->phase == PH_BASIC ? SJ_SEG_BASIC : F->phase == PH_DESCENT ? SJ_SEG_DESCENT : SJ_SEG_BOOST;
     if (F->phase == PH_BASIC) start_descent(F, t, y);
     if (!F->after_boost) {
@@ -352,6 +353,7 @@ static void end_boost(Flight *F, double t, double *y)
 static void time_event(Flight *F, double t, double *y)
 {
     const SjScenario *sc = F->sc;
+    if (F->slide) sj_slide_end(F);
     switch (F->phase) {
     case PH_BOOST:
         y[SJ_Y_M] -= sc->boost.dry_mass;
@@ -396,6 +398,7 @@ static void time_event(Flight *F, double t, double *y)
 
 static void state_event(Flight *F, int k, int dir, double t, double *y)
 {
+    if (F->slide) sj_slide_end(F); /* whatever happens next starts off the edge's slide */
     switch (k) {
     case E_GROUND: end_flight(F, SJ_END_GROUND, t, y); return;
     case E_VMIN: end_flight(F, SJ_END_V_MIN, t, y); return;
@@ -434,10 +437,27 @@ static void state_event(Flight *F, int k, int dir, double t, double *y)
         F->bi = F->sc->schedule.n;
         start_descent(F, t, y);
         return;
-    default:
-        /* an envelope edge with the cutoff policy: thrust switches */
+    case E_SLIDE_IN:
+    case E_SLIDE_OUT:
+        /* off the top Mach edge: inwards the engine runs as before (M
+         * falls), outwards it is off outside the table (M rises) */
         F->tr->cost.steps_envelope++;
+        if (k == E_SLIDE_OUT) sj_flight_envelope_update(F, t, y, 1, E_ENV_MHI - E_ENV_MLO, 1);
+        push_row(F, t, y);
+        return;
+    default:
+        /* an envelope edge with the cutoff policy: thrust switches, or at
+         * the top Mach edge the flight slides along it */
+        F->tr->cost.steps_envelope++;
+        if (k == E_ENV_MHI && dir > 0 && sj_slide_begin(F, t, y)) {
+            push_row(F, t, y);
+            return;
+        }
         sj_flight_envelope_update(F, t, y, 1, k - E_ENV_MLO, dir);
+        if (k == E_ENV_MHI && dir < 0 && sj_slide_begin(F, t, y)) {
+            push_row(F, t, y);
+            return;
+        }
         model_changed(F);
         push_row(F, t, y);
         return;

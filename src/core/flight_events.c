@@ -71,6 +71,8 @@ static double ev_one(Flight *F, int k, double t, const double *y, double *M, dou
     case E_KINK_M: return tb->nM > 2 ? kinks(tb->M + 1, tb->nM - 2, *M) : 1;
     case E_KINK_H: return tb->nH > 2 ? kinks(tb->H_m + 1, tb->nH - 2, *H) : 1;
     case E_KINK_BANK: return kinks(F->mod.rot.kink, F->mod.rot.nkink, t - F->mod.rot.t0);
+    case E_SLIDE_IN: return 1 - sj_slide_share(F, t, y);
+    case E_SLIDE_OUT: return sj_slide_share(F, t, y);
     default: return 1;
     }
 }
@@ -180,5 +182,6 @@ void sj_flight_setup_events(Flight *F)
         ev->gtol[k] = k <= E_ENV_MHI ? 1e-9 : 1e-6;
     }
     ev->cut[E_KINK_AIR] = ev->cut[E_KINK_M] = ev->cut[E_KINK_H] = ev->cut[E_KINK_BANK] = 1;
+    for (int k = E_SLIDE_IN; k <= E_SLIDE_OUT; k++) ev->direction[k] = -1, ev->terminal[k] = 1, ev->gtol[k] = 1e-9;
     ev->active[E_GROUND] = ev->active[E_KINK_AIR] = 1;
 }

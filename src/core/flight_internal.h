@@ -7,6 +7,7 @@
 
 #include "dynamics.h"
 #include "flight_models.h"
+#include "flight_slide.h"
 #include "integrate.h"
 #include "isp.h"
 #include "scenario.h"
@@ -26,6 +27,11 @@ enum {
      * atmosphere's layer bases (the density's slope jumps there), and the
      * bilinear table's inner grid lines, a scheduled bank's nodes */
     E_KINK_AIR, E_KINK_M, E_KINK_H, E_KINK_BANK,
+    /* sliding along the top Mach edge (cutoff policy, flight_slide.c):
+     * the share of full throttle that holds M reaches 1 (the engine
+     * cannot: the flight leaves inwards) or 0 (even unpowered M rises:
+     * it leaves outwards) */
+    E_SLIDE_IN, E_SLIDE_OUT,
     E_COUNT
 };
 
@@ -70,6 +76,13 @@ typedef struct Flight {
     /* envelope */
     int env_out, env_entered;
     double env_t, env_enter_t;
+    /* sliding along the top Mach edge: the edge, the flight's own
+     * right-hand side (the slide's wraps it), and the share of full
+     * throttle at the slide's last call and its state */
+    int slide, slide_have;
+    double slide_M, slide_a, slide_y[SJ_ODE_MAXDIM];
+    SjRhs slide_f;
+    void *slide_ud;
     int error;
     atomic_int *cancel;
 } Flight;
@@ -88,6 +101,20 @@ void sj_flight_track_envelope(Flight *F, double M, double H);
  * ends (force1: the forces at y1). */
 void sj_flight_track_step(Flight *F, double t0, const double *y0, const double *f0, double t1, const double *y1,
                           const double *f1, const SjForces *force1);
+
+/* {==== flight_slide.c ====} */
+
+/* The running ramjet at the top Mach edge at (t, y) slides along it when
+ * the powered field leaves the table and the unpowered one returns (the
+ * share is inside (0, 1)): the slide's right-hand side and events then
+ * take over; returns 1, else 0 (nothing changed). */
+int sj_slide_begin(Flight *F, double t, const double *y);
+
+/* The slide is over: the flight's own right-hand side and events again. */
+void sj_slide_end(Flight *F);
+
+/* The unclamped share at (t, y) while sliding. */
+double sj_slide_share(Flight *F, double t, const double *y);
 
 /* {==== flight_events.c ====} */
 

@@ -11,6 +11,7 @@
 
 #include "aero.h"
 #include "flight_models.h"
+#include "flight_slide.h"
 #include "row_store.h"
 
 int sj_flight_dynamics(const SjScenario *sc, SjIspModel *isp, SjAeroTables *aero, SjDynamics *dyn, SjErr *err)
@@ -63,8 +64,17 @@ static void make_row(Maker *k, double t, const double *y)
 {
     int cruise = k->m->cruise;
     SjForces f;
-    if (cruise) sj_cruise_forces(&k->dyn, y, &f);
-    else sj_dyn_forces(&k->dyn, y, &f);
+    if (cruise) {
+        sj_cruise_forces(&k->dyn, y, &f);
+    } else if (k->m->slide_M > 0) {
+        /* held on the Isp table's top Mach edge: the thrust that holds it */
+        void *ud;
+        double dy[SJ_ODE_MAXDIM], share;
+        SjRhs rhs = sj_models_rhs(&k->mod, sj_dyn_rhs, &ud);
+        sj_slide_eval(&k->dyn, rhs, ud, k->m->slide_M, t, y, dy, &f, &share);
+    } else {
+        sj_dyn_forces(&k->dyn, y, &f);
+    }
     double r[SJ_NCOLS];
     r[SJ_COL_T] = t;
     r[SJ_COL_L] = y[SJ_Y_L];

@@ -32,6 +32,7 @@ core_sources = files(
   'flight_track.c',
   'flight.c',
   'flight_events.c',
+  'flight_slide.c',
 ) + optim_sources + batch_sources
 
 core_inc = include_directories('.', 'optim', 'batch')

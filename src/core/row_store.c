@@ -39,7 +39,8 @@ static int same_model(const SjRowModel *a, const SjRowModel *b)
 {
     return a->engine == b->engine && a->lift_on == b->lift_on && a->cruise == b->cruise &&
            a->throttle == b->throttle && a->cruise_H == b->cruise_H && a->cruise_V == b->cruise_V &&
-           a->booster_thrust_N == b->booster_thrust_N && a->booster_flow_kgs == b->booster_flow_kgs;
+           a->booster_thrust_N == b->booster_thrust_N && a->booster_flow_kgs == b->booster_flow_kgs &&
+           a->slide_M == b->slide_M;
 }
 
 /* the index of m in the store: the last model when it is the same */

@@ -27,6 +27,7 @@ typedef struct SjRowModel {
     int lift_on, cruise;
     double throttle, cruise_H, cruise_V;
     double booster_thrust_N, booster_flow_kgs;
+    double slide_M; /* > 0: held at this Mach number (flight_slide.c) */
 } SjRowModel;
 
 typedef struct SjRowStore {

@@ -96,7 +96,7 @@ return {
   ["Sensitivity"] = {
     ["Fig. 7 schedule optimised once: extrapolate, cubic, dopri5 (defaults)"] = { golden = 6139.8740088345712 },
     ["Fig. 7 schedule optimised once: envelope clamp"] = { golden = 6792.8786809240255 },
-    ["Fig. 7 schedule optimised once: envelope cutoff"] = { golden = 6042.3814954373138 },
+    ["Fig. 7 schedule optimised once: envelope cutoff"] = { golden = 6042.3815921581845 },
     ["Fig. 7 schedule optimised once: interp linear"] = { golden = 6092.641870794725 },
     ["Fig. 7 schedule optimised once: isp fit"] = { golden = 6133.9445959853529 },
     ["Fig. 7 schedule optimised once: rk2, dt = 0.1 s (the paper's)"] = { golden = 6139.6809462716246 },
