@@ -84,9 +84,16 @@ void sj_traj_clear(SjTrajectory *tr)
 static int layout(SjTrajectory *tr, unsigned cols, size_t cap)
 {
     size_t nc = (size_t)__builtin_popcount(cols), got = 0;
-    double *b = cap && nc ? sj_block_get(cap * nc * sizeof *b, &got) : NULL;
+    double *b = cap && nc ? sj_block_get((cap + 16) * nc * sizeof *b, &got) : NULL;
     if (cap && nc && !b) return SJ_ENOMEM;
-    if (nc) cap = got / (nc * sizeof *b);
+    if (nc) {
+        /* columns a cache line apart, never a multiple of 4 kB: rows are
+         * written across all columns at once, and columns at one offset
+         * modulo 4 kB would share the cache's sets (25 % slower rows) */
+        cap = got / (nc * sizeof *b);
+        cap -= cap % 8;
+        if (cap % 512 == 0) cap -= 8;
+    }
     double *col[SJ_NCOLS] = {0};
     for (int i = 0, k = 0; i < SJ_NCOLS && b; i++) {
         if (!(cols >> i & 1u)) continue;
