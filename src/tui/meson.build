@@ -24,6 +24,7 @@ tui_sources = files(
   'tui_montecarlo.c',
   'tui_montecarlo_draw.c',
   'tui_optim.c',
+  'tui_optim_prompt.c',
   'tui_prompt.c',
   'tui_recover.c',
   'tui_sixel.c',

@@ -431,7 +431,14 @@ static void draw_status(Tui *t)
     if (tui_optim_status(t->opt, opt, sizeof opt) && !t->msg[0])
         tui_put_clip(b.y, 0, b.w, A(C_OK, A_BOLD) | A_BOLD, opt);
     else if (t->msg[0]) tui_put_clip(b.y, 0, b.w, t->msg_err ? A(C_ERR, A_BOLD) | A_BOLD : A(C_OK, 0), t->msg);
-    else tui_put_clip(b.y, 0, b.w, A(C_DIM, A_DIM), hints(t));
+    else {
+        /* the hints, and the last optimisation's method after them when there is room */
+        char line[512];
+        int n = snprintf(line, sizeof line, "%s", hints(t));
+        if (t->mode == MODE_NORMAL && tui_optim_last(t->opt, opt, sizeof opt))
+            snprintf(line + n, sizeof line - (size_t)n, "  |  %s", opt);
+        tui_put_clip(b.y, 0, b.w, A(C_DIM, A_DIM), line);
+    }
 }
 
 /* curses' refresh, with the plot's sixel image over it */

@@ -77,7 +77,8 @@ const TuiKey tui_keys[] = {
     {TUI_CTX_LINE, {CTRL('k')}, ACT_LE_KILL_END, "Ctrl-K", "delete to the end of the line"},
     {TUI_CTX_LINE, {KEY_UP, CTRL('p')}, ACT_LE_PREV, "Up, Ctrl-P", "console: previous line of the history"},
     {TUI_CTX_LINE, {KEY_DOWN, CTRL('n')}, ACT_LE_NEXT, "Down, Ctrl-N", "console: next line of the history"},
-    {TUI_CTX_LINE, {'\t'}, ACT_LE_COMPLETE, "Tab", "file prompts: complete the path (~ is the home folder)"},
+    {TUI_CTX_LINE, {'\t'}, ACT_LE_COMPLETE, "Tab",
+     "file prompts: complete the path (~ is the home folder); the optimise prompt: complete the method name, again for the next one"},
     {TUI_CTX_LINE, {ENTER_KEYS}, ACT_LE_ACCEPT, "Enter", "run the line / accept"},
     {TUI_CTX_LINE, {27, CTRL('g')}, ACT_LE_CANCEL, "Esc, Ctrl-G", "cancel (in the console: close it)"},
 

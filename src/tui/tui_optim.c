@@ -44,6 +44,8 @@ struct TuiOptim {
     char err[512];
     int finished;
     int auto_pin;           /* the editor's run was pinned for the run */
+    char desc[240];         /* "pagmo:nsga2 (range, Q)": the running or last run's method */
+    char typed[TUI_LINE_MAX]; /* options refused or failed: the next prompt shows them */
 };
 
 static void wake(TuiOptim *o)
@@ -75,6 +77,10 @@ TuiOptState tui_optim_state(TuiOptim *o)
 
 void tui_optim_default_opts(Tui *t, char *buf, size_t n)
 {
+    if (t->opt->typed[0]) {
+        snprintf(buf, n, "%s", t->opt->typed);
+        return;
+    }
     int burns = tui_model_burns(t);
     snprintf(buf, n, "burns=%d, method=\"adaptive\", evals=20000, seed=1", burns < 1 ? 15 : burns);
 }
@@ -213,7 +219,13 @@ static void join(TuiOptim *o)
 int tui_optim_start(Tui *t, const char *opts)
 {
     TuiOptim *o = t->opt;
-    if (tui_optim_state(o) != OPT_IDLE || tui_model_check_options(t, opts) != 0) return -1;
+    char desc[sizeof o->desc];
+    if (tui_optim_state(o) != OPT_IDLE) return -1;
+    /* what is refused stays for the next prompt */
+    snprintf(o->typed, sizeof o->typed, "%s", opts);
+    if (tui_model_check_options(t, opts) != 0 || tui_optim_describe(t, opts, desc, sizeof desc) != 0)
+        return -1;
+    o->typed[0] = 0;
     join(o);
     free(o->src);
     o->src = tui_model_source(t);
@@ -231,6 +243,7 @@ int tui_optim_start(Tui *t, const char *opts)
     o->have_best = 0;
     o->stale_shown = 0;
     o->state = OPT_RUNNING;
+    snprintf(o->desc, sizeof o->desc, "%s", desc);
     if (pthread_create(&o->th, NULL, opt_main, o) != 0) {
         o->state = OPT_IDLE;
         tui_msg(t, 1, "optimise: cannot start a thread");
@@ -267,9 +280,10 @@ void tui_optim_poll(Tui *t)
     pthread_mutex_unlock(&o->mu);
     if (!fin) return;
     join(o);
+    if (!have) snprintf(o->typed, sizeof o->typed, "%s", o->opts);
     if (!have) tui_msg(t, 1, "optimise failed: %s", err[0] ? err : "no result");
-    else tui_msg(t, 0, "optimised: best range %.1f km (was %.1f). a accepts, d discards", r / 1e3,
-                 o->start_range / 1e3);
+    else tui_msg(t, 0, "optimised: best range %.1f km (was %.1f), %s. a accepts, d discards", r / 1e3,
+                 o->start_range / 1e3, o->desc);
 }
 
 int tui_optim_status(TuiOptim *o, char *buf, size_t n)
@@ -278,13 +292,22 @@ int tui_optim_status(TuiOptim *o, char *buf, size_t n)
     TuiOptState s = o->state;
     double el = s == OPT_RUNNING ? sj_monotonic_s() - o->t0 : o->elapsed;
     if (s == OPT_RUNNING)
-        snprintf(buf, n, "optimising: %ld evaluations, best %.1f km, %.1f s  (Esc stops and keeps the best)",
-                 o->evals, isfinite(o->best_range) ? o->best_range / 1e3 : 0.0, el);
+        snprintf(buf, n, "optimising: %ld evaluations, best %.1f km, %.1f s, %s  (Esc stops and keeps the best)",
+                 o->evals, isfinite(o->best_range) ? o->best_range / 1e3 : 0.0, el, o->desc);
     else if (s == OPT_DONE)
-        snprintf(buf, n, "optimised: %ld evaluations, best %.1f km (was %.1f), %.1f s  a accept, d discard",
-                 o->evals, o->best_range / 1e3, o->start_range / 1e3, el);
+        snprintf(buf, n, "optimised: %ld evaluations, best %.1f km (was %.1f), %.1f s, %s  a accept, d discard",
+                 o->evals, o->best_range / 1e3, o->start_range / 1e3, el, o->desc);
     pthread_mutex_unlock(&o->mu);
     return s != OPT_IDLE;
+}
+
+int tui_optim_last(TuiOptim *o, char *buf, size_t n)
+{
+    pthread_mutex_lock(&o->mu);
+    int have = o->state == OPT_IDLE && o->desc[0];
+    if (have) snprintf(buf, n, "last: %s", o->desc);
+    pthread_mutex_unlock(&o->mu);
+    return have;
 }
 
 TuiRun *tui_optim_take_run(TuiOptim *o)
@@ -355,7 +378,8 @@ void tui_optim_accept(Tui *t)
     o->have_best = 0;
     o->state = OPT_IDLE;
     pthread_mutex_unlock(&o->mu);
-    if (have && s && tui_model_take_schedule(t, s) == 0) tui_msg(t, 0, "optimised schedule accepted (u undoes it)");
+    if (have && s && tui_model_take_schedule(t, s) == 0)
+        tui_msg(t, 0, "optimised schedule accepted (%s; u undoes it)", o->desc);
     free(s);
 }
 
@@ -367,7 +391,7 @@ void tui_optim_discard(Tui *t)
     o->have_best = 0;
     o->state = OPT_IDLE;
     pthread_mutex_unlock(&o->mu);
-    tui_msg(t, 0, "optimiser result discarded");
+    tui_msg(t, 0, "optimiser result discarded (%s)", o->desc);
     tui_model_simulate(t);
 }
 

@@ -31,9 +31,19 @@ void tui_optim_stop(TuiOptim *o);
 void tui_optim_poll(Tui *t);
 /* One status line while running or finished; 0 when idle. */
 int tui_optim_status(TuiOptim *o, char *buf, size_t n);
+/* Idle after a run: "last: METHOD (OBJECTIVES)"; 0 before any. */
+int tui_optim_last(TuiOptim *o, char *buf, size_t n);
 /* A newer best run to show (a reference), or NULL. */
 TuiRun *tui_optim_take_run(TuiOptim *o);
 void tui_optim_accept(Tui *t);
+/* Tab at the optimise prompt: completes the method name typed in
+ * method = "..." (adds method = "adaptive" when there is none), or cycles
+ * through the names that start as typed (tui_optim_prompt.c). */
+void tui_optim_complete(Tui *t);
+/* The options typed: parsed, the method checked against the names
+ * sj.optimize knows, and "METHOD (OBJECTIVES)" into desc. 0, or -1 with
+ * the error (and every known method) in the status line. */
+int tui_optim_describe(Tui *t, const char *text, char *desc, size_t n);
 void tui_optim_discard(Tui *t);
 
 #endif

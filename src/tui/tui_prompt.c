@@ -139,6 +139,7 @@ static int matches(const char *dir, const char *base, char names[][256], int max
 
 void tui_prompt_complete(Tui *t)
 {
+    if (t->prompt == PR_OPTIM) tui_optim_complete(t);
     if (!is_file_prompt(t->prompt)) return;
     char path[TUI_LINE_MAX], dir[TUI_LINE_MAX], names[16][256];
     expand_home(t->pline.buf, path, sizeof path);

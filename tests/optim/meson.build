@@ -1,6 +1,6 @@
 # optimiser tests: parameterisations, penalty functional, minimisers on
 # known optima, reproducibility and run control
-optim_tests = ['param', 'penalty', 'methods', 'control', 'schedule', 'pagmo', 'front']
+optim_tests = ['param', 'penalty', 'methods', 'control', 'schedule', 'pagmo', 'front', 'names']
 foreach t : optim_tests
   test('optim_' + t,
     executable('test_optim_' + t, 'test_optim_' + t + '.c',

@@ -111,7 +111,7 @@ if has_optimize; then
     check eval 'wait_for "optimise: optimiser options:1: .*near" 20 && ! screen | grep -Eq "tui_optim|\[string|=optimise"'
     optimise 'burns=3, evals=100, method="nope"'
     DESC="an option sj.optimize refuses is reported with its message, no internal chunk"
-    check eval 'wait_for "optimise failed: optimize: opts.method: unknown method" 30 && ! screen | grep -Eq "tui_optim|\[string"'
+    check eval 'wait_for "optimise: opts.method: unknown method .nope." 30 && ! screen | grep -Eq "tui_optim|\[string"'
     stop
 else
     skip "table options" "no sj.optimize"; skip "syntax error in the options" "no sj.optimize"

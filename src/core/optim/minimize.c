@@ -68,6 +68,27 @@ int sj_opt_method_check(const char *method, SjErr *err)
                   "nlopt:LN_SBPLX, or pagmo:NAME such as pagmo:cmaes)", method);
 }
 
+/* the i-th name of a comma-separated list into buf; 0 past its end */
+static int list_item(const char *list, int i, char *buf, size_t n)
+{
+    while (*list && i > 0)
+        if (*list++ == ',') i--, list += *list == ' ';
+    if (!*list) return 0;
+    size_t len = strcspn(list, ",");
+    snprintf(buf, n, "pagmo:%.*s", (int)len, list);
+    return 1;
+}
+
+int sj_opt_method_name(int i, char *buf, size_t n)
+{
+    if (i == 0) return snprintf(buf, n, "adaptive"), 1;
+    const char *nl = NULL;
+    int k = 1;
+    for (; (nl = sj_opt_nlopt_name(k - 1)); k++)
+        if (k == i) return snprintf(buf, n, "nlopt:%s", nl), 1;
+    return list_item(sj_opt_pagmo_names(), i - k, buf, n);
+}
+
 /* {==== points ====} */
 
 int sj_optpoint_alloc(SjOptPoint *pt, int dim, int ncon)

@@ -33,6 +33,7 @@
 #ifndef SJ_MINIMIZE_H
 #define SJ_MINIMIZE_H
 
+#include <stddef.h>
 #include <stdint.h>
 
 #include "penalty.h"
@@ -179,5 +180,11 @@ int sj_opt_pagmo_available(void);
 
 /* The pagmo algorithm names, comma-separated ("" without pagmo). */
 const char *sj_opt_pagmo_names(void);
+
+/* The i-th method name sj_opt_method_check accepts (i from 0): "adaptive",
+ * then "nlopt:NAME" for every derivative-free algorithm of this NLopt, then
+ * "pagmo:NAME" when built with pagmo. Writes it to buf and returns 1, or
+ * returns 0 past the last. For the TUI's completion. */
+int sj_opt_method_name(int i, char *buf, size_t n);
 
 #endif

@@ -56,6 +56,16 @@ int sj_opt_nlopt_check(const char *name, char *canon, SjErr *err)
     return SJ_OK;
 }
 
+const char *sj_opt_nlopt_name(int i)
+{
+    /* the accepted ones, in NLopt's own order: the same test as the check */
+    for (int alg = 0; alg < NLOPT_NUM_ALGORITHMS; alg++) {
+        const char *name = nlopt_algorithm_to_string((nlopt_algorithm)alg);
+        if (name && sj_opt_nlopt_check(name, NULL, NULL) == SJ_OK && i-- == 0) return name;
+    }
+    return NULL;
+}
+
 typedef struct NlCtx {
     SjOptRun *r;
     nlopt_opt opt;

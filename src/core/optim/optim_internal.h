@@ -93,5 +93,7 @@ int sj_opt_nlopt(SjOptRun *r, const double *x0, const char *name, SjErr *err);
 /* NLopt algorithm name check ("LN_SBPLX", any case); SJ_OK or SJ_EINVAL.
  * When canon is not NULL it receives the upper-case name (size >= 32). */
 int sj_opt_nlopt_check(const char *name, char *canon, SjErr *err);
+/* The i-th NLopt algorithm sj_opt_nlopt_check accepts ("LN_SBPLX"), or NULL past the last. */
+const char *sj_opt_nlopt_name(int i);
 
 #endif
