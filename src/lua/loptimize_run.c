@@ -72,6 +72,22 @@ int lopt_user_fn(void *ud, int thread, const SjSchedule *s, const SjTrajectory *
     return rc;
 }
 
+/* p.front of a multi-objective run: the schedules of its front so far */
+static void push_front(lua_State *L, const LOpt *lo, const SjOptProgress *p)
+{
+    if (p->nfront <= 0 || !p->front_x) return;
+    lua_createtable(L, p->nfront, 0);
+    int k = 0;
+    for (int i = 0; i < p->nfront; i++) {
+        SjSchedule s;
+        if (sj_param_to_schedule(&lo->param, p->front_x + (size_t)i * (size_t)lo->param.dim, &s, NULL) <= 0)
+            continue;
+        sjl_pushschedule(L, &s);
+        lua_rawseti(L, -2, ++k);
+    }
+    lua_setfield(L, -2, "front");
+}
+
 /* the table given to opts.progress: the best point so far, and the
  * schedule it stands for (so a view can fly it without knowing the
  * parameterisation) */
@@ -106,6 +122,7 @@ static void push_progress(lua_State *L, const LOpt *lo, const SjOptProgress *p)
         sjl_pushschedule(L, &s);
         lua_setfield(L, -2, "schedule");
     }
+    push_front(L, lo, p);
 }
 
 /* Always installed: passes the host's Ctrl-C on to the run's own flag

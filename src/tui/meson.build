@@ -25,6 +25,8 @@ tui_sources = files(
   'tui_montecarlo_draw.c',
   'tui_optim.c',
   'tui_optim_prompt.c',
+  'tui_front.c',
+  'tui_front_draw.c',
   'tui_prompt.c',
   'tui_recover.c',
   'tui_sixel.c',

@@ -285,6 +285,15 @@ static TuiRedo act_optimize(Tui *t, TuiAction a)
     return REDO_NONE;
 }
 
+
+/* Enter picks a point while the front is in the pane, else edits */
+static TuiRedo act_front(Tui *t, TuiAction a)
+{
+    if (a == ACT_FRONT_PICK && !tui_optim_front_shown(t->opt)) return act_edit(t, ACT_EDIT);
+    tui_optim_front_key(t, a);
+    return REDO_PLOT;
+}
+
 static TuiRedo act_opt_result(Tui *t, TuiAction a)
 {
     if (a == ACT_OPT_STOP) tui_optim_stop(t->opt);
@@ -500,6 +509,8 @@ static const TuiHandler handlers[ACT_COUNT] = {
     [ACT_LE_PREV] = act_line_history, [ACT_LE_NEXT] = act_line_history, [ACT_LE_COMPLETE] = act_line_complete,
     [ACT_LE_ACCEPT] = act_line_accept, [ACT_LE_CANCEL] = act_line_cancel,
     [ACT_OPT_STOP] = act_opt_result, [ACT_OPT_ACCEPT] = act_opt_result, [ACT_OPT_DISCARD] = act_opt_result,
+    [ACT_FRONT_PREV] = act_front, [ACT_FRONT_NEXT] = act_front, [ACT_FRONT_PICK] = act_front,
+    [ACT_FRONT_TOGGLE] = act_front,
     [ACT_MC_STOP] = act_mc, [ACT_MC_CLOSE] = act_mc,
     [ACT_HELP_DOWN] = act_help, [ACT_HELP_UP] = act_help, [ACT_HELP_PGDN] = act_help,
     [ACT_HELP_PGUP] = act_help, [ACT_HELP_CLOSE] = act_help,
@@ -517,6 +528,7 @@ static int contexts(Tui *t, TuiCtx *ctx)
         TuiOptState os = tui_optim_state(t->opt);
         if (os == OPT_RUNNING) ctx[n++] = TUI_CTX_OPTIM_RUN;
         if (os == OPT_DONE) ctx[n++] = TUI_CTX_OPTIM_DONE;
+        if (tui_optim_has_front(t->opt)) ctx[n++] = TUI_CTX_OPTIM_FRONT;
         TuiMcState ms = tui_mc_state(t->mc);
         if (ms == MC_RUNNING) ctx[n++] = TUI_CTX_MC_RUN;
         if (ms == MC_DONE) ctx[n++] = TUI_CTX_MC_DONE;
@@ -549,7 +561,7 @@ void tui_key(Tui *t, int fn, wint_t wc)
         tui_prompt_answer(t, k == 'y' || k == 'Y', "");
         return;
     }
-    TuiCtx ctx[4];
+    TuiCtx ctx[6];
     int nctx = contexts(t, ctx);
     TuiAction a = ACT_NONE;
     for (int i = 0; i < nctx && a == ACT_NONE; i++) a = tui_key_lookup(ctx[i], k);

@@ -202,6 +202,7 @@ static void draw_cells(Tui *t, const TuiPlotOut *o, const TuiBox *b)
 static void draw_plot(Tui *t)
 {
     TuiBox b = t->lay.plot;
+    if (tui_optim_front_draw(t, b)) return;
     for (int i = 0; i < b.h; i++) mvhline(b.y + i, b.x, ' ', b.w);
     const TuiPlotOut *o = t->plot;
     const char *note = plot_note(t, &b);
@@ -408,6 +409,10 @@ static const char *hints(Tui *t)
     case MODE_CONSOLE: return "Enter run  Up/Down history  Tab editor  Esc close  F2 bigger  Ctrl-C stops";
     case MODE_HELP: return "j/k scroll  Esc close";
     default:
+        if (tui_optim_has_front(t->opt))
+            return tui_optim_state(t->opt) == OPT_RUNNING
+                       ? "optimising...  Esc stop (keeps the front)  < > along the front  f front/trajectory"
+                       : "front:  < > move  Enter pick  a accept  d discard  f front/trajectory";
         if (tui_optim_state(t->opt) == OPT_RUNNING) return "optimising...  Esc stop (keeps the best)";
         if (tui_optim_state(t->opt) == OPT_DONE) return "optimiser done:  a accept into the editor  d discard";
         if (tui_mc_state(t->mc) == MC_RUNNING) return "Monte Carlo running...  Esc stop (keeps the samples)";

@@ -8,7 +8,7 @@
 
 const char *const tui_ctx_title[TUI_NCTX] = {
     "Editor and screen", "Schedule rows", "Lua console", "Typing a line (console, edits, prompts)",
-    "Optimiser running", "Optimiser finished", "Monte Carlo running", "Monte Carlo finished", "Help screen and message log",
+    "Optimiser running", "Optimiser finished", "Pareto front (a multi-objective run)", "Monte Carlo running", "Monte Carlo finished", "Help screen and message log",
 };
 
 const TuiKey tui_keys[] = {
@@ -85,6 +85,11 @@ const TuiKey tui_keys[] = {
     {TUI_CTX_OPTIM_RUN, {27, 's'}, ACT_OPT_STOP, "Esc, s", "stop the run and keep the best so far"},
     {TUI_CTX_OPTIM_DONE, {'a', 'y'}, ACT_OPT_ACCEPT, "a, y", "accept the best schedule into the editor (u undoes it)"},
     {TUI_CTX_OPTIM_DONE, {'d', 'n'}, ACT_OPT_DISCARD, "d, n", "discard the result"},
+    {TUI_CTX_OPTIM_FRONT, {'<', ','}, ACT_FRONT_PREV, "<, ,", "previous point of the front (smaller first objective)"},
+    {TUI_CTX_OPTIM_FRONT, {'>', '.'}, ACT_FRONT_NEXT, ">, .", "next point of the front"},
+    {TUI_CTX_OPTIM_FRONT, {ENTER_KEYS}, ACT_FRONT_PICK, "Enter",
+     "pick the point: its schedule is the result, for a (accept) or d (discard); after the run"},
+    {TUI_CTX_OPTIM_FRONT, {'f'}, ACT_FRONT_TOGGLE, "f", "plot pane: the front or the trajectory"},
 
     {TUI_CTX_MC_RUN, {27}, ACT_MC_STOP, "Esc", "stop the Monte Carlo and keep the samples done (their statistics stay)"},
     {TUI_CTX_MC_DONE, {27}, ACT_MC_CLOSE, "Esc", "close the Monte Carlo's results (m runs another)"},

@@ -14,6 +14,7 @@ typedef enum TuiCtx {
     TUI_CTX_LINE,    /* any line being typed: console, field edit, prompts */
     TUI_CTX_OPTIM_RUN,  /* an optimisation is running */
     TUI_CTX_OPTIM_DONE, /* an optimisation has finished: its result waits */
+    TUI_CTX_OPTIM_FRONT, /* a multi-objective run's Pareto front is there (running or waiting) */
     TUI_CTX_MC_RUN,  /* a Monte Carlo is running */
     TUI_CTX_MC_DONE, /* a Monte Carlo's results are shown */
     TUI_CTX_HELP,    /* the help screen */
@@ -37,6 +38,7 @@ typedef enum TuiAction {
     ACT_LE_ACCEPT, ACT_LE_CANCEL,
     /* optimiser */
     ACT_OPT_STOP, ACT_OPT_ACCEPT, ACT_OPT_DISCARD,
+    ACT_FRONT_PREV, ACT_FRONT_NEXT, ACT_FRONT_PICK, ACT_FRONT_TOGGLE,
     /* Monte Carlo */
     ACT_MC_STOP, ACT_MC_CLOSE,
     /* help */

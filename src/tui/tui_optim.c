@@ -20,6 +20,7 @@
 #include "sj_clock.h"
 #include "tui_chunks.h"
 #include "tui_draw.h"
+#include "tui_front.h"
 #include "tui_model.h"
 
 struct TuiOptim {
@@ -46,6 +47,9 @@ struct TuiOptim {
     int auto_pin;           /* the editor's run was pinned for the run */
     char desc[240];         /* "pagmo:nsga2 (range, Q)": the running or last run's method */
     char typed[TUI_LINE_MAX]; /* options refused or failed: the next prompt shows them */
+    /* a multi-objective run's front (under mu), and the UI's cursor on it */
+    TuiFront *front;
+    int front_sel, front_picked, front_hidden;
 };
 
 static void wake(TuiOptim *o)
@@ -64,6 +68,7 @@ TuiOptim *tui_optim_new(int wake_fd)
     pthread_mutex_init(&o->mu, NULL);
     o->wake_fd = wake_fd;
     o->best_range = NAN;
+    o->front_sel = o->front_picked = -1;
     return o;
 }
 
@@ -116,6 +121,17 @@ static void publish_best(TuiOptim *o, lua_State *L, int idx, double range)
     free(sc);
 }
 
+/* a newer front replaces the one shown (NULL: keeps it) */
+static void publish_front(TuiOptim *o, TuiFront *f)
+{
+    if (!f) return;
+    pthread_mutex_lock(&o->mu);
+    TuiFront *old = o->front;
+    o->front = f;
+    pthread_mutex_unlock(&o->mu);
+    tui_front_free(old);
+}
+
 static double numfield(lua_State *L, int idx, const char *k)
 {
     lua_getfield(L, idx, k);
@@ -137,6 +153,7 @@ static int l_show(lua_State *L)
     o->elapsed = sj_monotonic_s() - o->t0;
     pthread_mutex_unlock(&o->mu);
     if (lua_istable(L, 2)) publish_best(o, L, 2, range);
+    if (lua_istable(L, 3)) publish_front(o, tui_front_from_lua(L, 3));
     wake(o);
     lua_pushboolean(L, !atomic_load(&o->stop));
     return 1;
@@ -177,7 +194,10 @@ static int p_run(lua_State *L)
     lua_call(L, 0, 1);
     lua_pushlightuserdata(L, o);
     lua_pushcclosure(L, l_show, 1);
-    if (lua_pcall(L, 4, 3, h) != LUA_OK) return lua_error(L);
+    if (lua_pcall(L, 4, 4, h) != LUA_OK) return lua_error(L);
+    /* the result's front, re-flown, replaces the live one */
+    if (lua_istable(L, -1)) publish_front(o, tui_front_from_lua(L, -1));
+    lua_pop(L, 1);
     if (!lua_istable(L, -3)) return luaL_error(L, "sj.optimize returned no best_scenario");
     double range = lua_isnumber(L, -2) ? lua_tonumber(L, -2) : NAN;
     pthread_mutex_lock(&o->mu);
@@ -242,6 +262,10 @@ int tui_optim_start(Tui *t, const char *opts)
     o->finished = 0;
     o->have_best = 0;
     o->stale_shown = 0;
+    tui_front_free(o->front);
+    o->front = NULL;
+    o->front_sel = o->front_picked = -1;
+    o->front_hidden = 0;
     o->state = OPT_RUNNING;
     snprintf(o->desc, sizeof o->desc, "%s", desc);
     if (pthread_create(&o->th, NULL, opt_main, o) != 0) {
@@ -401,7 +425,112 @@ void tui_optim_free(TuiOptim *o)
     tui_optim_stop(o);
     join(o);
     free(o->src);
+    tui_front_free(o->front);
     if (o->best_run) tui_run_unref(o->best_run);
     pthread_mutex_destroy(&o->mu);
     free(o);
+}
+
+/* {==== the Pareto front on screen ====} */
+
+static int front_on(const TuiOptim *o) { return o->front && o->state != OPT_IDLE; }
+
+int tui_optim_has_front(TuiOptim *o)
+{
+    pthread_mutex_lock(&o->mu);
+    int on = front_on(o);
+    pthread_mutex_unlock(&o->mu);
+    return on;
+}
+
+int tui_optim_front_shown(TuiOptim *o)
+{
+    pthread_mutex_lock(&o->mu);
+    int on = front_on(o) && !o->front_hidden;
+    pthread_mutex_unlock(&o->mu);
+    return on;
+}
+
+int tui_optim_front_draw(Tui *t, TuiBox b)
+{
+    TuiOptim *o = t->opt;
+    pthread_mutex_lock(&o->mu);
+    int on = front_on(o) && !o->front_hidden;
+    if (on) {
+        /* a newer front may have fewer points than the cursor's */
+        if (o->front_sel >= o->front->n) o->front_sel = o->front->n - 1;
+        tui_front_draw(t, o->front, o->front_sel, o->front_picked, b);
+    }
+    pthread_mutex_unlock(&o->mu);
+    return on;
+}
+
+static void front_move(Tui *t, int d)
+{
+    TuiOptim *o = t->opt;
+    char v0[64], v1[64];
+    pthread_mutex_lock(&o->mu);
+    int n = o->front ? o->front->n : 0, i = o->front_sel;
+    i = i < 0 ? (d > 0 ? 0 : n - 1) : i + d;
+    i = i < 0 ? 0 : i >= n ? n - 1 : i;
+    o->front_sel = i;
+    if (i >= 0) tui_front_value(o->front, i, 0, v0, sizeof v0), tui_front_value(o->front, i, 1, v1, sizeof v1);
+    pthread_mutex_unlock(&o->mu);
+    o->front_hidden = 0;
+    if (i >= 0) tui_msg(t, 0, "front point %d of %d: %s, %s (Enter picks it)", i + 1, n, v0, v1);
+}
+
+/* Enter: the point's schedule becomes the result waiting for a or d,
+ * flown on the scenario as it is now and shown */
+static void front_pick(Tui *t)
+{
+    TuiOptim *o = t->opt;
+    if (tui_optim_state(o) == OPT_RUNNING) {
+        tui_msg(t, 0, "the front is still growing: Esc stops the run (keeping it), then Enter picks a point");
+        return;
+    }
+    SjScenario *sc = malloc(sizeof *sc);
+    if (!sc || tui_model_current(t, sc) != 0) {
+        free(sc);
+        return;
+    }
+    char v0[64] = "", v1[64] = "";
+    pthread_mutex_lock(&o->mu);
+    int i = o->front_sel, n = o->front ? o->front->n : 0;
+    if (i >= 0 && i < n) {
+        tui_front_schedule(o->front, i, &sc->schedule);
+        tui_front_value(o->front, i, 0, v0, sizeof v0), tui_front_value(o->front, i, 1, v1, sizeof v1);
+        o->best_sched = sc->schedule;
+        o->have_best = 1;
+        o->front_picked = i;
+    }
+    pthread_mutex_unlock(&o->mu);
+    TuiRun *r = i >= 0 && i < n ? tui_run_simulate(sc, NULL) : NULL;
+    free(sc);
+    if (i < 0 || i >= n) {
+        tui_msg(t, 0, "move to a point of the front first (< and >)");
+        return;
+    }
+    if (r) {
+        snprintf(r->label, sizeof r->label, "front point %d", i + 1);
+        pthread_mutex_lock(&o->mu);
+        if (r->rc >= 0) o->best_range = r->tr.sum.range;
+        pthread_mutex_unlock(&o->mu);
+        tui_run_unref(t->run);
+        t->run = r;
+        tui_request_plot(t);
+    }
+    tui_msg(t, 0, "front point %d of %d picked: %s, %s. a accepts its schedule, d discards (f: its trajectory)",
+            i + 1, n, v0, v1);
+}
+
+void tui_optim_front_key(Tui *t, TuiAction a)
+{
+    TuiOptim *o = t->opt;
+    if (a == ACT_FRONT_PREV || a == ACT_FRONT_NEXT) front_move(t, a == ACT_FRONT_NEXT ? 1 : -1);
+    else if (a == ACT_FRONT_PICK) front_pick(t);
+    else if (a == ACT_FRONT_TOGGLE) {
+        o->front_hidden = !o->front_hidden;
+        tui_msg(t, 0, o->front_hidden ? "plot: the trajectory (f: the front again)" : "plot: the Pareto front");
+    }
 }

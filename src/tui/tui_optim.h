@@ -8,6 +8,7 @@
 #include <stddef.h>
 
 #include "tui_app.h"
+#include "tui_keys.h"
 
 typedef enum {
     OPT_IDLE,    /* nothing running, nothing waiting */
@@ -33,6 +34,15 @@ void tui_optim_poll(Tui *t);
 int tui_optim_status(TuiOptim *o, char *buf, size_t n);
 /* Idle after a run: "last: METHOD (OBJECTIVES)"; 0 before any. */
 int tui_optim_last(TuiOptim *o, char *buf, size_t n);
+/* A multi-objective run's front: there is one (running or waiting), and
+ * it is in the plot pane (f has not switched it to the trajectory). */
+int tui_optim_has_front(TuiOptim *o);
+int tui_optim_front_shown(TuiOptim *o);
+/* Draws the front into the plot pane when it is shown: 1, else 0. */
+int tui_optim_front_draw(Tui *t, TuiBox b);
+/* The front's keys: previous/next point, pick (its schedule becomes the
+ * result for a or d), the pane between the front and the trajectory. */
+void tui_optim_front_key(Tui *t, TuiAction a);
 /* A newer best run to show (a reference), or NULL. */
 TuiRun *tui_optim_take_run(TuiOptim *o);
 void tui_optim_accept(Tui *t);

@@ -12,6 +12,8 @@
 #include <termios.h>
 #include <unistd.h>
 
+#include "tui_optim.h"
+
 #include "sj_clock.h"
 #include "sj_plot.h"
 
@@ -79,6 +81,7 @@ static const TuiPlotOut *due(const Tui *t)
 {
     const TuiPlotOut *o = t->plot;
     if (!o || !o->sixel || o->rc < 0 || t->lay.small || t->mode == MODE_HELP) return NULL;
+    if (tui_optim_front_shown(t->opt)) return NULL; /* the pane shows the front */
     const TuiBox *b = &t->lay.plot;
     if (b->w < 20 || b->h < 8 || (t->view == TUI_VIEW_FIG8 && b->h < 21)) return NULL;
     return o;

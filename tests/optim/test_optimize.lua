@@ -124,6 +124,27 @@ else
     ("pagmo:sade, 2 islands: 300 evaluations, %.1f km from %.1f km"):format(a.summary.range / 1e3,
       a.initial_range / 1e3))
   T.ok(a.value == b.value and a.summary.range == b.summary.range, "pagmo:sade: threads 1 and 2 give the same run")
+  -- a multi-objective run's progress carries its front so far (schedules);
+  -- the run is the same with and without the callback
+  local fronts, single = {}, 0
+  local mo = { method = "pagmo:nsga2", objectives = { "range", "Q" }, burns = 3, evals = 960, seed = 3 }
+  local mp = {}
+  for k, v in pairs(mo) do mp[k] = v end
+  mp.progress = function(p) if p.front then fronts[#fronts + 1] = p.front end end
+  local rm, rq = sj.optimize(sc, mp), sj.optimize(sc, mo)
+  sj.optimize(sc, { method = "pagmo:sade", evals = 300, seed = 4,
+    progress = function(p) if p.front then single = single + 1 end end })
+  local lastf = fronts[#fronts]
+  local burns_ok = lastf and #lastf >= 1
+  for _, s in ipairs(lastf or {}) do burns_ok = burns_ok and #s == 3 and s[1][2] > s[1][1] end
+  T.ok(#fronts >= 5 and burns_ok and single == 0,
+    ("progress p.front: %d calls, the last with %d schedules of 3 burns; none for one objective"):format(#fronts,
+      lastf and #lastf or 0))
+  local samef = #rm.front.points == #rq.front.points
+  for i = 1, samef and #rm.front.points or 0 do
+    samef = samef and rm.front.points[i].values.range == rq.front.points[i].values.range
+  end
+  T.ok(samef, "the front is the same with the progress callback as without")
   local flownp = sj.simulate(a.best_scenario)
   T.ok(flownp.summary.range == a.summary.range, "pagmo: best_scenario flies the result's range")
   local cp = sj.optimize(sc, { method = "pagmo:pso_gen", evals = 400, seed = 2,

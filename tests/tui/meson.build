@@ -6,7 +6,7 @@ if curses.found()
     args : [files('tui_test.sh'), skipjet_exe.full_path()],
     depends : skipjet_exe, suite : ['skipjet', 'tui'], timeout : 300, protocol : 'tap')
   # the bugs' checks at 120x40, where their messages fit whole
-  foreach t : [['regress', '80', '24'], ['bugs', '120', '40'], ['recover', '80', '24'], ['friction', '120', '40'], ['hangup', '80', '24'], ['window', '80', '24'], ['montecarlo', '80', '24'], ['bounds', '120', '40'], ['tables', '120', '40'], ['optim', '120', '40']]
+  foreach t : [['regress', '80', '24'], ['bugs', '120', '40'], ['recover', '80', '24'], ['friction', '120', '40'], ['hangup', '80', '24'], ['window', '80', '24'], ['montecarlo', '80', '24'], ['bounds', '120', '40'], ['tables', '120', '40'], ['optim', '120', '40'], ['front', '120', '40']]
     test('tui-' + t[0], find_program('bash'),
       args : [files(t[0] + '.sh'), skipjet_exe.full_path()], env : ['W=' + t[1], 'H=' + t[2]],
       depends : skipjet_exe, suite : ['skipjet', 'tui'], timeout : 600, protocol : 'tap')

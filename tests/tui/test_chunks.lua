@@ -128,6 +128,35 @@ run(tostring(fig7), "burns=3, evals=100000, seed=1", options, function() stops =
 T.ok(stops == 1, "returning false stops the run at the first progress call")
 local ok5, err5 = pcall(run, tostring(fig7), 'burns=3, method="nope"', options, function() return true end)
 T.ok(not ok5 and err5:find("^optimize: opts.method") ~= nil, "sj.optimize's message without a chunk position: " .. tostring(err5))
+-- a multi-objective run: its front so far at the progress calls, then the result's
+if pcall(sj.optimize, fig7, { method = "pagmo:cmaes", evals = 10 }) then
+  local mo = 'burns=3, evals=800, seed=1, method="pagmo:nsga2", objectives={"range", "Q"}'
+  local lives, lastf = 0, nil
+  local _, _, _, final = run(tostring(fig7), mo, options, function(_, _, f)
+    if f then lives, lastf = lives + 1, f end
+    return true
+  end)
+  local function is_sorted(f)
+    for i = 2, #f do if f[i].v[1] < f[i - 1].v[1] then return false end end
+    return true
+  end
+  T.ok(lives > 0 and #lastf >= 1 and not lastf.final and lastf.names[1] == "range" and lastf.names[2] == "Q"
+    and lastf.maximise[1] == true and lastf.maximise[2] == false and is_sorted(lastf),
+    ("the live front comes with the progress, named and sorted by range (%d calls, %d points)"):format(lives,
+      lastf and #lastf or 0))
+  local s1 = lastf and sj.simulate(fig7:with { schedule = lastf[1].schedule }).summary
+  T.ok(s1 and s1.range == lastf[1].v[1] and s1.Q == lastf[1].v[2], "a live point's values are its schedule's flight")
+  local r = sj.optimize(fig7, options(mo))
+  local same = final and final.final and #final == #r.front.points
+  for i = 1, same and #final or 0 do
+    same = same and final[i].v[1] == r.front.points[i].values.range and final[i].v[2] == r.front.points[i].values.Q
+  end
+  T.ok(same, ("the final front is sj.optimize's r.front for the same options (%d points)"):format(final and #final or 0))
+else
+  T.skip("the live front", "built without pagmo")
+  T.skip("a live point's values", "built without pagmo")
+  T.skip("the final front", "built without pagmo")
+end
 -- the Monte Carlo's settings (m) and the plan they stand for
 local MC = assert(loadfile(src .. "tui_montecarlo.lua"))()
 local d = MC.parse(MC.text)

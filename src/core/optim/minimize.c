@@ -155,6 +155,8 @@ static void call_progress(SjOptRun *r)
         .x = r->best.x,
         .constraints = r->best.c,
         .restarts = r->restarts,
+        .nfront = r->front_x ? r->nfront : 0,
+        .front_x = r->front_x,
     };
     if (o->progress(o->progress_ud, &p) != 0 && r->stop == SJ_STOP_NONE)
         r->stop = SJ_STOP_PROGRESS;

@@ -58,6 +58,11 @@ typedef struct SjOptProgress {
     const double *x;           /* best point (dim) */
     const double *constraints; /* its constraint values (ncon) */
     int restarts;
+    /* a multi-objective run: its front so far (the driver's archive at the
+       last generation recorded), nfront points of dim parameters; 0 and
+       NULL otherwise. Valid during the call only. */
+    int nfront;
+    const double *front_x;
 } SjOptProgress;
 
 /* Called every progress_every evaluations; a non-zero return stops the run

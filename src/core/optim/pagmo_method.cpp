@@ -313,6 +313,11 @@ int front_out(Run &R, SjErr *err)
 {
     SjOptRun *r = R.r;
     size_t n = R.front.size(), d = (size_t)r->dim, m = R.nobj, c = (size_t)r->ncon;
+    /* also called after every epoch, for the progress calls: the last copy goes */
+    std::free(r->front_x);
+    std::free(r->front_obj);
+    std::free(r->front_c);
+    r->nfront = 0;
     r->front_x = (double *)std::malloc((n * d > 0 ? n * d : 1) * sizeof(double));
     r->front_obj = (double *)std::malloc((n * m > 0 ? n * m : 1) * sizeof(double));
     r->front_c = (double *)std::malloc((n * c > 0 ? n * c : 1) * sizeof(double));
@@ -381,6 +386,9 @@ long run_epoch(Run &R, const IslandJob &job)
         }
         I.log.clear();
     }
+    /* the front so far, for the progress calls of the next epoch */
+    SjErr ferr{};
+    if (R.nobj > 1 && front_out(R, &ferr) != SJ_OK) throw std::bad_alloc();
     return made;
 }
 
