@@ -115,4 +115,13 @@ T.raises(function() sj.scenario { vehicle = { K_table = write("k1.csv", "M,K\n1,
 T.raises(function() sj.scenario { vehicle = { K_table = dir .. "/missing.csv" } } end,
   'vehicle.K_table: cannot open "', "a missing file")
 os.execute("rm -rf '" .. dir .. "'")
+-- a plan that varies the constant a table replaces is refused by name (it would change nothing)
+local ktab = glide:with { vehicle = { K_table = { M = { 1, 2, 7 }, K = { 2.5, 2.6, 2.7 } } } }
+T.raises(function() sj.sweep(ktab, { { "vehicle.K", { 2, 3 } } }) end,
+  '"vehicle.K": the base scenario has a vehicle.K_table, which replaces the constant; vary the table\'s values in the base instead')
+T.raises(function() sj.montecarlo(glide:with { vehicle = { cx_table = { M = { 0, 10 }, cx = { 0.3, 0.3 } } } },
+  { samples = 4, seed = 1, dispersions = { ["vehicle.cx"] = { "normal", 0.01 } } }) end,
+  '"vehicle.cx": the base scenario has a vehicle.cx_table')
+local sw = sj.sweep(ktab, { { "vehicle.cx", { 0.3, 0.31 } } }, { threads = 1 })
+T.ok(sw.done == 2, "the constant that no table replaces is still varied")
 T.done()

@@ -48,6 +48,13 @@ int sj_input_check_base(const SjInput *in, const SjScenario *base, SjErr *err)
         return sj_err(err, SJ_EINVAL,
                       "\"%s\": the base scenario's bank is a schedule of %d node%s; a plan varies a constant bank",
                       in->field->path, base->vehicle.bank_nodes.n, base->vehicle.bank_nodes.n == 1 ? "" : "s");
+    /* a table replaces its constant in the flight: varying the constant would change nothing */
+    if (in->kind == SJ_INPUT_FIELD && ((!strcmp(in->field->path, "vehicle.cx") && base->vehicle.has_cx_table) ||
+                                       (!strcmp(in->field->path, "vehicle.K") && base->vehicle.has_K_table)))
+        return sj_err(err, SJ_EINVAL,
+                      "\"%s\": the base scenario has a %s_table, which replaces the constant; vary the "
+                      "table's values in the base instead",
+                      in->field->path, in->field->path);
     return SJ_OK;
 }
 
