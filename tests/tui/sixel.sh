@@ -31,11 +31,22 @@ start SKIPJET_SIXEL=1; record; ready
 edit_K 3.4; wait_for 'K +3.4'
 # until_img N: until more than N images were written
 until_img() { local i; for ((i = 0; i < 100 * SLOW; i++)); do [ "$(images)" -gt "$1" ] && return 0; sleep 0.1; done; return 1; }
-until_img 0; sleep 0.5
+# sixel_ok ARGS: sixel_check.py on the stream, polled until it holds: the
+# image drawn after the edit may be on its way through tmux when looked at
+# (a DCS begun, not ended); every image must be whole and valid and the
+# last sized, so a bad one fails at the limit. Its last report is shown.
+sixel_ok() {
+    SIXEL_ARGS=("$@")
+    wait_until 'python3 "$HERE/sixel_check.py" "${SIXEL_ARGS[@]}" >"$WORK/check.txt"' 20
+    local rc=$?
+    cat "$WORK/check.txt"
+    return $rc
+}
+until_img 0
 read -r cw ch < <(cell_px)
 row0=$(results_row)
 DESC="${W}x$H, SKIPJET_SIXEL=1: a valid sixel image sized to the pane (${cw}x$ch px a cell)"
-check python3 "$HERE/sixel_check.py" "$WORK/out-$S" "$W" "$H" "$cw" "$ch" "$row0"
+check sixel_ok "$WORK/out-$S" "$W" "$H" "$cw" "$ch" "$row0"
 DESC="... and no braille under it"
 check eval '! plot_braille'
 keys t
