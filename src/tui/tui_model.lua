@@ -82,7 +82,11 @@ local function is_switch(f) return f.key == 'kind' and f.group ~= '' end
 local function value_of(sc, path)
   local f = byp[path]
   if f and is_switch(f) and sc[f.group] == nil then return 'none' end
-  return get(sc, path)
+  local v = get(sc, path)
+  -- an absent table: what flies instead (Enter on the row takes a file)
+  if v == nil and f and f.type == 'aero_table' then return 'none (the constant)' end
+  if v == nil and f and f.type == 'isp_table' then return 'none (Table 1)' end
+  return v
 end
 
 -- equal values, tables compared by content (to a depth)
@@ -121,7 +125,7 @@ end
 -- (sj.fields()): top-level fields, then each group under its name, the
 -- schedule as a row per burn; `modified` compares with saved. An absent
 -- group shows only its kind; an absent table (isp_table, cx_table, K_table)
--- is not shown.
+-- shows what flies instead, and Enter on it takes a file as for a table.
 function T.rows(sc, saved)
   local rows, group = {}, nil
   for _, f in ipairs(fields) do
@@ -137,7 +141,7 @@ function T.rows(sc, saved)
         group = f.group
       end
       local hide = (sc[f.group] == nil and not is_switch(f))
-        or ((f.type == 'isp_table' or f.type == 'aero_table') and get(sc, f.path) == nil)
+        or (f.type == 'isp_table' and type(get(sc, 'engine.isp')) == 'number') -- a constant Isp reads no table
       if not hide then field_row(rows, sc, saved, f) end
     end
   end

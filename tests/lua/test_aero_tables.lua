@@ -114,6 +114,24 @@ T.raises(function() sj.scenario { vehicle = { K_table = write("k1.csv", "M,K\n1,
   "vehicle.K_table.K[2]: must be in [0, 100] (got 200)", "a K out of range in a file")
 T.raises(function() sj.scenario { vehicle = { K_table = dir .. "/missing.csv" } } end,
   'vehicle.K_table: cannot open "', "a missing file")
+-- the TUI editor shows every table row, set or not, and Enter with a file's name sets it
+local M = loadfile((arg[0]:match("^(.*)/tests/") or ".") .. "/src/tui/tui_model.lua")(sj)
+local function row(sc, path)
+  for _, r in ipairs(M.rows(sc)) do if r.path == path then return r end end
+end
+local f7 = sj.preset("fig7")
+T.ok(row(f7, "vehicle.cx_table") and row(f7, "vehicle.cx_table").value == "none (the constant)",
+  "an absent Cx table is a row of the editor, showing what flies instead")
+T.ok(row(f7, "vehicle.K_table") and row(f7, "vehicle.K_table").value == "none (the constant)",
+  "an absent K table is a row of the editor")
+T.ok(row(f7, "engine.isp_table") and row(f7, "engine.isp_table").value == "none (Table 1)",
+  "the Isp table row shows the built-in Table 1 when none is given")
+T.ok(row(f7:with { engine = { isp = 3000 } }, "engine.isp_table") == nil, "a constant Isp has no table row")
+local edited = M.edit(f7, { path = "vehicle.cx_table", text = dir .. "/cx.csv" })
+T.ok(edited.vehicle.cx_table ~= nil and row(edited, "vehicle.cx_table").value == "custom table",
+  "Enter on the absent table's row with a file's name sets the table")
+T.ok(sj.simulate(edited).summary.range == sj.simulate(f7).summary.range,
+  "a constant Cx table from the editor flies as the constant 0.3")
 os.execute("rm -rf '" .. dir .. "'")
 -- a plan that varies the constant a table replaces is refused by name (it would change nothing)
 local ktab = glide:with { vehicle = { K_table = { M = { 1, 2, 7 }, K = { 2.5, 2.6, 2.7 } } } }
