@@ -24,11 +24,19 @@ prompt 'burns=3, evals=200, method="nlopt:ln_sb'
 keys Tab
 DESC="Tab completes a method name typed in part, in any case (nlopt:LN_SBPLX)"
 check eval 'wait_for "method=\"nlopt:LN_SBPLX\"" && line | grep -q "evals=200, method=\"nlopt:LN_SBPLX\"$"'
-keys C-u; lit 'burns=3, evals=200, method="nlopt:LN_'; keys Tab
+# burns=4: a line the screen cannot still show from the check before (lag:
+# the TUI held as a busy machine holds it, so a single look would fail)
+lag 1; keys C-u; lit 'burns=4, evals=200, method="nlopt:LN_'; keys Tab
+wait_for 'burns=4, evals=200, method="nlopt:LN_[A-Z0-9_]+"$'
 first=$(line | sed -n 's/.*method="\(nlopt:LN_[A-Z0-9_]*\)"$/\1/p')
 keys Tab
 DESC="Tab where many names share what is typed takes the first ($first), Tab again the next"
-check eval '[ -n "$first" ] && wait_for "method=\"nlopt:LN_[A-Z0-9_]+\"$" && ! line | grep -q "\"$first\"$"'
+# the line shows another LN_ name than the first
+moved_on() {
+    local l; l=$(line)
+    echo "$l" | grep -Eq 'burns=4, evals=200, method="nlopt:LN_[A-Z0-9_]+"$' && ! echo "$l" | grep -q "\"$first\"\$"
+}
+check eval '[ -n "$first" ] && wait_until moved_on'
 keys C-u; lit 'burns=3, evals=200'; keys Tab
 DESC="Tab with no method adds method=\"adaptive\""
 check wait_for 'evals=200, method="adaptive"$'
