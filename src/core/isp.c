@@ -173,16 +173,7 @@ static double eval_in(const SjIspModel *m, double M, double H, SjIspCell *at)
     const SjIspTable *t = &m->tab;
     if (m->source == SJ_ISP_FIT) return fit_eval(m, M, H);
     int i = at->i = cell(t->M, t->nM, M, at->i), j = at->j = cell(t->H_m, t->nH, H, at->j);
-    double u = (M - t->M[i]) * m->inv_dM[i];
-    double v = (H - t->H_m[j]) * m->inv_dH[j];
-    if (m->interp == SJ_INTERP_LINEAR) {
-        return (1 - u) * (1 - v) * t->isp[i][j] + u * (1 - v) * t->isp[i + 1][j]
-               + (1 - u) * v * t->isp[i][j + 1] + u * v * t->isp[i + 1][j + 1];
-    }
-    const double *c = m->patch[i][j];
-    double r[4];
-    for (int a = 0; a < 4; a++) r[a] = c[a * 4] + v * (c[a * 4 + 1] + v * (c[a * 4 + 2] + v * c[a * 4 + 3]));
-    return r[0] + u * (r[1] + u * (r[2] + u * r[3]));
+    return sj_isp_cell_value(m, i, j, M, H);
 }
 
 double sj_isp_eval(const SjIspModel *m, double M, double H_m, int *outside)

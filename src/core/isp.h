@@ -71,6 +71,23 @@ typedef struct SjIspCell {
     int i, j;
 } SjIspCell;
 
+/* The table's value at (M, H_m) in cell (i, j): its bilinear or bicubic
+ * piece (the inline near path and the full search share it). */
+static inline double sj_isp_cell_value(const SjIspModel *m, int i, int j, double M, double H_m)
+{
+    const SjIspTable *t = &m->tab;
+    double u = (M - t->M[i]) * m->inv_dM[i];
+    double v = (H_m - t->H_m[j]) * m->inv_dH[j];
+    if (m->interp == SJ_INTERP_LINEAR) {
+        return (1 - u) * (1 - v) * t->isp[i][j] + u * (1 - v) * t->isp[i + 1][j]
+               + (1 - u) * v * t->isp[i][j + 1] + u * v * t->isp[i + 1][j + 1];
+    }
+    const double *c = m->patch[i][j];
+    double r[4];
+    for (int a = 0; a < 4; a++) r[a] = c[a * 4] + v * (c[a * 4 + 1] + v * (c[a * 4 + 2] + v * c[a * 4 + 3]));
+    return r[0] + u * (r[1] + u * (r[2] + u * r[3]));
+}
+
 /* sj_isp_eval starting from *cell, which it updates; the same value.
  * Inline where (M, H) lies inside that cell of a table (the right-hand
  * side's usual case, spared the call, the envelope test and the cell
@@ -93,16 +110,7 @@ static inline double sj_isp_eval_near(const SjIspModel *m, double M, double H_m,
         || !(M >= t->M[i] && M < t->M[i + 1] && H_m >= t->H_m[j] && H_m < t->H_m[j + 1]))
         return sj_isp_eval_far(m, M, H_m, outside, cell);
     if (outside) *outside = 0;
-    double u = (M - t->M[i]) * m->inv_dM[i];
-    double v = (H_m - t->H_m[j]) * m->inv_dH[j];
-    if (m->interp == SJ_INTERP_LINEAR) {
-        return (1 - u) * (1 - v) * t->isp[i][j] + u * (1 - v) * t->isp[i + 1][j]
-               + (1 - u) * v * t->isp[i][j + 1] + u * v * t->isp[i + 1][j + 1];
-    }
-    const double *c = m->patch[i][j];
-    double r[4];
-    for (int a = 0; a < 4; a++) r[a] = c[a * 4] + v * (c[a * 4 + 1] + v * (c[a * 4 + 2] + v * c[a * 4 + 3]));
-    return r[0] + u * (r[1] + u * (r[2] + u * r[3]));
+    return sj_isp_cell_value(m, i, j, M, H_m);
 }
 
 #endif
