@@ -31,6 +31,22 @@ function T.raises(fn, plain, name)
   return T.ok(good, (name or plain) .. (ok and "" or (" -> " .. err:gsub("\n.*", ""))))
 end
 
+-- A fresh temporary folder (with the given subfolders) and a function
+-- write(name, text) that writes a file there and returns its path.
+function T.tmpdir(...)
+  local dir = os.tmpname()
+  os.remove(dir)
+  local mk = "mkdir -p '" .. dir .. "'"
+  for _, sub in ipairs { ... } do mk = mk .. " '" .. dir .. "/" .. sub .. "'" end
+  assert(os.execute(mk))
+  return dir, function(name, text)
+    local fh = assert(io.open(dir .. "/" .. name, "w"))
+    fh:write(text)
+    fh:close()
+    return dir .. "/" .. name
+  end
+end
+
 function T.done()
   io.write("1..", T.n, "\n")
   os.exit(T.failed == 0 and 0 or 1)

@@ -71,15 +71,7 @@ T.ok(narrow.cx_table.outside_time > 0 and narrow.cx_table.M_min < 4 and narrow.c
 T.ok(sj.simulate(glide).summary.K_table == nil, "no table, no excursion rows")
 
 -- {==== files ====}
-local dir = os.tmpname()
-os.remove(dir)
-assert(os.execute("mkdir -p '" .. dir .. "'"))
-local function write(name, text)
-  local fh = assert(io.open(dir .. "/" .. name, "w"))
-  fh:write(text)
-  fh:close()
-  return dir .. "/" .. name
-end
+local dir, write = T.tmpdir()
 write("cx.csv", "# Cx of M\nM,cx\n0,0.3\n10,0.3\n")
 write("k2.csv", "M \\ H_km,0,100\n0,1.5,1.5\n10,5.5,5.5\n")
 write("v.lua", 'return { mode = "glide", vehicle = { fuel = 0, cx_table = "cx.csv", K_table = "k2.csv", K_interp = "linear" },'

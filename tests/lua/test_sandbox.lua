@@ -6,15 +6,7 @@ package.path = (arg[0]:match("^(.*)/") or ".") .. "/?.lua;" .. package.path
 local T = require "tap"
 local sj = require "skipjet"
 
-local dir = os.tmpname()
-os.remove(dir)
-assert(os.execute("mkdir -p '" .. dir .. "'"))
-local function write(name, text)
-  local fh = assert(io.open(dir .. "/" .. name, "w"))
-  fh:write(text)
-  fh:close()
-  return dir .. "/" .. name
-end
+local dir, write = T.tmpdir()
 -- each budget tested alone: the other two out of reach
 local only_instructions = { seconds = 1e6 }
 local only_time = { instructions = 1e15, seconds = 0.2 }

@@ -8,15 +8,7 @@ package.path = (arg[0]:match("^(.*)/") or ".") .. "/?.lua;" .. package.path
 local T = require "tap"
 local sj = require "skipjet"
 
-local dir = os.tmpname()
-os.remove(dir)
-assert(os.execute("mkdir -p '" .. dir .. "/sub/deeper' '" .. dir .. "/outside'"))
-local function write(name, text)
-  local fh = assert(io.open(dir .. "/" .. name, "w"))
-  fh:write(text)
-  fh:close()
-  return dir .. "/" .. name
-end
+local dir, write = T.tmpdir("sub/deeper", "outside")
 local csv1 = assert(io.open("share/skipjet/isp_table1.csv")):read("a")
 write("sub/deeper/t1.csv", csv1)
 write("outside/t1.csv", csv1)
